@@ -1,0 +1,40 @@
+"""gyrocompass: dynamics of a pendulous gyrocompass on a moving base.
+
+The public API is re-exported here; SI units and radians throughout.
+"""
+
+from importlib.metadata import version as _version
+
+from gyrocompass.equations import base_kinematics
+from gyrocompass.model import (
+    BaseMotion,
+    Earth,
+    Gyrocompass,
+    Harmonic,
+    InitialState,
+    InputError,
+    Leg,
+    Rotor,
+    Scenario,
+    SimulationSettings,
+)
+from gyrocompass.solvers import Trajectory, simulate
+
+__version__ = _version("gyrocompass")
+
+__all__ = [
+    "BaseMotion",
+    "Earth",
+    "Gyrocompass",
+    "Harmonic",
+    "InitialState",
+    "InputError",
+    "Leg",
+    "Rotor",
+    "Scenario",
+    "SimulationSettings",
+    "Trajectory",
+    "__version__",
+    "base_kinematics",
+    "simulate",
+]

@@ -1,0 +1,227 @@
+"""The first-order system integrated by every solver, assembled from the generated code.
+
+State vector (7): :math:`(\\alpha, \\beta, \\dot\\alpha, \\dot\\beta, \\varphi, v, K)`.
+The ship's latitude, speed and course are states so that a voyage of legs (turns,
+speed changes) is integrated exactly; within a leg :math:`\\dot v` and :math:`\\dot K`
+are constant parameters.
+
+Parameter vector: see :data:`PARAMETERS`, then three numbers (amplitude, angular
+frequency, phase) per harmonic, surge harmonics first, then sway, then heave.  The
+same :func:`rhs` builds the heyoka expression graph (``m`` = heyoka, ``p`` = ``par[i]``)
+and evaluates numerically for SciPy (``m`` = :mod:`math`).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from gyrocompass.equations import _generated as gen
+from gyrocompass.model import Harmonic, Scenario
+
+STATE = ("alpha", "beta", "alpha_rate", "beta_rate", "latitude", "speed", "course")
+PARAMETERS = (
+    "Je",
+    "H",
+    "ml",
+    "g",
+    "earth_rate",
+    "earth_radius",
+    "speed_rate",
+    "course_rate",
+    "follow_latitude",
+    "coriolis",
+    "accel_east",
+    "accel_north",
+    "accel_up",
+)
+_P = {name: i for i, name in enumerate(PARAMETERS)}
+
+
+@dataclass(frozen=True)
+class HarmonicLayout:
+    """How many harmonics act along each ship axis (fixes the compiled system's shape)."""
+
+    surge: int = 0
+    sway: int = 0
+    heave: int = 0
+
+    @classmethod
+    def of(cls, harmonics: Sequence[Harmonic]) -> HarmonicLayout:
+        return cls(*(sum(h.axis == axis for h in harmonics) for axis in ("surge", "sway", "heave")))
+
+
+def parameters(
+    scenario: Scenario, speed_rate: float = 0.0, course_rate: float = 0.0
+) -> list[float]:
+    """The numeric parameter vector for ``scenario`` with the given leg rates."""
+    inst, base, earth = scenario.instrument, scenario.base, scenario.earth
+    p = [
+        inst.equatorial_inertia,
+        inst.angular_momentum,
+        inst.pendulosity,
+        earth.gravity,
+        earth.rate,
+        earth.radius,
+        speed_rate,
+        course_rate,
+        1.0 if base.follow_latitude else 0.0,
+        1.0 if base.coriolis else 0.0,
+        *base.acceleration,
+    ]
+    for axis in ("surge", "sway", "heave"):
+        for h in base.harmonics:
+            if h.axis == axis:
+                p += [h.amplitude, h.angular_frequency, h.phase]
+    return p
+
+
+def initial_state(scenario: Scenario) -> list[float]:
+    b = scenario.base
+    return [*scenario.initial.as_tuple(), b.latitude, b.speed, b.course]
+
+
+def base_acceleration(
+    m: Any, t: Any, phi: Any, v: Any, K: Any, phi_dot: Any, p: Sequence[Any], layout: HarmonicLayout
+) -> tuple[Any, Any, Any]:
+    """Acceleration of the suspension point, geographic axes (E, N, Up)."""
+    sin_k, cos_k = m.sin(K), m.cos(K)
+    track = gen.track_acceleration(m, phi, v, K, phi_dot, p[_P["speed_rate"]], p[_P["course_rate"]])
+    cor = gen.coriolis_acceleration(m, phi, v, K, p[_P["earth_rate"]], p[_P["earth_radius"]])
+    flag = p[_P["coriolis"]]
+    acc = [
+        track[i] + flag * cor[i] + p[_P[name]]
+        for i, name in enumerate(("accel_east", "accel_north", "accel_up"))
+    ]
+    # Ship axes as (geographic index, component): surge along the track, sway to starboard.
+    axes = {
+        "surge": ((0, sin_k), (1, cos_k)),
+        "sway": ((0, cos_k), (1, -sin_k)),
+        "heave": ((2, 1.0),),
+    }
+    k = len(PARAMETERS)
+    for axis, count in (("surge", layout.surge), ("sway", layout.sway), ("heave", layout.heave)):
+        for _ in range(count):
+            value = p[k] * m.sin(p[k + 1] * t + p[k + 2])
+            k += 3
+            for i, component in axes[axis]:
+                acc[i] = acc[i] + value * component
+    return acc[0], acc[1], acc[2]
+
+
+def rhs(m: Any, t: Any, y: Sequence[Any], p: Sequence[Any], layout: HarmonicLayout) -> list[Any]:
+    """Right-hand side :math:`\\dot y = f(t, y; p)` of the full nonlinear system."""
+    al, be, ald, bed, phi, v, K = y
+    Omega, R = p[_P["earth_rate"]], p[_P["earth_radius"]]
+    v_dot, K_dot = p[_P["speed_rate"]], p[_P["course_rate"]]
+    phi_dot = p[_P["follow_latitude"]] * v * m.cos(K) / R
+    w = gen.base_rates(m, phi, v, K, Omega, R)
+    dw = gen.base_rate_derivatives(m, phi, v, K, phi_dot, v_dot, K_dot, Omega, R)
+    a = base_acceleration(m, t, phi, v, K, phi_dot, p, layout)
+    acc = gen.accelerations(
+        m, al, be, ald, bed, *w, *dw, *a, p[_P["Je"]], p[_P["H"]], p[_P["ml"]], p[_P["g"]]
+    )
+    return [ald, bed, acc[0], acc[1], phi_dot, v_dot, K_dot]
+
+
+STEADY_STATE = STATE[:4]
+STEADY_PARAMETERS = ("Je", "H", "ml", "g", "w0x", "w0y", "w0z", "a0x", "a0y", "a0z")
+
+
+def is_steady(scenario: Scenario) -> bool:
+    """True when the base rates and acceleration stay constant (no legs, no harmonics,
+    latitude held): the gyro equations are then autonomous and integrated alone."""
+    b = scenario.base
+    return not b.legs and not b.harmonics and not b.follow_latitude
+
+
+def steady_parameters(scenario: Scenario) -> list[float]:
+    """Parameter vector of :func:`rhs_steady` (see :data:`STEADY_PARAMETERS`)."""
+    kin = base_kinematics(scenario)
+    inst = scenario.instrument
+    return [
+        inst.equatorial_inertia,
+        inst.angular_momentum,
+        inst.pendulosity,
+        scenario.earth.gravity,
+        *kin.rates,
+        *kin.acceleration,
+    ]
+
+
+def rhs_steady(m: Any, t: Any, y: Sequence[Any], p: Sequence[Any]) -> list[Any]:
+    """Right-hand side for a steadily moving base: constant
+    :math:`\boldsymbol\\omega_0` and :math:`\\mathbf a` as parameters, 4 states."""
+    al, be, ald, bed = y
+    acc = gen.accelerations(m, al, be, ald, bed, *p[4:7], 0.0, 0.0, 0.0, *p[7:10], *p[:4])
+    return [ald, bed, acc[0], acc[1]]
+
+
+@dataclass(frozen=True)
+class System:
+    """Which first-order system a scenario needs: the 4-state steady one or the 7-state
+    voyage one with a given harmonic layout.  Hashable, so compiled integrators are
+    cached per system shape."""
+
+    steady: bool
+    layout: HarmonicLayout = HarmonicLayout()
+
+    @classmethod
+    def of(cls, scenario: Scenario) -> System:
+        if is_steady(scenario):
+            return cls(True)
+        return cls(False, HarmonicLayout.of(scenario.base.harmonics))
+
+    @property
+    def states(self) -> tuple[str, ...]:
+        return STEADY_STATE if self.steady else STATE
+
+    def n_parameters(self, scenario: Scenario) -> int:
+        return len(self.parameters(scenario))
+
+    def rhs(self, m: Any, t: Any, y: Sequence[Any], p: Sequence[Any]) -> list[Any]:
+        if self.steady:
+            return rhs_steady(m, t, y, p)
+        return rhs(m, t, y, p, self.layout)
+
+    def initial_state(self, scenario: Scenario) -> list[float]:
+        y = initial_state(scenario)
+        return y[:4] if self.steady else y
+
+    def parameters(
+        self, scenario: Scenario, speed_rate: float = 0.0, course_rate: float = 0.0
+    ) -> list[float]:
+        if self.steady:
+            return steady_parameters(scenario)
+        return parameters(scenario, speed_rate, course_rate)
+
+
+@dataclass(frozen=True)
+class BaseKinematics:
+    """Numeric :math:`\\boldsymbol\\omega_0`, :math:`\\dot{\\boldsymbol\\omega}_0` and
+    :math:`\\mathbf a` (geographic E, N, Up) at one instant."""
+
+    rates: tuple[float, float, float]
+    rate_derivatives: tuple[float, float, float]
+    acceleration: tuple[float, float, float]
+
+
+def base_kinematics(
+    scenario: Scenario, t: float = 0.0, state: Sequence[float] | None = None
+) -> BaseKinematics:
+    """Base rates and acceleration at time ``t`` for the ship state (φ, v, K) in ``state``
+    (default: the start of the voyage, with the first segment's rates)."""
+    seg = scenario.base.segments(max(t, 1e-12) + 1e-9)[-1]
+    p = parameters(scenario, seg.speed_rate, seg.course_rate)
+    phi, v, K = state if state is not None else initial_state(scenario)[4:]
+    layout = HarmonicLayout.of(scenario.base.harmonics)
+    phi_dot = p[_P["follow_latitude"]] * v * math.cos(K) / p[_P["earth_radius"]]
+    Omega, R = p[_P["earth_rate"]], p[_P["earth_radius"]]
+    w = gen.base_rates(math, phi, v, K, Omega, R)
+    dw = gen.base_rate_derivatives(
+        math, phi, v, K, phi_dot, seg.speed_rate, seg.course_rate, Omega, R
+    )
+    a = base_acceleration(math, t, phi, v, K, phi_dot, p, layout)
+    return BaseKinematics(tuple(w), tuple(dw), tuple(float(x) for x in a))  # type: ignore[arg-type]

@@ -1,0 +1,21 @@
+"""Instrument, Earth and base motion: frozen, validated dataclasses in SI units."""
+
+from gyrocompass.model._checks import InputError
+from gyrocompass.model.base import BaseMotion, Harmonic, Leg, Segment
+from gyrocompass.model.earth import Earth
+from gyrocompass.model.rotor import Gyrocompass, Rotor
+from gyrocompass.model.scenario import InitialState, Scenario, SimulationSettings
+
+__all__ = [
+    "BaseMotion",
+    "Earth",
+    "Gyrocompass",
+    "Harmonic",
+    "InitialState",
+    "InputError",
+    "Leg",
+    "Rotor",
+    "Scenario",
+    "Segment",
+    "SimulationSettings",
+]

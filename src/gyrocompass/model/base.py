@@ -1,0 +1,211 @@
+"""Motion of the base (the ship): latitude, speed, course, legs of a voyage, vibration."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+from gyrocompass.model._checks import InputError, finite, non_negative, physics_warning, positive
+
+MAX_LATITUDE = math.radians(89.0)
+AXES = ("surge", "sway", "heave")
+
+
+@dataclass(frozen=True)
+class Harmonic:
+    """A harmonic acceleration of the base, :math:`A\\sin(2\\pi t/T + \\psi)`.
+
+    Parameters
+    ----------
+    axis
+        ``"surge"`` (along the track), ``"sway"`` (across it, to starboard) or ``"heave"``
+        (up).
+    amplitude
+        :math:`A`, m/s².
+    period
+        :math:`T`, s.
+    phase
+        :math:`\\psi`, rad.
+    """
+
+    axis: Literal["surge", "sway", "heave"]
+    amplitude: float
+    period: float
+    phase: float = 0.0
+
+    def __post_init__(self) -> None:
+        if self.axis not in AXES:
+            raise InputError(f"harmonic.axis must be one of {', '.join(AXES)}; got {self.axis!r}")
+        object.__setattr__(self, "amplitude", finite("harmonic.amplitude", self.amplitude))
+        object.__setattr__(self, "period", positive("harmonic.period", self.period, "s"))
+        object.__setattr__(self, "phase", finite("harmonic.phase", self.phase))
+
+    @property
+    def angular_frequency(self) -> float:
+        return 2.0 * math.pi / self.period
+
+
+def _given(name: str, value: float | None) -> float:
+    if value is None:
+        raise InputError(f"{name} is required for this kind of leg; got none")
+    return value
+
+
+@dataclass(frozen=True)
+class Leg:
+    """One leg of a voyage; build it with :meth:`steady`, :meth:`turn` or :meth:`speed_change`.
+
+    A turn goes the shorter way round to ``course`` at ``|turn_rate|``; a speed change
+    goes to ``speed`` at ``|acceleration|``.  Their durations follow from these.
+    """
+
+    kind: Literal["steady", "turn", "speed"]
+    duration: float | None = None
+    course: float | None = None
+    turn_rate: float | None = None
+    speed: float | None = None
+    acceleration: float | None = None
+
+    def __post_init__(self) -> None:
+        if self.kind == "steady":
+            duration = _given("leg.duration", self.duration)
+            object.__setattr__(self, "duration", positive("leg.duration", duration, "s"))
+        elif self.kind == "turn":
+            course = finite("leg.course", _given("leg.course", self.course))
+            rate = abs(finite("leg.turn_rate", _given("leg.turn_rate", self.turn_rate)))
+            object.__setattr__(self, "course", course)
+            object.__setattr__(self, "turn_rate", positive("leg.turn_rate", rate, "rad/s"))
+        elif self.kind == "speed":
+            speed = non_negative("leg.speed", _given("leg.speed", self.speed), "m/s")
+            acc = abs(finite("leg.acceleration", _given("leg.acceleration", self.acceleration)))
+            object.__setattr__(self, "speed", speed)
+            object.__setattr__(self, "acceleration", positive("leg.acceleration", acc, "m/s^2"))
+        else:
+            raise InputError(f"leg.kind must be one of steady, turn, speed; got {self.kind!r}")
+
+    @classmethod
+    def steady(cls, duration: float) -> Leg:
+        return cls("steady", duration=duration)
+
+    @classmethod
+    def turn(cls, course: float, turn_rate: float) -> Leg:
+        return cls("turn", course=course, turn_rate=turn_rate)
+
+    @classmethod
+    def speed_change(cls, speed: float, acceleration: float) -> Leg:
+        return cls("speed", speed=speed, acceleration=acceleration)
+
+
+@dataclass(frozen=True)
+class Segment:
+    """A stretch of time with constant speed rate and course rate."""
+
+    start: float
+    end: float
+    speed_rate: float
+    course_rate: float
+
+
+@dataclass(frozen=True)
+class BaseMotion:
+    """The ship: where it is, how it moves, and what accelerates it.
+
+    Parameters
+    ----------
+    latitude
+        :math:`\\varphi` at the start, rad; :math:`|\\varphi| < 89^\\circ`, since the
+        equations use :math:`\\tan\\varphi` and divide by :math:`\\cos\\varphi`.
+    speed
+        :math:`v` at the start, m/s, over the ground.
+    course
+        :math:`K` at the start, rad, clockwise from north.
+    acceleration
+        A steady acceleration of the suspension point (east, north, up), m/s², added to
+        what the voyage itself produces.
+    legs
+        The voyage after the start; after the last leg the ship goes on steadily.
+    harmonics
+        Harmonic surge, sway and heave accelerations.
+    follow_latitude
+        Let the latitude follow the northward motion, :math:`\\dot\\varphi = v\\cos K/R`.
+    coriolis
+        Include the Coriolis and transport acceleration
+        :math:`(\\boldsymbol\\omega_0+\\boldsymbol\\Omega)\\times\\mathbf v` of the moving
+        base (the paper leaves it out).
+    """
+
+    latitude: float
+    speed: float = 0.0
+    course: float = 0.0
+    acceleration: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    legs: tuple[Leg, ...] = ()
+    harmonics: tuple[Harmonic, ...] = ()
+    follow_latitude: bool = False
+    coriolis: bool = True
+
+    def __post_init__(self) -> None:
+        lat = finite("base.latitude", self.latitude)
+        if abs(lat) >= MAX_LATITUDE:
+            raise InputError(
+                "base.latitude must satisfy |latitude| < 89 deg (the equations use tan(latitude) "
+                f"and divide by cos(latitude)); got {math.degrees(lat):.6g} deg"
+            )
+        object.__setattr__(self, "latitude", lat)
+        object.__setattr__(self, "speed", non_negative("base.speed", self.speed, "m/s"))
+        object.__setattr__(self, "course", finite("base.course", self.course))
+        acc = tuple(self.acceleration)
+        if len(acc) != 3:
+            raise InputError(
+                f"base.acceleration must have 3 components (east, north, up); got {len(acc)}"
+            )
+        object.__setattr__(
+            self,
+            "acceleration",
+            tuple(finite(f"base.acceleration[{i}]", a) for i, a in enumerate(acc)),
+        )
+        object.__setattr__(self, "legs", tuple(self.legs))
+        object.__setattr__(self, "harmonics", tuple(self.harmonics))
+
+    def check_speed(self, surface_speed: float) -> None:
+        """Warn if a speed reached on the voyage is not below the Earth's surface speed
+        :math:`\\omega R\\cos\\varphi` at the start latitude (the north-seeking rate
+        :math:`\\omega_{0y}` can then vanish or reverse)."""
+        top = max([self.speed, *(leg.speed for leg in self.legs if leg.speed is not None)])
+        if top >= surface_speed:
+            physics_warning(
+                f"base.speed reaches {top:g} m/s, not below the Earth's surface rotation speed "
+                f"{surface_speed:g} m/s at this latitude: the gyrocompass may lose its "
+                "north-seeking moment"
+            )
+
+    def segments(self, t_end: float) -> tuple[Segment, ...]:
+        """Split ``[0, t_end]`` into segments of constant speed rate and course rate."""
+        out: list[Segment] = []
+        t, v, k = 0.0, self.speed, self.course
+        for leg in self.legs:
+            if t >= t_end:
+                break
+            if leg.kind == "steady":
+                assert leg.duration is not None
+                dur, vr, kr = leg.duration, 0.0, 0.0
+            elif leg.kind == "turn":
+                assert leg.course is not None and leg.turn_rate is not None
+                delta = math.remainder(leg.course - k, 2.0 * math.pi)
+                dur = abs(delta) / leg.turn_rate
+                vr, kr = 0.0, math.copysign(leg.turn_rate, delta)
+                k += delta
+            else:
+                assert leg.speed is not None and leg.acceleration is not None
+                dv = leg.speed - v
+                dur = abs(dv) / leg.acceleration
+                vr, kr = math.copysign(leg.acceleration, dv), 0.0
+                v = leg.speed
+            if dur <= 0.0:
+                continue
+            end = min(t + dur, t_end)
+            out.append(Segment(t, end, vr, kr))
+            t = end
+        if t < t_end:
+            out.append(Segment(t, t_end, 0.0, 0.0))
+        return tuple(out)

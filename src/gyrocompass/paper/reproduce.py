@@ -1,0 +1,259 @@
+"""The paper's numerical example, recomputed row by row and set beside the exact solution.
+
+Every row holds the number as printed, the number recomputed here by the paper's own
+method from the paper's inputs (:mod:`gyrocompass.paper.example`), the number from the
+exact numerical solution where one applies, and a verdict with a one-line explanation.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+from gyrocompass.analysis.signal import fit_sine
+from gyrocompass.equations import base_kinematics
+from gyrocompass.model import InitialState, Scenario
+from gyrocompass.paper import example as ex
+from gyrocompass.paper.table import Row
+from gyrocompass.solvers import Trajectory, simulate
+
+#: Initial rate used to excite the nutation in the exact runs, rad/s.
+NUTATION_RATE = 0.01
+#: Length and output step of the exact runs that measure the nutation.
+NUTATION_RUN = 0.05
+NUTATION_STEP = 2e-5
+
+
+@dataclass(frozen=True)
+class ExactRuns:
+    """Exact solutions of the paper's example used by the table and the report.
+
+    Attributes
+    ----------
+    rest
+        α0 = β0 = 0 with zero initial rates: the forced motion alone.
+    nutation_alpha
+        The same with α̇0 = ``NUTATION_RATE``.
+    nutation_beta
+        The same with β̇0 = ``NUTATION_RATE``.
+    """
+
+    rest: Trajectory
+    nutation_alpha: Trajectory
+    nutation_beta: Trajectory
+
+
+def exact_runs(scenario: Scenario | None = None) -> ExactRuns:
+    """Integrate the paper's example from rest and with each initial rate."""
+    base = scenario or ex.paper_scenario()
+
+    def run(initial: InitialState) -> Trajectory:
+        sc = Scenario(base.instrument, base.base, base.earth, initial, base.simulation, base.name)
+        return simulate(sc, duration=NUTATION_RUN, output_step=NUTATION_STEP, tolerance=1e-15)
+
+    return ExactRuns(
+        rest=run(InitialState()),
+        nutation_alpha=run(InitialState(alpha_rate=NUTATION_RATE)),
+        nutation_beta=run(InitialState(beta_rate=NUTATION_RATE)),
+    )
+
+
+@dataclass(frozen=True)
+class Reproduction:
+    """The reproduction table and what it was computed from."""
+
+    rows: tuple[Row, ...]
+    scenario: Scenario
+    runs: ExactRuns
+    sections: tuple[tuple[str, int], ...] = field(default=())
+
+    def to_list(self) -> list[dict[str, Any]]:
+        return [r.to_dict() for r in self.rows]
+
+    def row(self, quantity: str) -> Row:
+        for r in self.rows:
+            if r.quantity == quantity:
+                return r
+        raise KeyError(quantity)
+
+
+def _instrument_rows(sc: Scenario) -> list[Row]:
+    rotor = sc.instrument.rotor
+    g = sc.earth.gravity
+    m = sc.instrument.mass
+    m_steel = ex.STEEL_DENSITY * math.pi * ex.RADIUS**2 * ex.HEIGHT
+    rim = rotor.rim_speed
+    rim_acc = rotor.rim_acceleration
+    assert rim is not None and rim_acc is not None  # a cylinder knows its radius
+    return [
+        Row(
+            "m, rotor mass",
+            "example",
+            "0.46",
+            m_steel,
+            None,
+            "kg",
+            f"ρπr²h with steel ρ = {ex.STEEL_DENSITY:g} kg/m³; the printed 0.46 kg implies "
+            f"ρ = {m / (math.pi * ex.RADIUS**2 * ex.HEIGHT):.0f} kg/m³. The printed mass is "
+            "used everywhere else",
+        ),
+        Row("mg, weight", "example", "4.5", m * g, None, "N", "m·g with g = 9.81 m/s²"),
+        Row(
+            "J0, axial moment of inertia",
+            "example",
+            "2.07e-4",
+            rotor.axial_inertia,
+            None,
+            "kg·m²",
+            "J0 = m r²/2",
+        ),
+        Row(
+            "Je, equatorial moment of inertia",
+            "example",
+            "1.19e-4",
+            rotor.equatorial_inertia,
+            None,
+            "kg·m²",
+            "Je = m (r² + h²/3)/4",
+        ),
+        Row("ωy, spin rate", "example", "2094", rotor.spin_rate, None, "rad/s", "20000 rpm"),
+        Row(
+            "H, kinetic moment",
+            "example",
+            "0.433",
+            rotor.angular_momentum,
+            None,
+            "N·m·s",
+            "H = J0 ωy; the printed value is 2.07e-4 × 2094 = 0.43346 cut to three digits",
+        ),
+        Row(
+            "rim speed",
+            "text after (21)",
+            "130",
+            rim,
+            None,
+            "m/s",
+            f"ωy r = {rim:.1f} m/s; the printed 130 m/s (470 km/h) is ωy·2r = {2 * rim:.0f} m/s,"
+            " the diameter taken for the radius",
+        ),
+        Row(
+            "rim overload",
+            "text after (21)",
+            "13400",
+            rim_acc / g,
+            None,
+            "g",
+            "ωy² r / g (consistent with the radius, unlike the printed rim speed)",
+        ),
+    ]
+
+
+def _shorthand_rows(sc: Scenario) -> list[Row]:
+    """a, b, c, d, k of eqs. (10)-(11) at α0 = 0, from eq. (1)."""
+    w = base_kinematics(sc).rates
+    alpha0 = sc.initial.alpha
+    v_r = sc.base.speed / sc.earth.radius
+    K = sc.base.course
+    wcos = sc.earth.rate * math.cos(sc.base.latitude)
+    a = w[2]
+    b = w[1]
+    c = wcos * math.cos(alpha0) + v_r * math.sin(K + alpha0)
+    d = wcos * math.sin(alpha0) - v_r * math.cos(K + alpha0)
+    k = v_r * math.cos(K)
+    return [
+        Row("v, ship speed", "example", "27.8", sc.base.speed, None, "m/s", "100 km/h"),
+        Row("a = ω0z", "(10)", "7e-5", a, None, "rad/s", "ω sin φ + (v/R) sin K tan φ"),
+        Row("b = ω0y", "(10)", "4e-5", b, None, "rad/s", "ω cos φ + (v/R) sin K"),
+        Row("c at α0 = 0", "(10)", "4e-5", c, None, "rad/s", "ω cos φ cos α + (v/R) sin(K+α)"),
+        Row(
+            "k = −ω0x",
+            "(10)",
+            "-4e-6",
+            k,
+            None,
+            "rad/s",
+            "(v/R) cos K is positive for K = 30°: the printed sign is wrong",
+        ),
+        Row(
+            "d at α0 = 0",
+            "(10)",
+            "4e-6",
+            d,
+            None,
+            "rad/s",
+            "ω cos φ sin α − (v/R) cos(K+α) = −k at α = 0: the printed 'k = −d' holds, "
+            "both signs are flipped",
+        ),
+    ]
+
+
+def _nutation_rows(sc: Scenario, runs: ExactRuns) -> list[Row]:
+    je, H = sc.instrument.equatorial_inertia, sc.instrument.angular_momentum
+    tr = runs.nutation_alpha
+    rest = runs.rest
+    # The forced motion from rest is removed so that the fit sees the nutation alone.
+    fit_rate = fit_sine(tr.t, tr.alpha_rate - rest.alpha_rate)
+    fit_angle = fit_sine(tr.t, tr.alpha - rest.alpha)
+    omega_exact = fit_rate.angular_frequency
+    omega = H / je
+    return [
+        Row(
+            "ω0, nutation angular frequency",
+            "(17)",
+            "3640",
+            omega,
+            omega_exact,
+            "rad/s",
+            "root of the spun-up (17) at β0 = 0: H/Je. The printed equation's own "
+            f"coefficients give {math.sqrt(1.88 / 14e-8):.0f}; the printed 3640 is 0.2% low",
+        ),
+        Row(
+            "nutation frequency",
+            "(17)",
+            "580",
+            omega / (2 * math.pi),
+            omega_exact / (2 * math.pi),
+            "Hz",
+            "ω0/2π",
+        ),
+        Row(
+            "Je/H, amplitude of α1 per unit initial rate",
+            "(21)",
+            "2.75e-4",
+            je / H,
+            fit_angle.amplitude / NUTATION_RATE,
+            "s",
+            "the printed constant equals 1/3640, i.e. it follows the printed ω0",
+        ),
+    ]
+
+
+def reproduce_paper(scenario: Scenario | None = None) -> Reproduction:
+    """Recompute every number the paper prints for its example.
+
+    Parameters
+    ----------
+    scenario
+        The example (default :func:`gyrocompass.paper.example.paper_scenario`); another
+        scenario recomputes the same quantities for another instrument or base, beside
+        the same printed values.
+
+    Returns
+    -------
+    Reproduction
+        The rows, in the paper's order, and the exact runs behind the ``exact`` column.
+    """
+    sc = scenario or ex.paper_scenario()
+    runs = exact_runs(sc)
+    groups = [
+        ("Instrument", _instrument_rows(sc)),
+        ("Base motion, shorthand of (10)-(11)", _shorthand_rows(sc)),
+        ("First approximation: nutation", _nutation_rows(sc, runs)),
+    ]
+    rows: list[Row] = []
+    sections: list[tuple[str, int]] = []
+    for title, group in groups:
+        sections.append((title, len(rows)))
+        rows.extend(group)
+    return Reproduction(tuple(rows), sc, runs, tuple(sections))

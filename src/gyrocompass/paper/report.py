@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
+from gyrocompass.io import atomic_write_text
 from gyrocompass.paper.reproduce import Reproduction
 from gyrocompass.paper.table import Row
 
@@ -71,22 +70,10 @@ class ReportFiles:
     figures: tuple[Path, ...]
 
 
-def write_text_atomic(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 def write_report(rep: Reproduction, directory: Path) -> ReportFiles:
     """Write ``report.md`` and its figures into ``directory``."""
     directory.mkdir(parents=True, exist_ok=True)
     figures: dict[str, str] = {}
     out = directory / "report.md"
-    write_text_atomic(out, markdown(rep, figures))
+    atomic_write_text(out, markdown(rep, figures))
     return ReportFiles(out, tuple(directory / p for p in figures.values()))

@@ -97,6 +97,7 @@ class Row:
             "quantity": self.quantity,
             "equation": self.equation,
             "paper": self.paper,
+            "printed": self.printed,
             "recomputed": self.recomputed,
             "exact": self.exact,
             "unit": self.unit,

@@ -1,0 +1,5 @@
+"""The command line (``gyrocompass``): parses arguments, calls the public API, prints.
+
+The entry point is :func:`gyrocompass.cli.main.main`; see that module for how commands
+are added.
+"""

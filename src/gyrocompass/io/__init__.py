@@ -1,0 +1,47 @@
+"""Scenario files (TOML, quantities with units read by pint) and export of results.
+
+pint is used here and in the command line only: everything returned is in SI units and
+radians.
+"""
+
+from gyrocompass.io.errors import ScenarioError
+from gyrocompass.io.export import (
+    CSV_COLUMNS,
+    STATE_ORDER,
+    atomic_write_bytes,
+    atomic_write_text,
+    to_json,
+    trajectory_summary,
+    trajectory_table,
+    write_csv,
+    write_summary_json,
+)
+from gyrocompass.io.scenario import (
+    load_scenario,
+    parse_scenario,
+    scenario_to_dict,
+    scenario_to_toml,
+)
+from gyrocompass.io.units import KINDS, Kind, QuantityKind, format_quantity, parse_quantity
+
+__all__ = [
+    "CSV_COLUMNS",
+    "KINDS",
+    "STATE_ORDER",
+    "Kind",
+    "QuantityKind",
+    "ScenarioError",
+    "atomic_write_bytes",
+    "atomic_write_text",
+    "format_quantity",
+    "load_scenario",
+    "parse_quantity",
+    "parse_scenario",
+    "scenario_to_dict",
+    "scenario_to_toml",
+    "to_json",
+    "trajectory_summary",
+    "trajectory_table",
+    "write_csv",
+    "write_summary_json",
+]

@@ -73,7 +73,8 @@ def simulate(
     t_end = settings.duration
     step = settings.step()
     n = int(np.floor(t_end / step + 1e-9)) + 1
-    grid = np.arange(n) * step
+    # Clamp: n*step can round above the duration, and the last sample must be kept.
+    grid = np.minimum(np.arange(n) * step, t_end)
     if grid[-1] < t_end - 1e-12 * t_end:
         grid = np.append(grid, t_end)
     segments = scenario.base.segments(t_end)

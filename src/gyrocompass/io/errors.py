@@ -1,0 +1,33 @@
+"""The one error type of scenario files: a single line naming the file and the key."""
+
+from __future__ import annotations
+
+from gyrocompass.model import InputError
+
+
+class ScenarioError(InputError):
+    """A scenario file (or a command-line quantity) cannot be read.
+
+    The message is one line, ``"<source>: <key>: <what is wrong>"``, e.g.
+    ``examples/x.toml: base.speed: expected a speed (length/time), got '100 kg'``;
+    ``source`` and ``key`` are left out when unknown.
+
+    Parameters
+    ----------
+    detail
+        What is wrong, including the value received.
+    key
+        Dotted path of the offending key (``base.legs[1].rate``), or None.
+    source
+        The file (or other origin) that was read, or None.
+    """
+
+    def __init__(self, detail: str, *, key: str | None = None, source: str | None = None) -> None:
+        self.detail = " ".join(detail.split())  # one line, whatever the cause said
+        self.key = key
+        self.source = source
+        super().__init__(": ".join(p for p in (source, key, self.detail) if p))
+
+    def with_source(self, source: str | None) -> ScenarioError:
+        """The same error, attributed to ``source``."""
+        return ScenarioError(self.detail, key=self.key, source=source)

@@ -1,0 +1,156 @@
+"""Export of a :class:`~gyrocompass.solvers.Trajectory`: CSV samples and a JSON summary.
+
+Files are written atomically: to a temporary file in the same directory, then moved
+over the target with :func:`os.replace`, so a reader never sees half a file and an
+interrupted write leaves the previous file intact.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import math
+import os
+import secrets
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from gyrocompass.io.scenario import scenario_to_dict
+from gyrocompass.solvers import Trajectory
+
+CSV_COLUMNS = (
+    "t_s",
+    "alpha_rad",
+    "beta_rad",
+    "alpha_rate_rad_s",
+    "beta_rate_rad_s",
+    "latitude_rad",
+    "speed_m_s",
+    "course_rad",
+)
+STATE_ORDER = ("alpha_rad", "beta_rad", "alpha_rate_rad_s", "beta_rate_rad_s")
+
+
+def atomic_write_bytes(path: str | Path, data: bytes) -> Path:
+    """Write ``data`` to ``path`` atomically (temporary file in the same directory, then
+    :func:`os.replace`); the parent directory must exist."""
+    target = Path(path)
+    # Exclusive create (not mkstemp) so the file gets the usual umask permissions.
+    tmp = target.with_name(f".{target.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
+    f = open(tmp, "xb")  # closed by the `with` below, before the replace
+    try:
+        with f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, target)
+    except BaseException:  # also Ctrl-C: never leave the temporary file behind
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return target
+
+
+def atomic_write_text(path: str | Path, text: str) -> Path:
+    """:func:`atomic_write_bytes` for UTF-8 text."""
+    return atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def trajectory_table(trajectory: Trajectory) -> np.ndarray:
+    """The samples as an ``(n, 8)`` array in the order of :data:`CSV_COLUMNS`."""
+    tr = trajectory
+    return np.column_stack(
+        [tr.t, tr.alpha, tr.beta, tr.alpha_rate, tr.beta_rate, tr.latitude, tr.speed, tr.course]
+    )
+
+
+def write_csv(trajectory: Trajectory, path: str | Path) -> Path:
+    """Write the samples to ``path`` as CSV with a header row of :data:`CSV_COLUMNS`.
+
+    Values are SI units and radians, written with 17 significant digits, which read
+    back to the same binary floats.
+    """
+    buffer = io.StringIO()
+    # 17 significant digits round-trip any IEEE double exactly.
+    np.savetxt(
+        buffer,
+        trajectory_table(trajectory),
+        fmt="%.17g",
+        delimiter=",",
+        header=",".join(CSV_COLUMNS),
+        comments="",
+    )
+    return atomic_write_text(path, buffer.getvalue())
+
+
+def _finite_or_none(x: float) -> float | None:
+    return float(x) if math.isfinite(x) else None
+
+
+def _max_abs(values: np.ndarray) -> float | None:
+    return float(np.max(np.abs(values))) if len(values) else None
+
+
+def trajectory_summary(trajectory: Trajectory) -> dict[str, Any]:
+    """A JSON-ready summary of a run: how it ended, the final state, the inputs.
+
+    Keys: ``name``, ``status`` (``"completed"``, ``"interrupted"`` or ``"failed"``),
+    ``message``, ``t_end_s`` (the end time asked for), ``t_reached_s`` (the time the
+    integrator reached), ``final_time_s`` and ``final_state`` = [α, β, α̇, β̇] (rad,
+    rad/s) at the last sample (both None if there is none), ``state_order``,
+    ``solver``, ``tolerance``, ``steps``, ``wall_time_s``, ``setup_time_s``,
+    ``n_samples``, ``output_step_s``, ``max_abs_alpha_rad``, ``max_abs_beta_rad`` and
+    ``inputs`` (:func:`~gyrocompass.io.scenario_to_dict`).  Non-finite numbers become
+    None so the result is strict JSON.
+    """
+    tr = trajectory
+    n = len(tr.t)
+    has_samples = n > 0
+    return {
+        "name": tr.scenario.name,
+        "status": tr.status,
+        "message": tr.message,
+        "t_end_s": float(tr.scenario.simulation.duration),
+        "t_reached_s": _finite_or_none(tr.t_reached),
+        "final_time_s": float(tr.t[-1]) if has_samples else None,
+        "final_state": [_finite_or_none(x) for x in tr.final_state] if has_samples else None,
+        "state_order": list(STATE_ORDER),
+        "solver": tr.solver,
+        "tolerance": float(tr.tolerance),
+        "steps": int(tr.steps),
+        "wall_time_s": float(tr.wall_time),
+        "setup_time_s": float(tr.setup_time),
+        "n_samples": n,
+        "output_step_s": float(tr.scenario.simulation.step()),
+        "max_abs_alpha_rad": _max_abs(tr.alpha),
+        "max_abs_beta_rad": _max_abs(tr.beta),
+        "inputs": scenario_to_dict(tr.scenario),
+    }
+
+
+def _strict(value: Any) -> Any:
+    """``value`` with non-finite floats replaced by None (JSON has no NaN)."""
+    if isinstance(value, float):
+        return _finite_or_none(value)
+    if isinstance(value, Mapping):
+        return {k: _strict(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_strict(v) for v in value]
+    return value
+
+
+def to_json(data: Mapping[str, Any]) -> str:
+    """Strict JSON text (indent 2, non-finite floats as null), ending in a newline."""
+    return json.dumps(_strict(data), indent=2, allow_nan=False) + "\n"
+
+
+def write_summary_json(
+    trajectory: Trajectory, path: str | Path, *, extra: Mapping[str, Any] | None = None
+) -> Path:
+    """Write :func:`trajectory_summary` (updated with ``extra``) to ``path`` as JSON."""
+    summary = trajectory_summary(trajectory)
+    if extra:
+        summary.update(extra)
+    return atomic_write_text(path, to_json(summary))

@@ -1,0 +1,538 @@
+"""Scenario files: TOML with quantities as strings with units (see docs/scenario-format.md).
+
+Reading is strict: an unknown key at any level, a bare number where a unit is needed, a
+wrong dimension, or a value the model rejects is one :class:`ScenarioError` line naming
+the key's path.  :func:`scenario_to_toml` writes a scenario back in SI units such that
+:func:`parse_scenario` rebuilds an equal :class:`~gyrocompass.model.Scenario`.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import tomllib
+from collections.abc import Iterator, Mapping
+from contextlib import contextmanager
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from gyrocompass.io.errors import ScenarioError
+from gyrocompass.io.units import Kind, format_quantity, parse_quantity
+from gyrocompass.model import (
+    BaseMotion,
+    Earth,
+    Gyrocompass,
+    Harmonic,
+    InitialState,
+    InputError,
+    Leg,
+    Rotor,
+    Scenario,
+    SimulationSettings,
+)
+
+_MISSING: Any = object()
+
+
+class _Table:
+    """A TOML table being read: remembers which keys were used, so that leftovers are
+    reported as unknown."""
+
+    def __init__(self, data: Mapping[str, Any], path: str) -> None:
+        self.data = data
+        self.path = path
+        self.used: set[str] = set()
+
+    def key(self, name: str) -> str:
+        return f"{self.path}.{name}" if self.path else name
+
+    def has(self, name: str) -> bool:
+        return name in self.data
+
+    def raw(self, name: str, default: Any = _MISSING) -> Any:
+        self.used.add(name)
+        if name in self.data:
+            return self.data[name]
+        if default is _MISSING:
+            raise ScenarioError("required key is missing", key=self.key(name))
+        return default
+
+    def quantity(self, name: str, kind: Kind, default: Any = _MISSING) -> Any:
+        value = self.raw(name, _MISSING if default is _MISSING else None)
+        if value is None and name not in self.data:
+            return default
+        return parse_quantity(value, kind, key=self.key(name))
+
+    def boolean(self, name: str, default: bool) -> bool:
+        value = self.raw(name, default)
+        if not isinstance(value, bool):
+            raise ScenarioError(f"expected true or false; got {value!r}", key=self.key(name))
+        return value
+
+    def string(self, name: str, default: Any = _MISSING) -> Any:
+        value = self.raw(name, default)
+        if value is not default and not isinstance(value, str):
+            raise ScenarioError(f"expected a string; got {value!r}", key=self.key(name))
+        return value
+
+    def number(self, name: str, default: Any = _MISSING) -> Any:
+        value = self.raw(name, default)
+        if value is default:
+            return value
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise ScenarioError(
+                f"expected a plain number (no unit, no quotes), e.g. 1e-14; got {value!r}",
+                key=self.key(name),
+            )
+        return float(value)
+
+    def table(self, name: str, *, required: bool) -> _Table | None:
+        value = self.raw(name, _MISSING if required else None)
+        if value is None and name not in self.data:
+            return None
+        if not isinstance(value, Mapping):
+            raise ScenarioError(
+                f"expected a table [{self.key(name)}]; got {value!r}", key=self.key(name)
+            )
+        return _Table(value, self.key(name))
+
+    def tables(self, name: str) -> list[_Table]:
+        value = self.raw(name, [])
+        if not isinstance(value, list) or not all(isinstance(v, Mapping) for v in value):
+            raise ScenarioError(
+                f"expected an array of tables [[{self.key(name)}]]; got {value!r}",
+                key=self.key(name),
+            )
+        return [_Table(v, f"{self.key(name)}[{i}]") for i, v in enumerate(value)]
+
+    def done(self) -> None:
+        unknown = [k for k in self.data if k not in self.used]
+        if unknown:
+            allowed = ", ".join(sorted(self.used))
+            raise ScenarioError(
+                f"unknown key {unknown[0]!r}; expected one of: {allowed}",
+                key=self.key(unknown[0]),
+            )
+
+
+# The model names some fields differently from the file; a model message starts with
+# the model's name, which is mapped back to the file's key here.
+_MODEL_NAME = re.compile(r"^([a-z_]+(?:\.[a-z_]+|\[\d+\])+)\s+(.*)$", re.DOTALL)
+_RENAMES = {"spin_rate": "spin", "turn_rate": "rate"}
+
+
+@contextmanager
+def _model(path: str, prefix: str | None = None) -> Iterator[None]:
+    """Turn a model :class:`InputError` into a :class:`ScenarioError` at the right key.
+
+    ``prefix`` is the model's name for the table (``"leg"``, ``"harmonic"``) when the
+    file's path differs (``base.legs[2]``)."""
+    try:
+        yield
+    except ScenarioError:
+        raise
+    except InputError as exc:
+        message = str(exc)
+        match = _MODEL_NAME.match(message)
+        if match is None:
+            raise ScenarioError(message, key=path) from None
+        name, rest = match.groups()
+        head, _, field_name = name.rpartition(".")
+        if prefix is not None and head == prefix:
+            head = path
+        key = f"{head}.{_RENAMES.get(field_name, field_name)}"
+        raise ScenarioError(rest, key=key) from None
+
+
+def _earth(t: _Table | None) -> Earth:
+    if t is None:
+        return Earth.preset("wgs84")
+    preset = t.string("preset", "wgs84")
+    with _model(t.path):
+        base = Earth.preset(preset)
+    rate = t.quantity("rate", "angular_rate", base.rate)
+    radius = t.quantity("radius", "length", base.radius)
+    gravity = t.quantity("gravity", "acceleration", base.gravity)
+    t.done()
+    with _model(t.path):
+        return Earth(rate=rate, radius=radius, gravity=gravity)
+
+
+def _rotor(t: _Table) -> Rotor:
+    spin = t.quantity("spin", "angular_rate")
+    if t.has("axial_inertia") or t.has("equatorial_inertia"):
+        j0 = t.quantity("axial_inertia", "inertia")
+        je = t.quantity("equatorial_inertia", "inertia")
+        mass = t.quantity("mass", "mass", None)
+        radius = t.quantity("radius", "length", None)
+        if t.has("height") or t.has("density"):
+            extra = "height" if t.has("height") else "density"
+            raise ScenarioError(
+                "not used when the rotor is given by axial_inertia and equatorial_inertia "
+                "(height and density describe a cylinder)",
+                key=t.key(extra),
+            )
+        t.done()
+        with _model(t.path):
+            return Rotor(j0, je, spin, mass=mass, radius=radius)
+    radius = t.quantity("radius", "length")
+    height = t.quantity("height", "length")
+    mass = t.quantity("mass", "mass", None)
+    density = t.quantity("density", "density", None)
+    if (mass is None) == (density is None):
+        raise ScenarioError(
+            "a cylinder needs exactly one of mass or density"
+            + ("; got both" if mass is not None else "; got neither")
+            + " (or give axial_inertia and equatorial_inertia instead)",
+            key=t.path,
+        )
+    t.done()
+    with _model(t.path):
+        return Rotor.cylinder(radius, height, spin, mass=mass, density=density)
+
+
+def _leg(t: _Table) -> Leg:
+    kind = t.string("kind")
+    # file key -> (Leg field, kind)
+    fields: dict[str, tuple[str, Kind]]
+    if kind == "steady":
+        fields = {"duration": ("duration", "time")}
+    elif kind == "turn":
+        fields = {"course": ("course", "angle"), "rate": ("turn_rate", "angular_rate")}
+    elif kind == "speed":
+        fields = {"speed": ("speed", "speed"), "acceleration": ("acceleration", "acceleration")}
+    else:
+        raise ScenarioError(f"expected one of steady, turn, speed; got {kind!r}", key=t.key("kind"))
+    values = {attr: t.quantity(name, k) for name, (attr, k) in fields.items()}
+    t.done()
+    with _model(t.path, "leg"):
+        return Leg(kind, **values)
+
+
+def _harmonic(t: _Table) -> Harmonic:
+    axis = t.string("axis")
+    amplitude = t.quantity("amplitude", "acceleration")
+    period = t.quantity("period", "time")
+    phase = t.quantity("phase", "angle", 0.0)
+    t.done()
+    with _model(t.path, "harmonic"):
+        return Harmonic(axis, amplitude, period, phase)
+
+
+def _acceleration(t: _Table) -> tuple[float, float, float]:
+    value = t.raw("acceleration", None)
+    if value is None:
+        return (0.0, 0.0, 0.0)
+    key = t.key("acceleration")
+    if not isinstance(value, list) or len(value) != 3:
+        raise ScenarioError(
+            "expected a list of 3 accelerations [east, north, up], "
+            f"e.g. ['1 m/s^2', '1 m/s^2', '0 m/s^2']; got {value!r}",
+            key=key,
+        )
+    east, north, up = (
+        parse_quantity(v, "acceleration", key=f"{key}[{i}]") for i, v in enumerate(value)
+    )
+    return (east, north, up)
+
+
+def _base(t: _Table) -> BaseMotion:
+    latitude = t.quantity("latitude", "angle")
+    speed = t.quantity("speed", "speed", 0.0)
+    course = t.quantity("course", "angle", 0.0)
+    acceleration = _acceleration(t)
+    follow = t.boolean("follow_latitude", False)
+    coriolis = t.boolean("coriolis", True)
+    legs = tuple(_leg(leg) for leg in t.tables("legs"))
+    harmonics = tuple(_harmonic(h) for h in t.tables("harmonics"))
+    t.done()
+    with _model(t.path):
+        return BaseMotion(
+            latitude=latitude,
+            speed=speed,
+            course=course,
+            acceleration=acceleration,
+            legs=legs,
+            harmonics=harmonics,
+            follow_latitude=follow,
+            coriolis=coriolis,
+        )
+
+
+def _initial(t: _Table | None) -> InitialState:
+    if t is None:
+        return InitialState()
+    values = {
+        "alpha": t.quantity("alpha", "angle", 0.0),
+        "beta": t.quantity("beta", "angle", 0.0),
+        "alpha_rate": t.quantity("alpha_rate", "angular_rate", 0.0),
+        "beta_rate": t.quantity("beta_rate", "angular_rate", 0.0),
+    }
+    t.done()
+    with _model(t.path):
+        return InitialState(**values)
+
+
+def _simulation(t: _Table | None) -> SimulationSettings:
+    default = SimulationSettings()
+    if t is None:
+        return default
+    duration = t.quantity("duration", "time", default.duration)
+    step = t.quantity("output_step", "time", default.output_step)
+    solver = t.string("solver", default.solver)
+    tolerance = t.number("tolerance", default.tolerance)
+    t.done()
+    with _model(t.path):
+        return SimulationSettings(duration, step, solver, tolerance)
+
+
+def _scenario(data: Mapping[str, Any], default_name: str) -> Scenario:
+    top = _Table(data, "")
+    name = top.string("name", default_name)
+    if not name.strip():
+        raise ScenarioError("expected a non-empty name; got ''", key="name")
+    earth = _earth(top.table("earth", required=False))
+    rotor_table = top.table("rotor", required=True)
+    assert rotor_table is not None  # required=True
+    rotor = _rotor(rotor_table)
+    pendulum = top.table("pendulum", required=True)
+    assert pendulum is not None
+    offset = pendulum.quantity("offset", "length")
+    pendulum_mass = pendulum.quantity("mass", "mass", None)
+    pendulum.done()
+    with _model("pendulum"):
+        instrument = Gyrocompass(rotor, offset, pendulum_mass)
+    base_table = top.table("base", required=True)
+    assert base_table is not None
+    base = _base(base_table)
+    initial = _initial(top.table("initial", required=False))
+    simulation = _simulation(top.table("simulation", required=False))
+    top.done()
+    with _model(""):
+        return Scenario(instrument, base, earth, initial, simulation, name)
+
+
+def parse_scenario(
+    data: str | Mapping[str, Any], *, source: str | None = None, default_name: str = "scenario"
+) -> Scenario:
+    """Build a :class:`~gyrocompass.model.Scenario` from TOML text or an already-parsed table.
+
+    Parameters
+    ----------
+    data
+        TOML text, or a mapping shaped like a parsed file (quantities still strings with
+        units).
+    source
+        Where the text came from, put in front of every error message.
+    default_name
+        The scenario's name when the file has no ``name`` key.
+
+    Returns
+    -------
+    Scenario
+        Validated, in SI units and radians.
+
+    Raises
+    ------
+    ScenarioError
+        Malformed TOML, an unknown or missing key, a bare number or a wrong unit, or a
+        value the model rejects; one line naming ``source`` and the key's path.
+    """
+    try:
+        if isinstance(data, str):
+            try:
+                table: Mapping[str, Any] = tomllib.loads(data)
+            except tomllib.TOMLDecodeError as exc:
+                raise ScenarioError(f"malformed TOML: {exc}") from None
+        elif isinstance(data, Mapping):
+            table = data
+        else:
+            raise ScenarioError(f"expected TOML text or a table; got {type(data).__name__}")
+        return _scenario(table, default_name)
+    except ScenarioError as exc:
+        raise exc.with_source(source) from None
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read a scenario file (TOML); the name defaults to the file's stem.
+
+    Raises
+    ------
+    ScenarioError
+        The file cannot be read, or :func:`parse_scenario` rejects it.
+    """
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
+        raise ScenarioError(f"cannot read the file: {reason}", source=str(path)) from None
+    return parse_scenario(text, source=str(path), default_name=p.stem)
+
+
+# ---------------------------------------------------------------------------------------
+# Writing back
+
+
+@dataclass(frozen=True)
+class _Q:
+    """An SI value with its kind (for the file: a unit string; for JSON: a key suffix);
+    ``None`` when the input is not set."""
+
+    kind: Kind
+    value: float | None
+
+
+_SUFFIX: dict[str, str] = {
+    "angle": "rad",
+    "angular_rate": "rad_s",
+    "length": "m",
+    "speed": "m_s",
+    "acceleration": "m_s2",
+    "time": "s",
+    "mass": "kg",
+    "density": "kg_m3",
+    "inertia": "kg_m2",
+}
+
+
+def _leg_inputs(leg: Leg) -> dict[str, Any]:
+    if leg.kind == "steady":
+        return {"kind": "steady", "duration": _Q("time", leg.duration)}
+    if leg.kind == "turn":
+        return {
+            "kind": "turn",
+            "course": _Q("angle", leg.course),
+            "rate": _Q("angular_rate", leg.turn_rate),
+        }
+    return {
+        "kind": "speed",
+        "speed": _Q("speed", leg.speed),
+        "acceleration": _Q("acceleration", leg.acceleration),
+    }
+
+
+def _inputs(s: Scenario) -> dict[str, Any]:
+    """The scenario's inputs under the file's keys, values tagged with their kind."""
+    rotor, base, sim = s.instrument.rotor, s.base, s.simulation
+    return {
+        "name": s.name,
+        "earth": {
+            "rate": _Q("angular_rate", s.earth.rate),
+            "radius": _Q("length", s.earth.radius),
+            "gravity": _Q("acceleration", s.earth.gravity),
+        },
+        "rotor": {
+            "axial_inertia": _Q("inertia", rotor.axial_inertia),
+            "equatorial_inertia": _Q("inertia", rotor.equatorial_inertia),
+            "spin": _Q("angular_rate", rotor.spin_rate),
+            "mass": _Q("mass", rotor.mass),
+            "radius": _Q("length", rotor.radius),
+        },
+        "pendulum": {
+            "offset": _Q("length", s.instrument.offset),
+            "mass": _Q("mass", s.instrument.mass),
+        },
+        "base": {
+            "latitude": _Q("angle", base.latitude),
+            "speed": _Q("speed", base.speed),
+            "course": _Q("angle", base.course),
+            "acceleration": [_Q("acceleration", a) for a in base.acceleration],
+            "follow_latitude": base.follow_latitude,
+            "coriolis": base.coriolis,
+            "legs": [_leg_inputs(leg) for leg in base.legs],
+            "harmonics": [
+                {
+                    "axis": h.axis,
+                    "amplitude": _Q("acceleration", h.amplitude),
+                    "period": _Q("time", h.period),
+                    "phase": _Q("angle", h.phase),
+                }
+                for h in base.harmonics
+            ],
+        },
+        "initial": {
+            "alpha": _Q("angle", s.initial.alpha),
+            "beta": _Q("angle", s.initial.beta),
+            "alpha_rate": _Q("angular_rate", s.initial.alpha_rate),
+            "beta_rate": _Q("angular_rate", s.initial.beta_rate),
+        },
+        "simulation": {
+            "duration": _Q("time", sim.duration),
+            "output_step": _Q("time", sim.output_step),
+            "solver": sim.solver,
+            "tolerance": sim.tolerance,
+        },
+    }
+
+
+def _to_si(tree: Mapping[str, Any]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for key, value in tree.items():
+        if isinstance(value, _Q):
+            out[f"{key}_{_SUFFIX[value.kind]}"] = value.value
+        elif isinstance(value, list) and value and all(isinstance(v, _Q) for v in value):
+            out[f"{key}_{_SUFFIX[value[0].kind]}"] = [v.value for v in value]
+        elif isinstance(value, list):
+            out[key] = [_to_si(v) for v in value]
+        elif isinstance(value, Mapping):
+            out[key] = _to_si(value)
+        else:
+            out[key] = value
+    return out
+
+
+def scenario_to_dict(scenario: Scenario) -> dict[str, Any]:
+    """The scenario's inputs as plain JSON-ready values in SI units and radians.
+
+    Keys follow the file format with the unit appended (``base.speed`` becomes
+    ``base["speed_m_s"]``, ``rotor.spin`` becomes ``rotor["spin_rad_s"]``); a value that
+    is not set (a rotor without a radius, the automatic output step) is ``None``.  The
+    rotor is always given by its inertias, the Earth by its three constants.
+    """
+    return _to_si(_inputs(scenario))
+
+
+def _toml_value(value: Any) -> str:
+    if isinstance(value, _Q):
+        assert value.value is not None  # unset values are skipped by the caller
+        return json.dumps(format_quantity(value.value, value.kind))
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, str):
+        return json.dumps(value)  # a JSON string is a valid TOML basic string
+    if isinstance(value, float):
+        return repr(value)
+    if isinstance(value, list):
+        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
+    raise TypeError(f"cannot write {value!r} to TOML")
+
+
+def _toml_table(header: str, table: Mapping[str, Any]) -> list[str]:
+    lines = [header]
+    for key, value in table.items():
+        if isinstance(value, _Q) and value.value is None:
+            continue  # not set: the reader's default gives the same scenario
+        if isinstance(value, list) and (not value or isinstance(value[0], dict)):
+            continue  # legs and harmonics are written as arrays of tables
+        lines.append(f"{key} = {_toml_value(value)}")
+    return lines
+
+
+def scenario_to_toml(scenario: Scenario) -> str:
+    """The scenario as a scenario file in SI units, read back exactly by :func:`parse_scenario`.
+
+    Every float is written with :func:`repr` and an SI unit, so the round trip
+    ``parse_scenario(scenario_to_toml(s)) == s`` holds to the last bit.
+    """
+    tree = _inputs(scenario)
+    lines = [f"name = {_toml_value(tree['name'])}", ""]
+    for section in ("earth", "rotor", "pendulum", "base"):
+        lines += [*_toml_table(f"[{section}]", tree[section]), ""]
+    for array in ("legs", "harmonics"):
+        for item in tree["base"][array]:
+            lines += [*_toml_table(f"[[base.{array}]]", item), ""]
+    for section in ("initial", "simulation"):
+        lines += [*_toml_table(f"[{section}]", tree[section]), ""]
+    return "\n".join(lines)

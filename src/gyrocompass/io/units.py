@@ -1,0 +1,143 @@
+"""Quantities with units, read with pint and returned as SI floats.
+
+pint lives here (and in the command line) only; everything below ``io`` sees plain SI
+floats and radians.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+from functools import cache
+from typing import Any, Literal
+
+import pint
+
+from gyrocompass.io.errors import ScenarioError
+
+Kind = Literal[
+    "angle",
+    "angular_rate",
+    "length",
+    "speed",
+    "acceleration",
+    "time",
+    "mass",
+    "density",
+    "inertia",
+]
+
+
+@dataclass(frozen=True)
+class QuantityKind:
+    """What a key holds: its dimension, SI unit, wording in errors and an example."""
+
+    description: str
+    si_unit: str
+    example: str
+    angular: bool = False  # must carry an angle unit (pint treats radians as dimensionless)
+
+
+KINDS: dict[str, QuantityKind] = {
+    "angle": QuantityKind("an angle (deg or rad)", "rad", "30 deg", angular=True),
+    "angular_rate": QuantityKind(
+        "an angular rate (rpm, rad/s, deg/s, deg/h)", "rad/s", "20000 rpm", angular=True
+    ),
+    "length": QuantityKind("a length", "m", "3 cm"),
+    "speed": QuantityKind("a speed (length/time)", "m/s", "100 km/h"),
+    "acceleration": QuantityKind("an acceleration (length/time^2)", "m/s^2", "1 m/s^2"),
+    "time": QuantityKind("a duration (time)", "s", "10 min"),
+    "mass": QuantityKind("a mass", "kg", "0.46 kg"),
+    "density": QuantityKind("a density (mass/length^3)", "kg/m^3", "7800 kg/m^3"),
+    "inertia": QuantityKind("a moment of inertia (mass*length^2)", "kg*m^2", "2.07e-4 kg m^2"),
+}
+
+# A quantity is a number first, then its unit: "km/h" alone is not accepted.
+_LEADING_NUMBER = re.compile(r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?(\s|$|[a-zA-Z°%(])")
+
+
+@cache
+def registry() -> pint.UnitRegistry:
+    """The unit registry (built once: it takes a noticeable fraction of a second)."""
+    return pint.UnitRegistry()
+
+
+def _describe(value: Any) -> str:
+    if isinstance(value, dict):
+        return "a table"
+    if isinstance(value, list):
+        return "a list"
+    return repr(value)
+
+
+def parse_quantity(value: Any, kind: Kind, *, key: str | None = None) -> float:
+    """Read ``value`` (a string such as ``"100 km/h"``) as a quantity of ``kind``, in SI.
+
+    Parameters
+    ----------
+    value
+        The text: a number followed by a unit that pint knows.
+    kind
+        One of :data:`KINDS`; angles come back in rad, angular rates in rad/s.
+    key
+        The key path to name in an error.
+
+    Returns
+    -------
+    float
+        The magnitude in the SI unit of ``kind``.
+
+    Raises
+    ------
+    ScenarioError
+        A bare number (no unit), an unreadable string, or a unit of the wrong dimension.
+        Frequencies in Hz are refused for angular rates: pint would read 1 Hz as 1 rad/s,
+        not 2π rad/s.
+    """
+    spec = KINDS[kind]
+    expected = f"expected {spec.description}"
+    if isinstance(value, bool) or not isinstance(value, str):
+        if isinstance(value, int | float) and not isinstance(value, bool):
+            raise ScenarioError(
+                f"{expected} with a unit, e.g. '{spec.example}'; got the bare number {value!r}",
+                key=key,
+            )
+        raise ScenarioError(
+            f"{expected} as a string with a unit, e.g. '{spec.example}'; got {_describe(value)}",
+            key=key,
+        )
+    if not _LEADING_NUMBER.match(value):
+        raise ScenarioError(
+            f"{expected}: a number followed by a unit, e.g. '{spec.example}'; got {value!r}",
+            key=key,
+        )
+    ureg = registry()
+    try:
+        q: Any = ureg.Quantity(value)
+    except Exception as exc:  # pint's parser raises many types (tokenize, assertion, ...)
+        reason = str(exc) or type(exc).__name__
+        raise ScenarioError(f"{expected}; cannot read {value!r} ({reason})", key=key) from None
+    if not isinstance(q, pint.Quantity) or q.unitless:
+        raise ScenarioError(
+            f"{expected} with a unit, e.g. '{spec.example}'; got {value!r} (no unit)", key=key
+        )
+    if spec.angular and dict(q.to_root_units().unit_items()).get("radian") != 1:
+        hint = (
+            " (Hz is ambiguous for a rotation: write rpm or turn/s)"
+            if "hertz" in str(q.units)
+            else ""
+        )
+        raise ScenarioError(f"{expected}, got {value!r}{hint}", key=key)
+    try:
+        magnitude = float(q.to(spec.si_unit).magnitude)
+    except pint.DimensionalityError:
+        raise ScenarioError(f"{expected}, got {value!r}", key=key) from None
+    if not math.isfinite(magnitude):
+        raise ScenarioError(f"{expected} that is a finite number; got {value!r}", key=key)
+    return magnitude
+
+
+def format_quantity(value: float, kind: Kind) -> str:
+    """``value`` (SI) as a string :func:`parse_quantity` reads back to the same float."""
+    return f"{value!r} {KINDS[kind].si_unit}"

@@ -1,0 +1,105 @@
+"""The command dispatcher and the shared helpers: version, usage, warnings, progress."""
+
+from __future__ import annotations
+
+import io
+import time
+from importlib.metadata import version
+from pathlib import Path
+
+import pytest
+
+from gyrocompass.cli import _common, simulate
+from gyrocompass.cli.main import COMMANDS, build_parser, main
+
+PAPER = str(Path(__file__).resolve().parents[2] / "examples" / "paper.toml")
+
+
+def test_version(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["--version"]) == 0
+    assert capsys.readouterr().out == f"gyrocompass {version('gyrocompass')}\n"
+
+
+def test_no_command_prints_usage_and_exits_2(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main([]) == 2
+    assert "simulate" in capsys.readouterr().err
+
+
+def test_usage_error_exits_2(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["simulate"]) == 2  # SCENARIO missing: argparse's own message
+    assert "SCENARIO.toml" in capsys.readouterr().err
+
+
+def test_listed_commands_register_their_handlers() -> None:
+    assert "gyrocompass.cli.simulate" in COMMANDS
+    args = build_parser().parse_args(["simulate", "x.toml", "--json"])
+    assert args.handler is simulate.run
+    assert (args.command, args.scenario, args.json, args.no_plots) == (
+        "simulate",
+        "x.toml",
+        True,
+        False,
+    )
+
+
+def test_physics_warning_is_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    text = Path(PAPER).read_text(encoding="utf-8").replace('"100 km/h"', '"300 m/s"')
+    path = tmp_path / "fast.toml"
+    path.write_text(text, encoding="utf-8")
+    code = main(["simulate", str(path), "--duration", "1 ms", "--out", str(tmp_path), "--no-plots"])
+    err = capsys.readouterr().err
+    assert code == 0
+    lines = [line for line in err.splitlines() if "warning" in line]
+    assert len(lines) == 1 and lines[0].startswith("gyrocompass: warning: base.speed reaches 300")
+
+
+class _Tty(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+def test_progress_bar_on_a_terminal() -> None:
+    stream = _Tty()
+    with _common.ProgressBar("run", stream, delay=0.0) as bar:
+        bar(1.23456, 2000.0)
+        bar(2000.0, 2000.0)  # the end is always drawn, even within 0.1 s; a shorter text
+        bar(0.0, 2.0)  # within 0.1 s of the last draw and not the end: skipped
+    text = stream.getvalue()
+    assert text.startswith("\r[") and "100.0%" in text and text.endswith("\n")
+    drawn = text.rstrip("\n").split("\r")[1:]
+    assert len(drawn) == 2
+    assert len(drawn[1]) == len(drawn[0])  # padded: the shorter text covers the longer one
+
+
+def test_progress_bar_stays_quiet_off_a_terminal() -> None:
+    quiet = io.StringIO()
+    bar = _common.ProgressBar("run", quiet)
+    for i in range(101):
+        bar(i / 100, 1.0)
+    bar.close()
+    assert quiet.getvalue() == ""  # short runs in CI print nothing
+
+    long = io.StringIO()
+    bar = _common.ProgressBar("run", long, quiet_for=0.0)
+    for i in range(1001):
+        bar(i / 1000, 1.0)
+    lines = long.getvalue().splitlines()
+    assert len(lines) == 11  # one line per tenth, 0% to 100%
+    assert "\r" not in long.getvalue()
+
+
+def test_progress_bar_waits_for_its_delay() -> None:
+    stream = _Tty()
+    bar = _common.ProgressBar("run", stream, delay=60.0)
+    bar(0.5, 1.0)
+    assert stream.getvalue() == ""
+    bar.start = time.perf_counter() - 61.0
+    bar(0.5, 1.0)
+    assert "50.0%" in stream.getvalue()
+
+
+def test_quantity_option_names_the_option() -> None:
+    assert _common.quantity("2 min", "time", "--duration") == 120.0
+    assert _common.quantity(None, "time", "--duration") is None
+    with pytest.raises(_common.ScenarioError, match=r"^--duration: expected a duration"):
+        _common.quantity("2 m", "time", "--duration")

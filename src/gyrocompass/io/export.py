@@ -12,7 +12,7 @@ import json
 import math
 import os
 import secrets
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -141,7 +141,7 @@ def _strict(value: Any) -> Any:
     return value
 
 
-def to_json(data: Mapping[str, Any]) -> str:
+def to_json(data: Mapping[str, Any] | Sequence[Any]) -> str:
     """Strict JSON text (indent 2, non-finite floats as null), ending in a newline."""
     return json.dumps(_strict(data), indent=2, allow_nan=False) + "\n"
 

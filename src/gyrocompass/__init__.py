@@ -5,6 +5,7 @@ The public API is re-exported here; SI units and radians throughout.
 
 from importlib.metadata import version as _version
 
+from gyrocompass.analysis import Equilibrium, Modes, equilibrium, modes
 from gyrocompass.equations import base_kinematics
 from gyrocompass.model import (
     BaseMotion,
@@ -25,16 +26,20 @@ __version__ = _version("gyrocompass")
 __all__ = [
     "BaseMotion",
     "Earth",
+    "Equilibrium",
     "Gyrocompass",
     "Harmonic",
     "InitialState",
     "InputError",
     "Leg",
+    "Modes",
     "Rotor",
     "Scenario",
     "SimulationSettings",
     "Trajectory",
     "__version__",
     "base_kinematics",
+    "equilibrium",
+    "modes",
     "simulate",
 ]

@@ -205,8 +205,9 @@ def _nutation_rows(sc: Scenario, runs: ExactRuns) -> list[Row]:
             omega,
             omega_exact,
             "rad/s",
-            "root of the spun-up (17) at β0 = 0: H/Je. The printed equation's own "
-            f"coefficients give {math.sqrt(1.88 / 14e-8):.0f}; the printed 3640 is 0.2% low",
+            "root of the spun-up (17) at β0 = 0: H/Je. The printed 3640 is the printed, "
+            f"rounded H/Je = 0.433/1.19e-4 = {0.433 / 1.19e-4:.0f}; the printed (17)'s own "
+            f"coefficients give {math.sqrt(1.88 / 14e-8):.0f}",
         ),
         Row(
             "nutation frequency",
@@ -224,7 +225,8 @@ def _nutation_rows(sc: Scenario, runs: ExactRuns) -> list[Row]:
             je / H,
             fit_angle.amplitude / NUTATION_RATE,
             "s",
-            "the printed constant equals 1/3640, i.e. it follows the printed ω0",
+            "the printed constant is the printed, rounded Je/H = 1.19e-4/0.433 = "
+            f"{1.19e-4 / 0.433:.4g}",
         ),
     ]
 

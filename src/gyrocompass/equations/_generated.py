@@ -9,20 +9,25 @@ a math namespace ``m`` (numpy, math, or heyoka) first.
 
 
 def accelerations(m, alpha, beta, alpha_dot, beta_dot, w0x, w0y, w0z, dw0x, dw0y, dw0z, a0x, a0y, a0z, je, H, ml, g):  # noqa: PLR0913
-    """(alpha_ddot, beta_ddot) = M^-1 F; arguments: state (alpha, beta, alpha_dot, beta_dot), base rates w0, their derivatives dw0, base acceleration a0 (geographic E, N, Up), then Je, H, ml, g."""
+    """(alpha_ddot, beta_ddot) = M^-1 F; arguments: state (alpha, beta, alpha_dot, beta_dot), base rates w0, their derivatives dw0, base acceleration a0 (geographic E, N, Up), then Je, H, ml, g.  Written as Euler's equations of the Resal trihedron (omega_x, omega_y, omega_z: its angular velocity in its own axes)."""
     sin_alpha = m.sin(alpha)
     cos_alpha = m.cos(alpha)
     sin_beta = m.sin(beta)
     cos_beta = m.cos(beta)
     u = cos_alpha*w0x + sin_alpha*w0y
-    s = -cos_alpha*w0y + sin_alpha*w0x
+    s = sin_alpha*w0x - cos_alpha*w0y
     w = alpha_dot + w0z
-    x0 = 1.0/cos_beta
-    x1 = 1.0/je
-    x2 = ml*sin_beta
-    x3 = x0*x2
-    x4 = cos_beta*ml
-    return (-2*beta_dot*s + 2*beta_dot*sin_beta*w*x0 + cos_alpha*dw0y*sin_beta*x0 - dw0x*sin_alpha*sin_beta*x0 - dw0z - s*u + sin_beta*u*w0z*x0 - x0*x1*(H*beta_dot + H*u - a0x*cos_alpha*x3 - a0y*sin_alpha*x3), -cos_alpha*dw0x + 2*cos_beta*cos_beta*s*w + cos_beta*s*s*sin_beta - cos_beta*sin_beta*w*w - dw0y*sin_alpha - s*w0z + x1*(H*cos_beta*w + H*s*sin_beta + a0x*sin_alpha*x4 - a0y*cos_alpha*x4 - a0z*x2 - g*x2),)
+    du = cos_alpha*dw0x + dw0y*sin_alpha
+    ds = dw0x*sin_alpha - cos_alpha*dw0y
+    omega_x = beta_dot + u
+    k1 = cos_beta*(w - s)
+    k2 = w*(sin_beta - cos_beta)
+    k3 = s*(cos_beta + sin_beta)
+    omega_y = k1 + k2
+    omega_z = k1 + k3
+    torque_x = ml*(cos_beta*(a0x*sin_alpha - a0y*cos_alpha) - (a0z*sin_beta + g*sin_beta))
+    torque_z = ml*(a0x*cos_alpha + a0y*sin_alpha)
+    return ((omega_y*(2*beta_dot + u) + sin_beta*(torque_z/(cos_beta*je) - (alpha_dot*u + ds)) - H*omega_x/je)/cos_beta - dw0z, alpha_dot*s + (H*omega_z + torque_x)/je - (du + omega_y*omega_z),)
 
 
 def residuals(m, alpha, beta, alpha_dot, beta_dot, alpha_ddot, beta_ddot, w0x, w0y, w0z, dw0x, dw0y, dw0z, a0x, a0y, a0z, je, H, ml, g):  # noqa: PLR0913
@@ -61,7 +66,7 @@ def residuals(m, alpha, beta, alpha_dot, beta_dot, alpha_ddot, beta_ddot, w0x, w
     x27 = x16*x17
     x28 = w0z*x18
     x29 = x17*x25
-    return (H*beta_dot*cos_beta + H*cos_alpha*cos_beta*w0x + H*cos_beta*sin_alpha*w0y - a0x*cos_alpha*x2 - a0y*sin_alpha*x2 + alpha_ddot*je*x5 - alpha_dot*x12 + beta_dot*cos_alpha*je*w0y*x18 + beta_dot*je*sin_alpha*w0x*x5 + beta_dot*je*sin_alpha*w0x - beta_dot*x1 - beta_dot*x16*x17 - beta_dot*x18*x19 + cos_alpha*je*sin_alpha*x14 + cos_alpha*je*sin_alpha*x18*x6 + cos_beta*dw0x*je*sin_alpha*sin_beta - dw0y*x4 + dw0z*je*x5 + je*w0x*w0y*x15 + je*w0x*w0y*x18*x9 - w0x*w0z*x4 - w0y*w0z*x13*x3 - w0z*x12 - x10*x8 - x14*x18*x7 - x18*x20*x8 - x6*x7, -a0x*sin_alpha*x24 + a0y*cos_alpha*x24 + a0z*x2 + alpha_dot*alpha_dot*x11 + 2*alpha_dot*w0z*x11 - alpha_dot*x21 + alpha_dot*x27 - alpha_dot*x29 + beta_ddot*je + dw0x*x0 + dw0y*x13 + g*x2 + w0z*w0z*x11 - w0z*x21 + w0z*x27 - w0z*x29 - x1*x28 - x10*x3*x6 - x14*x20*x3 + x16*x22 - x18*x23 + x18*x26 + x19*x28 - x22*x25 + x23 - x26 + 2*x3*x7*x8,)
+    return (H*beta_dot*cos_beta + H*cos_alpha*cos_beta*w0x + H*cos_beta*sin_alpha*w0y + alpha_ddot*je*x5 + beta_dot*cos_alpha*je*w0y*x18 + beta_dot*je*sin_alpha*w0x*x5 + beta_dot*je*sin_alpha*w0x + cos_alpha*je*sin_alpha*x14 + cos_alpha*je*sin_alpha*x18*x6 + cos_beta*dw0x*je*sin_alpha*sin_beta + dw0z*je*x5 + je*w0x*w0y*x15 + je*w0x*w0y*x18*x9 - (a0x*cos_alpha*x2 + a0y*sin_alpha*x2 + alpha_dot*x12 + beta_dot*x1 + beta_dot*x16*x17 + beta_dot*x18*x19 + dw0y*x4 + w0x*w0z*x4 + w0y*w0z*x13*x3 + w0z*x12 + x10*x8 + x14*x18*x7 + x18*x20*x8 + x6*x7), a0y*cos_alpha*x24 + a0z*x2 + (alpha_dot*alpha_dot)*x11 + 2*alpha_dot*w0z*x11 + alpha_dot*x27 + beta_ddot*je + dw0x*x0 + dw0y*x13 + g*x2 + (w0z*w0z)*x11 + w0z*x27 + x16*x22 + x18*x26 + x19*x28 + x23 + 2*x3*x7*x8 - (a0x*sin_alpha*x24 + alpha_dot*x21 + alpha_dot*x29 + w0z*x21 + w0z*x29 + x1*x28 + x10*x3*x6 + x14*x20*x3 + x18*x23 + x22*x25 + x26),)
 
 
 def jacobi_integral(m, alpha, beta, alpha_dot, beta_dot, w0x, w0y, w0z, a0x, a0y, a0z, je, H, ml, g):  # noqa: PLR0913
@@ -77,11 +82,11 @@ def jacobi_integral(m, alpha, beta, alpha_dot, beta_dot, w0x, w0y, w0z, a0x, a0y
     x4 = cos_beta*cos_beta
     x5 = w0x*w0x
     x6 = (1/2)*je
-    x7 = cos_alpha*cos_alpha*x6
+    x7 = (cos_alpha*cos_alpha)*x6
     x8 = w0y*w0y
-    x9 = sin_alpha*sin_alpha*x6
+    x9 = (sin_alpha*sin_alpha)*x6
     x10 = sin_beta*sin_beta
-    return (H*cos_beta*sin_alpha*w0x - H*cos_beta*x2 - H*x0 - a0x*ml*sin_alpha*sin_beta + a0y*cos_alpha*ml*sin_beta - a0z*x1 + (1/2)*alpha_dot*alpha_dot*je*x4 + (1/2)*beta_dot*beta_dot*je + cos_alpha*cos_beta*je*sin_beta*w0y*w0z + cos_alpha*je*sin_alpha*w0x*w0y*x10 - cos_beta*je*x0*x3 - g*x1 - je*x2*x3 - w0z*w0z*x4*x6 - x10*x5*x9 - x10*x7*x8 - x5*x7 - x8*x9,)
+    return (H*cos_beta*sin_alpha*w0x + a0y*cos_alpha*ml*sin_beta + (1/2)*(alpha_dot*alpha_dot)*je*x4 + (1/2)*(beta_dot*beta_dot)*je + cos_alpha*cos_beta*je*sin_beta*w0y*w0z + cos_alpha*je*sin_alpha*w0x*w0y*x10 - (H*cos_beta*x2 + H*x0 + a0x*ml*sin_alpha*sin_beta + a0z*x1 + cos_beta*je*x0*x3 + g*x1 + je*x2*x3 + (w0z*w0z)*x4*x6 + x10*x5*x9 + x10*x7*x8 + x5*x7 + x8*x9),)
 
 
 def base_rates(m, phi, v, K, Omega, R):  # noqa: PLR0913
@@ -109,7 +114,7 @@ def base_rate_derivatives(m, phi, v, K, phi_dot, v_dot, K_dot, Omega, R):  # noq
     x3 = sin_K*x0
     x4 = v_dot*x3
     x5 = cos_K*x0*x1
-    return (x0*(-cos_K*v_dot + sin_K*x1), -sin_phi*x2 + x4 + x5, cos_phi*x2 + tan_phi*x4 + tan_phi*x5 + phi_dot*v*x3/cos_phi*cos_phi,)
+    return (x0*(sin_K*x1 - cos_K*v_dot), x4 + x5 - sin_phi*x2, cos_phi*x2 + tan_phi*x4 + tan_phi*x5 + phi_dot*v*x3/(cos_phi*cos_phi),)
 
 
 def track_acceleration(m, phi, v, K, phi_dot, v_dot, K_dot):  # noqa: PLR0913

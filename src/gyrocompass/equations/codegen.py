@@ -4,7 +4,10 @@ The generated functions take a *math namespace* ``m`` first (anything with ``sin
 ``cos`` and ``tan``: :mod:`numpy`, :mod:`math`, or heyoka's expression functions), so
 that one generated text builds the heyoka expression graph and evaluates the same
 equations numerically for SciPy.  Common subexpressions are shared (``sympy.cse``) and
-each angle's sine and cosine is computed once.
+each angle's sine and cosine is computed once.  The accelerations, which every
+integration step evaluates, are written in a chosen form (Euler's equations of the
+Resal trihedron, :func:`_resal_form`) that costs a third of the expanded one in a
+Taylor step; generation stops unless that form is identically the derived one.
 
 Run ``python -m gyrocompass.equations.codegen`` to rewrite the module; the test suite
 regenerates it in memory and compares it with the committed file.
@@ -18,6 +21,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import sympy as sp
+from sympy.printing.precedence import PRECEDENCE
 from sympy.printing.pycode import PythonCodePrinter
 
 from gyrocompass.equations import derivation as d
@@ -43,46 +47,172 @@ class _Printer(PythonCodePrinter):
 
     _print_sin = _print_cos = _print_tan = _print_Function
 
+    def _print_Add(self, expr: sp.Add, order: str | None = None) -> str:
+        # Start with a positive term: Python reads "-a*x" as (-a)*x, and heyoka turns
+        # -a of a parameter a into a Taylor series, making a*x a series product.
+        terms = list(self._as_ordered_terms(expr, order=order))
+        positive = [t for t in terms if not _is_negative(t)]
+        if not positive:
+            return f"-({self._print(-expr)})"
+        first = positive[0]
+        rest = sp.Add(*(t for t in terms if t is not first), evaluate=False)
+        body = self._print(rest)
+        sign = " - " if body.startswith("-") else " + "
+        return f"{self._print(first)}{sign}{body.lstrip('-')}"
+
+    def parenthesize(self, item: sp.Basic, level: int, strict: bool = False) -> str:
+        # A square prints as a product, so inside a product or quotient it needs
+        # parentheses: x/y**2 must not become x/y*y.
+        if isinstance(item, sp.Pow) and item.exp == 2:
+            return f"({self._print(item)})"
+        return str(super().parenthesize(item, level, strict))
+
     def _print_Pow(self, expr: sp.Pow, rational: bool = False) -> str:
         base, exp = expr.args
         if exp == 2:
-            b = self.parenthesize(base, sp.printing.precedence.PRECEDENCE["Mul"])
+            b = self.parenthesize(base, PRECEDENCE["Mul"])
             return f"{b}*{b}"
         if exp == -1:
-            return f"1.0/{self.parenthesize(base, sp.printing.precedence.PRECEDENCE['Pow'])}"
+            return f"1.0/{self.parenthesize(base, PRECEDENCE['Pow'])}"
         if exp == -2:
-            b = self.parenthesize(base, sp.printing.precedence.PRECEDENCE["Mul"])
+            b = self.parenthesize(base, PRECEDENCE["Mul"])
             return f"1.0/({b}*{b})"
-        return super()._print_Pow(expr, rational=rational)
+        return str(super()._print_Pow(expr, rational=rational))
+
+
+def _is_negative(term: sp.Expr) -> bool:
+    return bool(term.as_coeff_Mul()[0] < 0)
 
 
 def _name(sym: sp.Symbol) -> str:
     return str(sym).replace("_", "").lower() if str(sym) in {"J_e", "J_0"} else str(sym)
 
 
-# Combinations of the base rates that the gimbal equations are written in (the paper's
-# d and -c, and the absolute azimuth rate): they make the generated code several times
-# shorter than the expanded polynomial in sin/cos.
-_U, _S, _W = sp.symbols("u s w")
-_COMPACT = (
-    (_U, d.w0x * sp.cos(d.alpha) + d.w0y * sp.sin(d.alpha)),
-    (_S, d.w0x * sp.sin(d.alpha) - d.w0y * sp.cos(d.alpha)),
-    (_W, d.w0z + d.alpha_dot),
-)
+_TRIG_NAMES = {
+    sp.sin(d.alpha): sp.Symbol("sin_alpha"),
+    sp.cos(d.alpha): sp.Symbol("cos_alpha"),
+    sp.sin(d.beta): sp.Symbol("sin_beta"),
+    sp.cos(d.beta): sp.Symbol("cos_beta"),
+}
 
 
-def _compact(expr: sp.Expr) -> sp.Expr:
-    """Rewrite ``expr`` in u, s, w and sin/cos of alpha and beta (an identity)."""
-    sa, ca, sb, cb = (sp.Symbol(n) for n in ("sa", "ca", "sb", "cb"))
-    e = sp.expand(sp.expand_trig(expr)).subs(
-        {sp.sin(d.alpha): sa, sp.cos(d.alpha): ca, sp.sin(d.beta): sb, sp.cos(d.beta): cb}
-    )
-    e = e.subs({d.w0x: _U * ca + _S * sa, d.w0y: _U * sa - _S * ca, d.alpha_dot: _W - d.w0z})
-    e = sp.expand(sp.expand(e).subs(sa**2, 1 - ca**2)).subs(sb**2, 1 - cb**2)
-    e = sp.collect(sp.expand(e), [d.Je, d.H, d.ml])
-    return e.subs(
-        {sa: sp.sin(d.alpha), ca: sp.cos(d.alpha), sb: sp.sin(d.beta), cb: sp.cos(d.beta)}
-    )
+def _resal_form() -> tuple[list[tuple[sp.Symbol, sp.Expr]], list[sp.Expr]]:
+    r"""The accelerations as Euler's equations of the Resal trihedron.
+
+    With the trihedron's angular velocity in its own axes,
+
+    .. math::
+
+        \Omega_x = \dot\beta + u,\quad
+        \Omega_y = w\sin\beta - s\cos\beta,\quad
+        \Omega_z = s\sin\beta + w\cos\beta,
+
+    :math:`u = \omega_{0x}\cos\alpha + \omega_{0y}\sin\alpha`,
+    :math:`s = \omega_{0x}\sin\alpha - \omega_{0y}\cos\alpha`,
+    :math:`w = \omega_{0z} + \dot\alpha`, and the rotor's moment
+    :math:`\mathbf L = J_e\Omega_x\mathbf x_1 + H\mathbf y_1 + J_e\Omega_z\mathbf z_1`,
+    the x1 and z1 components of :math:`\dot{\mathbf L} = \mathbf M` read
+
+    .. math::
+
+        J_e\dot\Omega_x = \Omega_z(H - J_e\Omega_y) + Q_\beta,\qquad
+        J_e\dot\Omega_z = -\Omega_x(H - J_e\Omega_y) + Q_\alpha/\cos\beta,
+
+    and :math:`\ddot\alpha, \ddot\beta` follow from differentiating the definitions of
+    :math:`\Omega_x, \Omega_z`:
+
+    .. math::
+
+        \ddot\beta = \dot\Omega_x + s\dot\alpha - \dot u_0,\qquad
+        \ddot\alpha = \frac{\Omega_y(2\dot\beta + u) - H\Omega_x/J_e
+            + \sin\beta\,(Q_\alpha/(J_e\sin\beta\cos\beta) - \dot s_0 - u\dot\alpha)}
+            {\cos\beta} - \dot\omega_{0z},
+
+    :math:`\dot u_0, \dot s_0` being the parts of :math:`\dot u, \dot s` due to
+    :math:`\dot{\boldsymbol\omega}_0`.  :math:`\Omega_z + i\Omega_y =
+    (w - is)(\cos\beta + i\sin\beta)` is formed with three products instead of four.
+
+    This is the same pair of equations as
+    :meth:`~gyrocompass.equations.derivation.EquationsOfMotion.accelerations`
+    (:func:`_check_identity` proves it when the module is generated), written with
+    11 products and quotients of Taylor series (and the sines and cosines of α and β)
+    instead of 24: that is what a Taylor step costs.  Parameters multiply or divide a
+    series on their own (``H*omega_x/je``), never as a product of parameters, which
+    heyoka would treat as one more series.
+
+    Returns the assignments ``(symbol, expression)`` in order and the two outputs.
+    """
+    sa, ca, sb, cb = _TRIG_NAMES.values()
+    names = "u s w du ds omega_x k1 k2 k3 omega_y omega_z torque_x torque_z"
+    u, s, w, du, ds, ox, k1, k2, k3, oy, oz, qx, qz = sp.symbols(names)
+    assignments = [
+        (u, d.w0x * ca + d.w0y * sa),
+        (s, d.w0x * sa - d.w0y * ca),
+        (w, d.w0z + d.alpha_dot),
+        # Rates of u and s due to the rate of change of w0 (the rest is -s*alpha_dot, u*alpha_dot).
+        (du, d.dw0x * ca + d.dw0y * sa),
+        (ds, d.dw0x * sa - d.dw0y * ca),
+        (ox, d.beta_dot + u),
+        (k1, cb * (w - s)),
+        (k2, w * (sb - cb)),
+        (k3, s * (cb + sb)),
+        (oy, k1 + k2),
+        (oz, k1 + k3),
+        # Q_beta (eq. 5) and Q_alpha / sin(beta); a0z and g apart, since a sum of
+        # two parameters would be one more Taylor series to multiply.
+        (qx, d.ml * ((d.a0x * sa - d.a0y * ca) * cb - d.a0z * sb - d.g * sb)),
+        (qz, d.ml * (d.a0x * ca + d.a0y * sa)),
+    ]
+    beta_ddot = (d.H * oz + qx) / d.Je - oz * oy + s * d.alpha_dot - du
+    alpha_ddot = (
+        oy * (2 * d.beta_dot + u) - d.H * ox / d.Je + sb * (qz / (d.Je * cb) - ds - u * d.alpha_dot)
+    ) / cb - d.dw0z
+    return assignments, [alpha_ddot, beta_ddot]
+
+
+def _check_identity(
+    assignments: Sequence[tuple[sp.Symbol, sp.Expr]],
+    outputs: Sequence[sp.Expr],
+    reference: Sequence[sp.Expr],
+) -> None:
+    r"""Raise unless ``outputs`` (after the ``assignments``) equal ``reference`` exactly.
+
+    Both sides become rational functions of the sines and cosines of alpha and beta;
+    the numerator of their difference must vanish modulo
+    :math:`\sin^2 + \cos^2 = 1` (a Groebner basis, so the remainder is zero exactly
+    when the difference is).
+    """
+    sa, ca, sb, cb = _TRIG_NAMES.values()
+    identities = [sa**2 + ca**2 - 1, sb**2 + cb**2 - 1]
+    for k, (out, ref) in enumerate(zip(outputs, reference, strict=True)):
+        for sym, expr in reversed(assignments):
+            out = out.subs(sym, expr)
+        ref = sp.expand_trig(sp.sympify(ref)).subs(_TRIG_NAMES)
+        numerator = sp.expand(sp.fraction(sp.together(out - ref))[0])
+        remainder = sp.reduced(numerator, identities, sa, sb, ca, cb)[1]
+        if sp.expand(remainder) != 0:
+            raise ArithmeticError(f"codegen: output {k} differs from the derivation")
+
+
+def _structured_function(
+    name: str,
+    args: Sequence[sp.Symbol],
+    assignments: Sequence[tuple[sp.Symbol, sp.Expr]],
+    outputs: Sequence[sp.Expr],
+    doc: str,
+) -> str:
+    """Source of a function written as the given sequence of assignments."""
+    printer = _Printer({"fully_qualified_modules": False})
+    arglist = ", ".join(["m", *(_name(a) for a in args)])
+    rename = {a: sp.Symbol(_name(a)) for a in args}
+    lines = [f"def {name}({arglist}):  # noqa: PLR0913", f'    """{doc}"""']
+    for expr, sym in _TRIG_NAMES.items():
+        lines.append(f"    {sym} = {printer.doprint(expr.subs(rename))}")
+    for sym, expr in assignments:
+        lines.append(f"    {sym} = {printer.doprint(expr.subs(rename))}")
+    rendered = ", ".join(printer.doprint(e.subs(rename)) for e in outputs)
+    lines.append(f"    return ({rendered},)")
+    return "\n".join(lines)
 
 
 def _function(
@@ -90,15 +220,14 @@ def _function(
     args: Sequence[sp.Symbol],
     outputs: Sequence[sp.Expr],
     doc: str,
-    compact: bool = False,
 ) -> str:
     """Source of one function returning a tuple of ``outputs``, with CSE."""
-    outs = [_compact(e) if compact else sp.expand(sp.expand_trig(sp.sympify(e))) for e in outputs]
+    outs = [sp.expand(sp.expand_trig(sp.sympify(e))) for e in outputs]
     # Sine and cosine of each angle once: name them before CSE sees them.
     trig: dict[sp.Expr, sp.Symbol] = {}
     for arg in args:
         for fn in (sp.sin, sp.cos, sp.tan):
-            if any(e.has(fn(arg)) for e in outs) or (compact and arg == d.alpha and fn != sp.tan):
+            if any(e.has(fn(arg)) for e in outs):
                 trig[fn(arg)] = sp.Symbol(f"{fn.__name__}_{_name(arg)}")
     outs = [e.subs(trig) for e in outs]
     replacements, reduced = sp.cse(outs, symbols=sp.numbered_symbols("x"), optimizations="basic")
@@ -108,9 +237,6 @@ def _function(
     lines = [f"def {name}({arglist}):  # noqa: PLR0913", f'    """{doc}"""']
     for expr, sym in trig.items():
         lines.append(f"    {sym} = {printer.doprint(expr.subs(rename))}")
-    if compact:
-        for sym, expr in _COMPACT:
-            lines.append(f"    {sym} = {printer.doprint(expr.subs(trig).subs(rename))}")
     for sym, expr in replacements:
         lines.append(f"    {sym} = {printer.doprint(expr.subs(rename))}")
     rendered = ", ".join(printer.doprint(e.subs(rename)) for e in reduced)
@@ -122,17 +248,19 @@ def generate_source() -> str:
     """The full text of ``_generated.py``."""
     eom = d.derive()
     kin = d.derive_base_kinematics()
-    acc = eom.accelerations()
+    assignments, outputs = _resal_form()
+    _check_identity(assignments, outputs, list(eom.accelerations()))
     state_doc = "state (alpha, beta, alpha_dot, beta_dot)"
     base_doc = "base rates w0, their derivatives dw0, base acceleration a0 (geographic E, N, Up)"
     blocks = [
-        _function(
+        _structured_function(
             "accelerations",
             STATE + BASE + PARAMS,
-            list(acc),
+            assignments,
+            outputs,
             f"(alpha_ddot, beta_ddot) = M^-1 F; arguments: {state_doc}, {base_doc}, "
-            "then Je, H, ml, g.",
-            compact=True,
+            "then Je, H, ml, g.  Written as Euler's equations of the Resal trihedron "
+            "(omega_x, omega_y, omega_z: its angular velocity in its own axes).",
         ),
         _function(
             "residuals",

@@ -9,7 +9,7 @@ from dataclasses import replace
 import numpy as np
 
 from gyrocompass.equations import System
-from gyrocompass.model import Scenario, SimulationSettings
+from gyrocompass.model import Scenario, Segment, SimulationSettings
 from gyrocompass.solvers.reference import ScipyStepper
 from gyrocompass.solvers.taylor import TaylorStepper
 from gyrocompass.solvers.trajectory import Status, Trajectory
@@ -82,33 +82,22 @@ def simulate(
     system = System.of(scenario)
     stepper = _stepper(scenario, system, settings.solver, settings.tolerance)
     stepper.reset(0.0, system.initial_state(scenario), system.parameters(scenario))
+    # Each segment's parameter vector, ready before the clock starts.
+    plan = [(seg, system.parameters(scenario, seg.speed_rate, seg.course_rate)) for seg in segments]
     chunks: list[np.ndarray] = []
     status: Status = "completed"
     message = "completed"
     start = time.perf_counter()
     try:
-        for seg in segments:
-            stepper.set_pars(system.parameters(scenario, seg.speed_rate, seg.course_rate))
-            last = seg is segments[-1]
-            mask = (grid >= stepper.time) & ((grid <= seg.end) if last else (grid < seg.end))
-            pts = grid[mask]
-            for i in range(0, len(pts), CHUNK):
-                out, err = stepper.sample(pts[i : i + CHUNK])
-                if len(out):
-                    chunks.append(out[: len(pts[i : i + CHUNK])])
-                if err:
-                    raise _SolverError(err)
-                if progress is not None:
-                    progress(stepper.time, t_end)
-            if not last:
-                err = stepper.advance(seg.end)
-                if err:
-                    raise _SolverError(err)
+        _run(stepper, plan, grid, chunks, t_end, progress)
     except KeyboardInterrupt:
         status, message = "interrupted", "interrupted by the user"
     except _SolverError as exc:
         status, message = "failed", str(exc)
     wall = time.perf_counter() - start
+    t_reached = stepper.time
+    if isinstance(stepper, TaylorStepper):
+        stepper.close()
 
     n_states = len(system.states)
     data = np.concatenate(chunks) if chunks else np.empty((0, n_states))
@@ -117,7 +106,9 @@ def simulate(
         ship = np.array([scenario.base.latitude, scenario.base.speed, scenario.base.course])
         data = np.hstack([data, np.broadcast_to(ship, (len(data), 3))])
     t = np.asarray(grid[: len(data)], dtype=np.float64)
-    t_reached = stepper.time
+    # A SciPy solver that fails inside a chunk leaves its own time at the chunk's start.
+    if len(t) and not t_reached >= t[-1]:
+        t_reached = float(t[-1])
     if status != "completed":
         message = f"{message}; stopped at t = {t_reached:.9g} s of {t_end:g} s"
     cols = [np.ascontiguousarray(data[:, i]) for i in range(7)]
@@ -140,6 +131,56 @@ def simulate(
         message=message,
         t_reached=t_reached,
     )
+
+
+def _run(
+    stepper: TaylorStepper | ScipyStepper,
+    plan: list[tuple[Segment, list[float]]],
+    grid: np.ndarray,
+    chunks: list[np.ndarray],
+    t_end: float,
+    progress: Progress | None,
+) -> None:
+    """Integrate segment by segment, appending the samples to ``chunks``.
+
+    Floating-point overflow or an invalid operation in the right-hand side (a state
+    run off to infinity) is a failure of the solution, reported as such rather than
+    as an exception from deep inside SciPy.
+    """
+    try:
+        with np.errstate(over="raise", invalid="raise", divide="raise"):
+            _segments(stepper, plan, grid, chunks, t_end, progress)
+    except (ArithmeticError, ValueError) as exc:
+        if isinstance(exc, ValueError) and "math domain error" not in str(exc):
+            raise
+        raise _SolverError(f"non-finite values in the equations of motion ({exc})") from exc
+
+
+def _segments(
+    stepper: TaylorStepper | ScipyStepper,
+    plan: list[tuple[Segment, list[float]]],
+    grid: np.ndarray,
+    chunks: list[np.ndarray],
+    t_end: float,
+    progress: Progress | None,
+) -> None:
+    for k, (seg, pars) in enumerate(plan):
+        stepper.set_pars(pars)
+        last = k == len(plan) - 1
+        mask = (grid >= stepper.time) & ((grid <= seg.end) if last else (grid < seg.end))
+        pts = grid[mask]
+        for i in range(0, len(pts), CHUNK):
+            out, err = stepper.sample(pts[i : i + CHUNK])
+            if len(out):
+                chunks.append(out[: len(pts[i : i + CHUNK])])
+            if err:
+                raise _SolverError(err)
+            if progress is not None:
+                progress(stepper.time, t_end)
+        if not last:
+            err = stepper.advance(seg.end)
+            if err:
+                raise _SolverError(err)
 
 
 class _SolverError(RuntimeError):

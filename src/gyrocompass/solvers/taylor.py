@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import threading
 import time
 from functools import cache
 from typing import Any
@@ -30,31 +31,79 @@ def integrator(system: System, tolerance: float, n_pars: int) -> tuple[Any, floa
     return ta, time.perf_counter() - start
 
 
+# Copies handed back by finished steppers, per (system, tolerance, n_pars).  Copying
+# reloads the compiled code (about 2 ms) and its first steps run on cold memory, so a
+# sweep of many short runs reuses them.  A copy in use is never in the pool, so
+# simultaneous or nested runs (threads, a simulation inside a progress callback) each
+# get their own.
+_POOL: dict[tuple[System, float, int], list[Any]] = {}
+_POOL_LOCK = threading.Lock()
+
+
+def _checkout(key: tuple[System, float, int]) -> tuple[Any, float]:
+    start = time.perf_counter()
+    with _POOL_LOCK:
+        free = _POOL.get(key)
+        ta = free.pop() if free else None
+    if ta is None:
+        ta, _ = integrator(*key)
+    return ta, time.perf_counter() - start
+
+
+def _checkin(key: tuple[System, float, int], ta: Any) -> None:
+    with _POOL_LOCK:
+        _POOL.setdefault(key, []).append(ta)
+
+
 class TaylorStepper:
-    """Propagate one segment after another, sampling on a grid."""
+    """Propagate one segment after another, sampling on a grid.
+
+    After a failed propagation heyoka may leave its time as NaN; :attr:`time` then
+    reports the last time at which the solution was still known (the last finite
+    sample, or where the failed call began).
+    """
 
     name = "taylor"
 
     def __init__(self, system: System, tolerance: float, n_pars: int) -> None:
-        self._ta, self.setup_time = integrator(system, tolerance, n_pars)
+        self._key = (system, tolerance, n_pars)
+        self._ta, self.setup_time = _checkout(self._key)
         self._n = len(system.states)
         self.steps = 0
+        self._stopped_at: float | None = None
+        self._closed = False
+
+    def close(self) -> None:
+        """Hand the integrator back for reuse; the stepper must not be used after this.
+        (Every use starts with :meth:`reset`, which sets time, state and parameters,
+        and heyoka's step sizes depend on those alone, so reuse changes no result.)"""
+        if not self._closed:
+            self._closed = True
+            _checkin(self._key, self._ta)
+            del self._ta
 
     def reset(self, t0: float, y0: list[float], pars: list[float]) -> None:
         self._ta.time = t0
         self._ta.state[:] = y0
         self._ta.pars[:] = pars
+        self._stopped_at = None
 
     def set_pars(self, pars: list[float]) -> None:
         self._ta.pars[:] = pars
 
     @property
     def time(self) -> float:
+        if self._stopped_at is not None:
+            return self._stopped_at
         return float(self._ta.time)
 
     @property
     def state(self) -> np.ndarray:
         return np.array(self._ta.state)
+
+    def _failed(self, outcome: Any, reached: float) -> str:
+        self._stopped_at = reached
+        return f"heyoka stopped with outcome {outcome}"
 
     def sample(self, grid: np.ndarray) -> tuple[np.ndarray, str | None]:
         """States on ``grid`` (which starts at or after the current time)."""
@@ -62,16 +111,23 @@ class TaylorStepper:
             err = self.advance(float(grid[0]))
             if err:
                 return np.empty((0, self._n)), err
+        start = float(self._ta.time)
         res = self._ta.propagate_grid(grid)
-        outcome, steps, out = res[0], res[3], res[-1]
+        outcome, steps, out = res[0], res[3], np.asarray(res[-1])
         self.steps += int(steps)
         if outcome != hy.taylor_outcome.time_limit:
-            return np.asarray(out), f"heyoka stopped with outcome {outcome}"
-        return np.asarray(out), None
+            finite = np.all(np.isfinite(out), axis=1) if len(out) else np.ones(0, dtype=bool)
+            good = len(finite) if finite.all() else int(np.argmin(finite))
+            reached = float(grid[good - 1]) if good else start
+            return out[:good], self._failed(outcome, reached)
+        return out, None
 
     def advance(self, t: float) -> str | None:
+        start = float(self._ta.time)
         res = self._ta.propagate_until(t)
         self.steps += int(res[3])
         if res[0] != hy.taylor_outcome.time_limit:
-            return f"heyoka stopped with outcome {res[0]}"
+            now = float(self._ta.time)
+            finite = np.isfinite(now) and bool(np.all(np.isfinite(self._ta.state)))
+            return self._failed(res[0], now if finite else start)
         return None

@@ -2,7 +2,8 @@
 
 Each is compared with heyoka at 1e-15.  Error scales: heyoka holds each step's error
 below ``tol * max(1, |y|_inf)`` (absolute for the 4-state steady system, whose states
-are < 1; relative to the speed in m/s for the 7-state voyage system); SciPy holds
+are < 1; for the 7-state voyage system the largest state is the latitude or the
+course in rad, the speed being integrated as v/R); SciPy holds
 each component below ``atol + rtol |y_i|`` with ``atol = 1e-3 rtol``.  After ~30
 nutation periods the global error is allowed 10 such local errors (seen: 0.2–0.5 for
 heyoka and DOP853; Radau's error estimate is conservative, seen: 0.005).
@@ -33,7 +34,8 @@ def _columns(tr: Trajectory) -> np.ndarray:
 
 def _compare(sc: Scenario, cases: list[tuple[str, float]], *, seven: bool) -> None:
     ref = _columns(simulate(sc, duration=DURATION, tolerance=1e-15, output_step=STEP))
-    scale = max(1.0, np.abs(ref).max()) if seven else 1.0
+    # heyoka's error scale: the largest integrated state (latitude, course; v/R is tiny).
+    scale = max(1.0, np.abs(ref[:, [4, 6]]).max()) if seven else 1.0
     for solver, tol in cases:
         got = _columns(
             simulate(sc, duration=DURATION, tolerance=tol, output_step=STEP, solver=solver)
@@ -80,5 +82,5 @@ def test_voyage_ship_state_is_exact(voyage_scenario: Scenario) -> None:
         epsrel=1e-13,
     )
     # The latitude change (2e-7 rad) to 1e-9 of itself: heyoka's error on the latitude
-    # state is ~1e-14 absolute (the tolerance times the speed), i.e. 1e-16 relative.
+    # state is ~1e-14 absolute (the tolerance times the largest state), 1e-16 relative.
     assert tr.latitude[-1] - base.latitude == pytest.approx(dlat, rel=1e-9)

@@ -21,7 +21,7 @@ from typing import Any
 from gyrocompass.equations import _generated as gen
 from gyrocompass.model import Harmonic, Scenario
 
-STATE = ("alpha", "beta", "alpha_rate", "beta_rate", "latitude", "speed", "course")
+STATE = ("alpha", "beta", "alpha_rate", "beta_rate", "latitude", "speed_over_radius", "course")
 PARAMETERS = (
     "Je",
     "H",
@@ -79,8 +79,9 @@ def parameters(
 
 
 def initial_state(scenario: Scenario) -> list[float]:
+    """The 7-state start vector; the speed enters as v/R (see :func:`rhs`)."""
     b = scenario.base
-    return [*scenario.initial.as_tuple(), b.latitude, b.speed, b.course]
+    return [*scenario.initial.as_tuple(), b.latitude, b.speed / scenario.earth.radius, b.course]
 
 
 def base_acceleration(
@@ -112,9 +113,15 @@ def base_acceleration(
 
 
 def rhs(m: Any, t: Any, y: Sequence[Any], p: Sequence[Any], layout: HarmonicLayout) -> list[Any]:
-    """Right-hand side :math:`\\dot y = f(t, y; p)` of the full nonlinear system."""
-    al, be, ald, bed, phi, v, K = y
+    """Right-hand side :math:`\\dot y = f(t, y; p)` of the full nonlinear system.
+
+    The sixth state is the speed divided by the Earth's radius, :math:`v/R` (rad/s): a
+    Taylor integrator's error is relative to the largest state, and the speed in m/s
+    (tens) would otherwise set it, loosening the angles by the same factor.
+    """
+    al, be, ald, bed, phi, v_over_r, K = y
     Omega, R = p[_P["earth_rate"]], p[_P["earth_radius"]]
+    v = v_over_r * R
     v_dot, K_dot = p[_P["speed_rate"]], p[_P["course_rate"]]
     phi_dot = p[_P["follow_latitude"]] * v * m.cos(K) / R
     w = gen.base_rates(m, phi, v, K, Omega, R)
@@ -123,7 +130,7 @@ def rhs(m: Any, t: Any, y: Sequence[Any], p: Sequence[Any], layout: HarmonicLayo
     acc = gen.accelerations(
         m, al, be, ald, bed, *w, *dw, *a, p[_P["Je"]], p[_P["H"]], p[_P["ml"]], p[_P["g"]]
     )
-    return [ald, bed, acc[0], acc[1], phi_dot, v_dot, K_dot]
+    return [ald, bed, acc[0], acc[1], phi_dot, v_dot / R, K_dot]
 
 
 STEADY_STATE = STATE[:4]
@@ -215,7 +222,10 @@ def base_kinematics(
     (default: the start of the voyage, with the first segment's rates)."""
     seg = scenario.base.segments(max(t, 1e-12) + 1e-9)[-1]
     p = parameters(scenario, seg.speed_rate, seg.course_rate)
-    phi, v, K = state if state is not None else initial_state(scenario)[4:]
+    if state is None:
+        b = scenario.base
+        state = (b.latitude, b.speed, b.course)
+    phi, v, K = state
     layout = HarmonicLayout.of(scenario.base.harmonics)
     phi_dot = p[_P["follow_latitude"]] * v * math.cos(K) / p[_P["earth_radius"]]
     Omega, R = p[_P["earth_rate"]], p[_P["earth_radius"]]

@@ -112,6 +112,8 @@ def simulate(
     if status != "completed":
         message = f"{message}; stopped at t = {t_reached:.9g} s of {t_end:g} s"
     cols = [np.ascontiguousarray(data[:, i]) for i in range(7)]
+    if not system.steady:  # the integrated sixth state is v/R
+        cols[5] = cols[5] * scenario.earth.radius
     return Trajectory(
         t=t,
         alpha=cols[0],

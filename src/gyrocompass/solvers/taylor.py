@@ -8,7 +8,6 @@ import time
 from functools import cache
 from typing import Any
 
-import heyoka as hy
 import numpy as np
 
 from gyrocompass.equations import System
@@ -17,11 +16,21 @@ from gyrocompass.equations import System
 @cache
 def _compiled(system: System, tolerance: float, n_pars: int) -> Any:
     """Build the symbolic system in heyoka and JIT-compile it (cached per process)."""
+    # heyoka imports SymPy: load it on first use, not with the package.
+    import heyoka as hy
+
     y = hy.make_vars(*system.states)
     p = [hy.par[i] for i in range(n_pars)]
     f = system.rhs(hy, hy.time, y, p)
     sys = list(zip(y, f, strict=True))
     return hy.taylor_adaptive(sys, [0.0] * len(y), pars=[0.0] * n_pars, tol=tolerance)
+
+
+def _time_limit() -> Any:
+    """heyoka's outcome for a propagation that reached its end time."""
+    import heyoka as hy
+
+    return hy.taylor_outcome.time_limit
 
 
 def integrator(system: System, tolerance: float, n_pars: int) -> tuple[Any, float]:
@@ -115,7 +124,7 @@ class TaylorStepper:
         res = self._ta.propagate_grid(grid)
         outcome, steps, out = res[0], res[3], np.asarray(res[-1])
         self.steps += int(steps)
-        if outcome != hy.taylor_outcome.time_limit:
+        if outcome != _time_limit():
             finite = np.all(np.isfinite(out), axis=1) if len(out) else np.ones(0, dtype=bool)
             good = len(finite) if finite.all() else int(np.argmin(finite))
             reached = float(grid[good - 1]) if good else start
@@ -126,7 +135,7 @@ class TaylorStepper:
         start = float(self._ta.time)
         res = self._ta.propagate_until(t)
         self.steps += int(res[3])
-        if res[0] != hy.taylor_outcome.time_limit:
+        if res[0] != _time_limit():
             now = float(self._ta.time)
             finite = np.isfinite(now) and bool(np.all(np.isfinite(self._ta.state)))
             return self._failed(res[0], now if finite else start)

@@ -40,6 +40,7 @@ COMMANDS: tuple[str, ...] = (
     "gyrocompass.cli.simulate",
     "gyrocompass.cli.steady",
     "gyrocompass.cli.equations_cmd",
+    "gyrocompass.cli.approximate",
     "gyrocompass.cli.paper",
 )
 

@@ -1,0 +1,560 @@
+"""The second approximation (eqs. 22–23), averaging over the nutation, and eq. (24).
+
+The second approximation obeys the operator of the first with the quadratic terms of the
+expansion (:class:`~gyrocompass.analysis.approximation.Expansion`) as forcing,
+
+.. math::
+
+    M_0\\ddot q_2 + C\\dot q_2 + Kq_2 = f(t) = -N_2(y_1(t)),\\qquad
+    q_2(0) = \\dot q_2(0) = 0, \\qquad (22)\\text{–}(23)
+
+so its characteristic equation (24) is (16) again.  The first approximation
+:math:`x_1 = z e^{\\lambda_n t} + \\bar z e^{\\bar\\lambda_n t} + x_s(t)` (nutation
+plus the slowly moving nutation centre) makes :math:`f` a sum of a constant part, harmonics
+:math:`\\omega_0` (products of nutation and centre) and :math:`2\\omega_0`, and the
+combination frequencies with the slow roots.
+
+The mean drift
+--------------
+The paper averages :math:`f` and divides its constant part by the coefficient of the
+velocity term, :math:`(J_ec - H\\cos\\beta_0)\\langle\\dot\\alpha_2\\rangle =
+\\langle f_\\beta\\rangle`: the *gyroscopic balance* :math:`C\\langle\\dot q_2\\rangle =
+\\langle f\\rangle`.  That is the leading term, but not the whole second-order drift.
+Exactly, for the linear operator, the nutation centre
+:math:`q_c = q + C^{-1}M_0\\dot q` moves as :math:`\\dot q_c = C^{-1}(f - Kq)`: the
+stiffness acts on the *mean* of :math:`q_2`, and that mean is not zero -- switching on
+the oscillating parts of :math:`f` at :math:`t = 0` leaves the centre displaced by
+:math:`\\delta_2 = -2\\operatorname{Re}\\sum_\\mu(\\mu - A)^{-1}P_sBw_\\mu`
+(:math:`\\mu = \\lambda_n, 2\\lambda_n`; :math:`P_s` the slow spectral projector).
+Where the large terms of :math:`\\langle f\\rangle` cancel (they do identically for a
+free gyroscope), :math:`-C^{-1}K\\delta_2` is of the same order as what is left.  The
+complete second-order mean drift is the initial rate of the slow part of :math:`q_2`,
+
+.. math::
+
+    \\langle\\dot q_2\\rangle = \\Pi_q\\left(P_sB\\langle f\\rangle + A\\delta_2\\right),
+
+(:math:`\\Pi_q` the position rows), valid for times long against the nutation period
+and short against the slow (north-seeking) period.  The constant part of :math:`f` and
+the centre shift are both quadratic in the initial rates.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cache
+from typing import Any
+
+import numpy as np
+import sympy as sp
+from numpy.typing import ArrayLike, NDArray
+
+from gyrocompass.analysis import approximation as ap
+from gyrocompass.equations import derivation as dv
+from gyrocompass.model import Scenario
+
+# ---------------------------------------------------------------------------------------
+# Symbolic
+# ---------------------------------------------------------------------------------------
+
+#: The gyroscopic coefficient :math:`h = H\\cos\\beta_0 - B_1` (coefficient of
+#: :math:`\\dot\\beta_1` in the α equation) kept as one symbol in the means.
+h = sp.Symbol("h", real=True, nonzero=True)
+
+SMALL_NAMES = ("alpha_1", "beta_1", "alpha_1_dot", "beta_1_dot", "alpha_1_ddot", "beta_1_ddot")
+
+
+@dataclass(frozen=True)
+class SecondApproximationExpressions:
+    """Eqs. (22)–(23) as derived, at rest.
+
+    Attributes
+    ----------
+    mass, velocity, stiffness
+        The operator acting on :math:`(\\alpha_2, \\beta_2)`: the same matrices as in
+        (15).
+    rhs
+        The right-hand sides :math:`f = -N_2` (2×1) in the first-approximation
+        quantities :data:`~gyrocompass.analysis.approximation.SMALL`.
+    characteristic
+        (24) as derived: :math:`\\det(M_0\\lambda^2 + C\\lambda + K)`, the polynomial of
+        (16).
+    """
+
+    mass: sp.Matrix
+    velocity: sp.Matrix
+    stiffness: sp.Matrix
+    rhs: sp.Matrix
+    characteristic: sp.Poly
+
+
+@cache
+def second_approximation_expressions() -> SecondApproximationExpressions:
+    """The derived second-approximation system (22)–(23) and its determinant (24)."""
+    ex = ap.expansion().at_rest()
+    return SecondApproximationExpressions(
+        mass=ex.mass,
+        velocity=ex.velocity,
+        stiffness=ex.stiffness,
+        rhs=-ex.second,
+        characteristic=ap.first_approximation_expressions().characteristic,
+    )
+
+
+@dataclass(frozen=True)
+class MeanProductExpressions:
+    """Means over one nutation period of the products of the first approximation of a
+    spun-up rotor (the closed form (19)–(21) generalised to any :math:`\\beta_0`).
+
+    Attributes
+    ----------
+    matrix
+        :math:`\\langle y_iy_j\\rangle` (6×6) for :math:`y = (\\alpha_1, \\beta_1,
+        \\dot\\alpha_1, \\dot\\beta_1, \\ddot\\alpha_1, \\ddot\\beta_1)`, in
+        :math:`J_e, h, \\beta_0` and the initial rates :math:`\\dot\\alpha_0,
+        \\dot\\beta_0`.
+    """
+
+    matrix: sp.Matrix
+
+    def mean(self, x: str, y: str) -> sp.Expr:
+        """:math:`\\langle xy\\rangle` by the names of :data:`SMALL_NAMES`."""
+        return self.matrix[SMALL_NAMES.index(x), SMALL_NAMES.index(y)]
+
+
+@cache
+def mean_product_expressions() -> MeanProductExpressions:
+    """The means :math:`\\langle\\alpha_1^2\\rangle, \\langle\\dot\\alpha_1\\beta_1\\rangle,
+    \\dots` symbolically.
+
+    Notes
+    -----
+    With the stiffness neglected the first approximation is (see
+    :func:`~gyrocompass.analysis.approximation.closed_form`)
+
+    .. math::
+
+        \\alpha_1 = \\frac{\\dot\\alpha_0}{\\omega}\\sin\\omega t
+        + \\frac{J_e\\dot\\beta_0}{h}(\\cos\\omega t - 1),\\qquad
+        \\beta_1 = \\frac{\\dot\\beta_0}{\\omega}\\sin\\omega t
+        - \\frac{J_e\\cos^2\\beta_0\\,\\dot\\alpha_0}{h}(\\cos\\omega t - 1),
+
+    :math:`\\omega^2 = h^2/(J_e^2\\cos^2\\beta_0)`.  Each of the six quantities is
+    :math:`x_0 + x_c\\cos\\omega t + x_s\\sin\\omega t`, so
+    :math:`\\langle xy\\rangle = x_0y_0 + \\tfrac12(x_cy_c + x_sy_s)`.  At
+    :math:`\\beta_0 = 0`, :math:`h = H` these are the paper's means, e.g.
+    :math:`\\langle\\alpha_1^2\\rangle = \\tfrac{J_e^2}{2H^2}(\\dot\\alpha_0^2 +
+    3\\dot\\beta_0^2)`, :math:`\\langle\\dot\\alpha_1\\beta_1\\rangle =
+    -\\tfrac{J_e}{2H}(\\dot\\alpha_0^2 + \\dot\\beta_0^2)`.
+    """
+    w = sp.Symbol("omega", positive=True)
+    je, cb = dv.Je, sp.cos(ap.beta_0)
+    ad, bd = ap.alpha_rate_0, ap.beta_rate_0
+    qa, qb = je * bd / h, -je * cb**2 * ad / h
+    # (constant, cos, sin) of alpha_1, beta_1 and their first two derivatives.
+    rows = [
+        (-qa, qa, ad / w),
+        (-qb, qb, bd / w),
+        (0, ad, -w * qa),
+        (0, bd, -w * qb),
+        (0, -(w**2) * qa, -w * ad),
+        (0, -(w**2) * qb, -w * bd),
+    ]
+    w2 = h**2 / (je**2 * cb**2)
+
+    def mean(i: int, j: int) -> sp.Expr:
+        x, y = rows[i], rows[j]
+        e = sp.expand(x[0] * y[0] + (x[1] * y[1] + x[2] * y[2]) / 2)
+        e = e.subs(w**2, w2).subs(w**4, w2**2)
+        return sp.simplify(e)
+
+    return MeanProductExpressions(sp.Matrix(6, 6, mean))
+
+
+@dataclass(frozen=True)
+class AveragedDriftExpressions:
+    """The paper's averaged drift, symbolically, with the derived coefficients.
+
+    Attributes
+    ----------
+    constant_forcing
+        :math:`\\langle f\\rangle = -\\tfrac12\\sum_{ij}Q_{ij}\\langle y_iy_j\\rangle`
+        (2×1) for the α and β equations, with the means of
+        :func:`mean_product_expressions`; in :data:`~gyrocompass.analysis.approximation.PARAMETERS`
+        (reference rates zero), the initial rates and :data:`h`.
+    alpha_rate, beta_rate
+        The gyroscopic balance at rest (the paper's rule):
+        :math:`\\langle\\dot\\alpha_2\\rangle = -\\langle f_\\beta\\rangle/h`,
+        :math:`\\langle\\dot\\beta_2\\rangle = \\langle f_\\alpha\\rangle/h`, since the
+        velocity matrix at rest is :math:`\\begin{pmatrix}0 & h\\\\ -h & 0\\end{pmatrix}`.
+    gyroscopic
+        The expression :data:`h` stands for, :math:`H\\cos\\beta_0 - B_1`.
+    """
+
+    constant_forcing: sp.Matrix
+    alpha_rate: sp.Expr
+    beta_rate: sp.Expr
+    gyroscopic: sp.Expr
+
+
+@cache
+def averaged_drift_expressions() -> AveragedDriftExpressions:
+    """The mean drift rates by the paper's rule (constant part of the right-hand sides of
+    (22)–(23) over the velocity coefficient), symbolically."""
+    ex = ap.expansion().at_rest()
+    means = mean_product_expressions().matrix
+    forcing = []
+    for q in ex.hessians():
+        forcing.append(-sum(q[i, j] * means[i, j] for i in range(6) for j in range(6)) / 2)
+    f = sp.Matrix([sp.expand(x) for x in forcing])
+    return AveragedDriftExpressions(
+        constant_forcing=f,
+        alpha_rate=-f[1] / h,
+        beta_rate=f[0] / h,
+        gyroscopic=ex.velocity[0, 1],
+    )
+
+
+@cache
+def _paper_rule_numeric() -> Any:
+    e = averaged_drift_expressions()
+    args = (*ap.PARAMETERS, ap.alpha_rate_0, ap.beta_rate_0, h)
+    return sp.lambdify(args, [e.alpha_rate, e.beta_rate], modules="math")
+
+
+# ---------------------------------------------------------------------------------------
+# Numbers
+# ---------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, eq=False)
+class MeanProducts:
+    """Means over one nutation period of the products of the first approximation.
+
+    Attributes
+    ----------
+    matrix
+        :math:`\\langle y_iy_j\\rangle` (6×6) for :math:`y = (\\alpha_1, \\beta_1,
+        \\dot\\alpha_1, \\dot\\beta_1, \\ddot\\alpha_1, \\ddot\\beta_1)` (rad, rad/s,
+        rad/s²): the nutation part averaged, the nutation centre (slow part) taken at
+        :math:`t = 0`.
+    """
+
+    matrix: NDArray[np.float64]
+
+    def mean(self, x: str, y: str) -> float:
+        """:math:`\\langle xy\\rangle` by the names of :data:`SMALL_NAMES`."""
+        return float(self.matrix[SMALL_NAMES.index(x), SMALL_NAMES.index(y)])
+
+    def as_dict(self) -> dict[str, float]:
+        """``{"alpha_1*beta_1": ..., ...}`` for the 21 distinct products."""
+        out = {}
+        for i, x in enumerate(SMALL_NAMES):
+            for j in range(i, 6):
+                out[f"{x}*{SMALL_NAMES[j]}"] = float(self.matrix[i, j])
+        return out
+
+
+@dataclass(frozen=True, eq=False)
+class _SecondOrder:
+    means: MeanProducts
+    forcing: NDArray[np.float64]
+    balance: NDArray[np.float64]
+    centre_shift: NDArray[np.float64]
+    rate: NDArray[np.float64]
+
+
+class _Averager:
+    """The second-order mean drift as a function of the first approximation's initial
+    state, for one linearisation."""
+
+    def __init__(self, lin: ap.Linearisation) -> None:
+        self.lin = lin
+        self.a = lin.state_matrix
+        self.e = lin.acceleration_rows()
+        minv = np.linalg.inv(lin.mass)
+        # State forcing of a torque f: x' = Ax + B f.
+        self.b = np.vstack([np.zeros((2, 2)), minv])
+        split = ap.ModalSplit.of(self.a, np.zeros(4))
+        self.lam = split.nutation_root
+        self.ps = split.projector
+        # Orthonormal basis of the slow invariant subspace: (mu - A) is inverted on it
+        # alone, where it is regular (on the whole space mu = lambda_n is an eigenvalue).
+        u, _, _ = np.linalg.svd(self.ps)
+        self.basis = u[:, :2]
+        self.a_slow = self.basis.T @ self.a @ self.basis
+
+    def _forcing(self, u: NDArray[Any], v: NDArray[Any]) -> NDArray[Any]:
+        """:math:`-\\tfrac12(u^TQ_iv + v^TQ_iu)` for the two equations."""
+        q = self.lin.hessians
+        return np.array([-0.5 * (u @ q[i] @ v + v @ q[i] @ u) for i in range(2)])
+
+    def _slow_solve(self, mu: complex, y: NDArray[Any]) -> NDArray[np.complex128]:
+        coords = self.basis.T @ (self.ps @ y)
+        return self.basis @ np.linalg.solve(mu * np.eye(2) - self.a_slow, coords)
+
+    def second_order(self, x0: ArrayLike) -> _SecondOrder:
+        split = ap.ModalSplit.of(self.a, x0)
+        yz = self.e @ split.nutation
+        ys = self.e @ split.slow
+        means = np.outer(ys, ys) + 2.0 * np.real(np.outer(yz, yz.conj()))
+        q = self.lin.hessians
+        f0 = np.array([-0.5 * np.sum(q[i] * means) for i in range(2)])
+        w2 = self._forcing(yz, yz) / 2.0  # e^{2 lambda t}
+        w1 = self._forcing(yz, ys)  # e^{lambda t}
+        delta = -2.0 * np.real(
+            self._slow_solve(2.0 * self.lam, self.b @ w2) + self._slow_solve(self.lam, self.b @ w1)
+        )
+        rate = (self.a @ delta + self.ps @ (self.b @ f0))[:2]
+        balance = np.linalg.solve(self.lin.velocity, f0)
+        return _SecondOrder(
+            means=MeanProducts(means),
+            forcing=f0,
+            balance=balance,
+            centre_shift=delta[:2],
+            rate=np.real(rate),
+        )
+
+    def first_order(self, x0: ArrayLike) -> NDArray[np.float64]:
+        return ap.ModalSplit.of(self.a, x0).slow[2:]
+
+
+@dataclass(frozen=True, eq=False)
+class AveragedDrift:
+    """Mean drift rates of the spin axis from the successive approximations.
+
+    All rates in rad/s, α first.  "Second order" means quadratic in the initial rates
+    :math:`(\\dot\\alpha_0, \\dot\\beta_0)`; it is what averaging the second
+    approximation gives.
+
+    Attributes
+    ----------
+    corrected
+        Whether the expansion is about the steady precession (True) or about rest.
+    initial_rates
+        :math:`(\\dot\\alpha_0, \\dot\\beta_0)`.
+    reference_rates
+        The steady precession :math:`\\dot q_r` (zero when not corrected): the
+        zeroth-order drift.
+    means
+        :class:`MeanProducts` of the nutation started by the initial rates.
+    constant_forcing
+        :math:`\\langle f\\rangle` (α, β equations), N·m.
+    alpha_rate, beta_rate
+        The complete second-order mean drift :math:`\\langle\\dot q_2\\rangle` (see the
+        module notes).
+    alpha_rate_balance, beta_rate_balance
+        The gyroscopic balance :math:`C^{-1}\\langle f\\rangle` with the same means: the
+        paper's rule.
+    alpha_rate_paper_rule, beta_rate_paper_rule
+        The paper's procedure with the derived coefficients: means of the spun-up
+        nutation about rest (:func:`averaged_drift_expressions`).
+    centre_shift
+        :math:`\\delta_2`, rad: the second-order shift of the nutation centre.
+    first_order_alpha_rate, first_order_beta_rate
+        The drift linear in the initial rates: the stiffness acting on the centre
+        offset of the first approximation.
+    nutation_alpha_rate, nutation_beta_rate
+        The drift of a run minus that of the run from the same angles with zero
+        initial rates, as predicted (first plus second order, with the cross terms of
+        the precession's own nutation).
+    total_alpha_rate, total_beta_rate
+        The predicted mean drift of the run: reference + first + second order.
+    nutation_frequency
+        :math:`\\omega_0` of the operator used, rad/s.
+    """
+
+    corrected: bool
+    initial_rates: tuple[float, float]
+    reference_rates: tuple[float, float]
+    means: MeanProducts
+    constant_forcing: tuple[float, float]
+    alpha_rate: float
+    beta_rate: float
+    alpha_rate_balance: float
+    beta_rate_balance: float
+    alpha_rate_paper_rule: float
+    beta_rate_paper_rule: float
+    centre_shift: tuple[float, float]
+    first_order_alpha_rate: float
+    first_order_beta_rate: float
+    nutation_alpha_rate: float
+    nutation_beta_rate: float
+    total_alpha_rate: float
+    total_beta_rate: float
+    nutation_frequency: float
+
+
+def _pair(x: Sequence[float] | NDArray[Any]) -> tuple[float, float]:
+    return float(x[0]), float(x[1])
+
+
+def averaged_drift(scenario: Scenario, *, corrected: bool = True) -> AveragedDrift:
+    """The mean drift rates of ``scenario``'s spin axis by averaging (eqs. 22–23).
+
+    Parameters
+    ----------
+    scenario
+        Instrument, base motion (frozen at the start) and initial state.
+    corrected
+        Expand about the steady precession (default) or, as the paper, about rest.
+
+    Notes
+    -----
+    With :math:`x(\\nu) = (0, 0, \\nu - \\dot q_r)` the first approximation's initial
+    state for initial rates :math:`\\nu`, :math:`D_1` the first-order and :math:`D_2`
+    the second-order drift (quadratic form):
+
+    * ``alpha_rate`` = :math:`D_2(\\dot q_0)`,
+    * ``first_order_alpha_rate`` = :math:`D_1(\\dot q_0)`,
+    * ``nutation_alpha_rate`` = :math:`D_1(\\dot q_0) + D_2(x(\\dot q_0)) -
+      D_2(x(0))`,
+    * ``total_alpha_rate`` = :math:`\\dot\\alpha_r + D_1(x(\\dot q_0)) +
+      D_2(x(\\dot q_0))`.
+    """
+    fa = ap.first_approximation(scenario, corrected=corrected)
+    cond = fa.conditions
+    lin = fa.linearisation
+    av = _Averager(lin)
+    nu = np.array([0.0, 0.0, cond.alpha_rate, cond.beta_rate])
+    ref = np.array([0.0, 0.0, *lin.reference_rates])
+    second = av.second_order(nu)
+    run = av.second_order(nu - ref)
+    zero = av.second_order(-ref)
+    d1 = av.first_order(nu)
+    d1_run = av.first_order(nu - ref)
+    nutation = d1 + run.rate - zero.rate
+    total = np.array(lin.reference_rates) + d1_run + run.rate
+    rest = ap.Linearisation.at(cond)
+    paper = _paper_rule_numeric()(
+        *cond.values(), cond.alpha_rate, cond.beta_rate, rest.velocity[0, 1]
+    )
+    return AveragedDrift(
+        corrected=corrected,
+        initial_rates=(cond.alpha_rate, cond.beta_rate),
+        reference_rates=lin.reference_rates,
+        means=second.means,
+        constant_forcing=_pair(second.forcing),
+        alpha_rate=float(second.rate[0]),
+        beta_rate=float(second.rate[1]),
+        alpha_rate_balance=float(second.balance[0]),
+        beta_rate_balance=float(second.balance[1]),
+        alpha_rate_paper_rule=float(paper[0]),
+        beta_rate_paper_rule=float(paper[1]),
+        centre_shift=_pair(second.centre_shift),
+        first_order_alpha_rate=float(d1[0]),
+        first_order_beta_rate=float(d1[1]),
+        nutation_alpha_rate=float(nutation[0]),
+        nutation_beta_rate=float(nutation[1]),
+        total_alpha_rate=float(total[0]),
+        total_beta_rate=float(total[1]),
+        nutation_frequency=fa.nutation_frequency,
+    )
+
+
+# ---------------------------------------------------------------------------------------
+# The second approximation as a solution, and its frequencies
+# ---------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class CombinationFrequency:
+    """One exponent :math:`\\mu = \\lambda_i + \\lambda_j` of the forcing of the second
+    approximation (products of two first-approximation modes).
+
+    Attributes
+    ----------
+    label
+        Which modes: ``n`` the nutation root :math:`\\lambda_n`, ``n*`` its conjugate,
+        ``s1``, ``s2`` the slow roots.
+    exponent
+        :math:`\\mu`, 1/s.
+    """
+
+    label: str
+    exponent: complex
+
+    @property
+    def angular_frequency(self) -> float:
+        """:math:`|\\operatorname{Im}\\mu|`, rad/s."""
+        return abs(self.exponent.imag)
+
+
+@dataclass(frozen=True, eq=False)
+class SecondApproximation:
+    """The second approximation of a scenario.
+
+    Attributes
+    ----------
+    first
+        The first approximation it is built on.
+    characteristic
+        (24) as derived: the characteristic polynomial of the operator of (22)–(23),
+        which is that of (15), so its roots are those of (16) (of the operator used).
+    combination_frequencies
+        The exponents of the forcing: the constant part (:math:`\\lambda_n +
+        \\bar\\lambda_n`, slow + slow), the nutation harmonic (nutation + slow, resonant:
+        secular growth, a shift of the nutation frequency) and :math:`2\\omega_0`.
+    """
+
+    first: ap.FirstApproximation
+    characteristic: ap.Characteristic
+    combination_frequencies: tuple[CombinationFrequency, ...]
+
+    def evaluate(self, t: ArrayLike) -> ap.ApproximateMotion:
+        """:math:`q_0 + \\dot q_r t + q_1(t) + q_2(t)` at times ``t``.
+
+        Notes
+        -----
+        :math:`q_2` is solved exactly: the products :math:`P = x_1\\otimes x_1` obey the
+        linear system :math:`\\dot P = (A\\otimes I + I\\otimes A)P`, and
+        :math:`\\dot x_2 = Ax_2 + B\\,f(P)`, so :math:`(P, x_2)` is propagated by one
+        20×20 matrix exponential (no averaging, no truncation of harmonics).  The
+        products are those of the homogeneous first approximation (about the precession,
+        the response to the ramp of the reference is first order in the torque and its
+        products are left out).
+        """
+        tt = ap.times(t)
+        lin = self.first.linearisation
+        a_mat = lin.state_matrix
+        e = lin.acceleration_rows()
+        minv = np.linalg.inv(lin.mass)
+        quad = np.array([(-0.5 * e.T @ lin.hessians[i] @ e).ravel() for i in range(2)])
+        gen = np.zeros((20, 20))
+        eye = np.eye(4)
+        gen[:16, :16] = np.kron(a_mat, eye) + np.kron(eye, a_mat)
+        gen[16:, 16:] = a_mat
+        gen[18:20, :16] = minv @ quad
+        x0 = self.first.initial_state
+        z = ap.propagate(gen, np.concatenate([np.kron(x0, x0), np.zeros(4)]), tt)
+        first = self.first.evaluate(tt)
+        return ap.ApproximateMotion(
+            t=tt,
+            alpha=first.alpha + z[:, 16],
+            beta=first.beta + z[:, 17],
+            alpha_rate=first.alpha_rate + z[:, 18],
+            beta_rate=first.beta_rate + z[:, 19],
+        )
+
+
+def second_approximation(scenario: Scenario, *, corrected: bool = False) -> SecondApproximation:
+    """The second approximation (eqs. 22–24) of ``scenario``.
+
+    Parameters
+    ----------
+    scenario
+        Instrument, base motion (frozen at the start) and initial state.
+    corrected
+        Expand about the steady precession (True) or, as the paper, about rest.
+    """
+    fa = ap.first_approximation(scenario, corrected=corrected)
+    char = fa.operator_characteristic
+    roots = char.roots
+    labels = ("n", "n*", "s1", "s2")
+    combos = []
+    for i in range(4):
+        for j in range(i, 4):
+            combos.append(CombinationFrequency(f"{labels[i]}+{labels[j]}", roots[i] + roots[j]))
+    combos.sort(key=lambda cf: (cf.angular_frequency, cf.label))
+    return SecondApproximation(first=fa, characteristic=char, combination_frequencies=tuple(combos))

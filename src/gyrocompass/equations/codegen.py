@@ -15,8 +15,6 @@ regenerates it in memory and compares it with the committed file.
 
 from __future__ import annotations
 
-import os
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -24,6 +22,7 @@ import sympy as sp
 from sympy.printing.precedence import PRECEDENCE
 from sympy.printing.pycode import PythonCodePrinter
 
+from gyrocompass._files import atomic_write_text
 from gyrocompass.equations import derivation as d
 
 GENERATED = Path(__file__).with_name("_generated.py")
@@ -312,11 +311,7 @@ def generate_source() -> str:
 
 def write(path: Path = GENERATED) -> None:
     """Write the generated module atomically."""
-    text = generate_source()
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".gen-", suffix=".py")
-    with os.fdopen(fd, "w", encoding="utf-8") as fh:
-        fh.write(text)
-    os.replace(tmp, path)
+    atomic_write_text(path, generate_source())
 
 
 if __name__ == "__main__":

@@ -4,12 +4,11 @@ pint is used here and in the command line only: everything returned is in SI uni
 radians.
 """
 
+from gyrocompass._files import atomic_write_bytes, atomic_write_text
 from gyrocompass.io.errors import ScenarioError
 from gyrocompass.io.export import (
     CSV_COLUMNS,
     STATE_ORDER,
-    atomic_write_bytes,
-    atomic_write_text,
     to_json,
     trajectory_summary,
     trajectory_table,

@@ -10,14 +10,13 @@ from __future__ import annotations
 import io
 import json
 import math
-import os
-import secrets
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from gyrocompass._files import atomic_write_text
 from gyrocompass.io.scenario import scenario_to_dict
 from gyrocompass.solvers import Trajectory
 
@@ -32,30 +31,6 @@ CSV_COLUMNS = (
     "course_rad",
 )
 STATE_ORDER = ("alpha_rad", "beta_rad", "alpha_rate_rad_s", "beta_rate_rad_s")
-
-
-def atomic_write_bytes(path: str | Path, data: bytes) -> Path:
-    """Write ``data`` to ``path`` atomically (temporary file in the same directory, then
-    :func:`os.replace`); the parent directory must exist."""
-    target = Path(path)
-    # Exclusive create (not mkstemp) so the file gets the usual umask permissions.
-    tmp = target.with_name(f".{target.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
-    f = open(tmp, "xb")  # closed by the `with` below, before the replace
-    try:
-        with f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, target)
-    except BaseException:  # also Ctrl-C: never leave the temporary file behind
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return target
-
-
-def atomic_write_text(path: str | Path, text: str) -> Path:
-    """:func:`atomic_write_bytes` for UTF-8 text."""
-    return atomic_write_bytes(path, text.encode("utf-8"))
 
 
 def trajectory_table(trajectory: Trajectory) -> np.ndarray:

@@ -12,9 +12,8 @@ through pyplot, so importing this module changes no global matplotlib state.
 
 from __future__ import annotations
 
+import io
 import math
-import os
-import secrets
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -25,6 +24,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from numpy.typing import NDArray
 
+from gyrocompass._files import atomic_write_bytes
 from gyrocompass.model import InputError
 from gyrocompass.solvers import Trajectory
 
@@ -181,6 +181,13 @@ def trajectory_figure(trajectory: Trajectory, *, zoom_periods: int = 5) -> Figur
     return fig
 
 
+def save_png(fig: Figure, path: str | Path, *, dpi: int = 110) -> Path:
+    """Render ``fig`` as PNG and write it to ``path`` atomically; returns the path."""
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=dpi)
+    return atomic_write_bytes(path, buffer.getvalue())
+
+
 def plot_trajectory(trajectory: Trajectory, path: str | Path, *, zoom_periods: int = 5) -> Path:
     """Draw ``trajectory`` (see :func:`trajectory_figure`) and save it as a PNG at ``path``.
 
@@ -188,15 +195,5 @@ def plot_trajectory(trajectory: Trajectory, path: str | Path, *, zoom_periods: i
     :func:`os.replace`).  Returns the path written.
     """
     fig = trajectory_figure(trajectory, zoom_periods=zoom_periods)
-    target = Path(path)
-    # Exclusive create (not mkstemp) so the file gets the usual umask permissions.
-    tmp = target.with_name(f".{target.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
-    f = open(tmp, "xb")  # closed by the `with` below, before the replace
-    try:
-        with f:
-            fig.savefig(f, format="png", dpi=110)
-        os.replace(tmp, target)
-    except BaseException:  # also Ctrl-C: never leave the temporary file behind
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    target = save_png(fig, path)
     return target

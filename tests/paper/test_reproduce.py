@@ -45,3 +45,53 @@ def test_sign_slip_of_k_is_reported(reproduction: Reproduction) -> None:
     expected = sc.base.speed / sc.earth.radius * math.cos(sc.base.course)
     assert row.recomputed == pytest.approx(expected, rel=1e-12)
     assert row.verdict == "differs"
+
+
+def test_corrected_precession_matches_the_exact_drift_from_rest(
+    reproduction: Reproduction,
+) -> None:
+    # The zeroth-order torque's precession against the exact zero-rate run's slope over
+    # 0.5 s; the first approximation neglects terms of relative order J_e*omega0/H ~ 1e-8
+    # and the slope is measured to ~1e-7 relative (its quoted uncertainty).
+    row = reproduction.row("precession from the zeroth-order torque")
+    assert row.exact is not None and row.recomputed is not None
+    assert row.exact == pytest.approx(row.recomputed, rel=1e-5)
+    # The paper's homogeneous first approximation has no such drift.
+    assert reproduction.row("C_α1, drift of the first approximation").recomputed == 0.0
+
+
+@pytest.mark.parametrize(
+    "quantity",
+    ["⟨α̇2⟩ / α̇0², complete second order", "⟨α̇2⟩ / β̇0², complete second order"],
+)
+def test_complete_averaged_drift_matches_the_exact_drift(
+    reproduction: Reproduction, quantity: str
+) -> None:
+    row = reproduction.row(quantity)
+    assert row.exact is not None and row.recomputed is not None
+    runs = reproduction.runs
+    drift = runs.drift_alpha if "α̇0²" in quantity else runs.drift_beta
+    sigma = drift.alpha_even.uncertainty / 0.01**2
+    # The averaged drift neglects terms of relative order (J_e/H * rate)^2 ~ 1e-11 and
+    # ~1e-4 from the slow change of the nutation centre over the window (measured);
+    # allow that plus three measured standard deviations.
+    assert abs(row.recomputed - row.exact) < 3 * sigma + 1e-3 * abs(row.exact)
+
+
+def test_printed_drift_formula_is_not_reproduced(reproduction: Reproduction) -> None:
+    # Purpose: show that the paper's printed <alpha_2 dot> at beta0 = 0 is not the drift
+    # of the exact solution (it is several times larger).
+    row = reproduction.row("⟨α̇2⟩ / α̇0², paper's rule")
+    assert row.paper is not None and row.exact is not None
+    assert abs(row.paper / row.exact) > 2
+
+
+def test_report_is_written(reproduction: Reproduction, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    from gyrocompass.paper import write_report
+
+    files = write_report(reproduction, tmp_path)
+    text = files.markdown.read_text(encoding="utf-8")
+    assert "| quantity | eq. | paper |" in text
+    for fig in files.figures:
+        assert fig.stat().st_size > 10_000
+    assert len(files.figures) == 3

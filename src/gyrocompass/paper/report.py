@@ -2,12 +2,18 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
+from gyrocompass.analysis import approximation as ap
+from gyrocompass.analysis import averaging as av
 from gyrocompass.io import atomic_write_text
-from gyrocompass.paper.reproduce import Reproduction
+from gyrocompass.model import InitialState, Scenario
+from gyrocompass.paper.reproduce import NUTATION_RATE, Reproduction
 from gyrocompass.paper.table import Row
+from gyrocompass.plots import Curve, DriftCase, plot_approximations, plot_drifts
+from gyrocompass.solvers import simulate
 
 
 def format_value(x: float | None) -> str:
@@ -20,7 +26,9 @@ def format_value(x: float | None) -> str:
 
 def _rel(row: Row) -> str:
     rel = row.relative_difference
-    return "—" if rel is None else f"{rel:+.2%}"
+    if rel is None:
+        return "—"
+    return f"{rel:+.2%}" if math.isfinite(rel) else "printed 0"
 
 
 def markdown_table(rows: tuple[Row, ...] | list[Row]) -> str:
@@ -70,10 +78,82 @@ class ReportFiles:
     figures: tuple[Path, ...]
 
 
+#: Initial rate of the run shown against the approximations, rad/s: large enough that
+#: the second-order terms stand well above the integration error.
+FIGURE_RATE = 1.0
+
+
+def _approximation_figure(rep: Reproduction, path: Path, beta0: float) -> str:
+    """First and second approximations against an exact run with α̇0 = FIGURE_RATE."""
+    base = rep.scenario
+    sc = Scenario(
+        base.instrument,
+        base.base,
+        base.earth,
+        InitialState(base.initial.alpha, beta0, FIGURE_RATE, 0.0),
+        base.simulation,
+        base.name,
+    )
+    run = simulate(sc, duration=0.02, output_step=1e-5, tolerance=1e-15)
+    curves = {
+        "(19)-(21), paper's closed form": ap.closed_form(sc).evaluate(run.t),
+        "first approximation, corrected": ap.first_approximation(sc, corrected=True).evaluate(
+            run.t
+        ),
+        "second approximation, corrected": av.second_approximation(sc, corrected=True).evaluate(
+            run.t
+        ),
+    }
+    plot_approximations(
+        run.t,
+        Curve(run.alpha, run.beta),
+        {k: Curve(v.alpha, v.beta) for k, v in curves.items()},
+        path,
+        title=f"Paper's instrument and base, α0 = 0, β0 = {beta0:g} rad, "
+        f"α̇0 = {FIGURE_RATE:g} rad/s: approximations against the exact solution",
+    )
+    return path.name
+
+
+def _drift_figure(rep: Reproduction, path: Path) -> str:
+    cases = []
+    for label, drift in (("α̇0", rep.runs.drift_alpha), ("β̇0", rep.runs.drift_beta)):
+        for axis, sym in (("alpha", "⟨α̇2⟩"), ("beta", "⟨β̇2⟩")):
+            rows = [r for r in rep.rows if r.quantity.startswith(f"{sym} / {label}²")]
+            rule = next(r for r in rows if "paper's rule" in r.quantity)
+            full = next(r for r in rows if "complete" in r.quantity)
+            fit = getattr(drift, f"{axis}_even")
+            scale = NUTATION_RATE**2
+            predicted = {
+                "printed formula": rule.paper,
+                "paper's rule, recomputed": rule.recomputed,
+                "complete second order": full.recomputed,
+            }
+            cases.append(
+                DriftCase(
+                    f"{sym} for {label}",
+                    fit.slope / scale,
+                    fit.uncertainty / scale,
+                    {k: v for k, v in predicted.items() if v is not None},
+                )
+            )
+    plot_drifts(cases, path, title="Mean drift of the frames: predicted against measured")
+    return path.name
+
+
 def write_report(rep: Reproduction, directory: Path) -> ReportFiles:
     """Write ``report.md`` and its figures into ``directory``."""
     directory.mkdir(parents=True, exist_ok=True)
-    figures: dict[str, str] = {}
+    figures = {
+        "The first and second approximations against the exact α(t), β(t) at the paper's "
+        "α0 = β0 = 0 (the second-order terms vanish with sin β0: both errors are third "
+        "order)": _approximation_figure(rep, directory / "approximations.png", 0.0),
+        "The same with β0 = 0.3 rad, where the second approximation removes the "
+        "second-order error": _approximation_figure(
+            rep, directory / "approximations_tilted.png", 0.3
+        ),
+        "Measured against predicted mean drift rates": _drift_figure(rep, directory / "drift.png"),
+    }
     out = directory / "report.md"
     atomic_write_text(out, markdown(rep, figures))
     return ReportFiles(out, tuple(directory / p for p in figures.values()))

@@ -371,7 +371,7 @@ def _characteristic_rows(sc: Scenario) -> list[Row]:
             c24.coefficients[4],
             None,
             "N²·m²",
-            "as (16)",
+            "the derived (24) equals (16), whose constant term is A1·B3 − A3·B2",
         ),
         Row(
             "(24) slow root |λ1,2|",

@@ -1,5 +1,6 @@
 """Figures (matplotlib, Agg canvas, PNG). Plots only draw results; they compute no physics."""
 
+from gyrocompass.plots.comparison import Curve, DriftCase, plot_approximations, plot_drifts
 from gyrocompass.plots.trajectory import (
     SAMPLES_PER_PERIOD,
     AngleScale,
@@ -7,6 +8,7 @@ from gyrocompass.plots.trajectory import (
     angle_scale,
     nutation_period,
     plot_trajectory,
+    save_png,
     trajectory_figure,
     zoom_window,
 )
@@ -14,10 +16,15 @@ from gyrocompass.plots.trajectory import (
 __all__ = [
     "SAMPLES_PER_PERIOD",
     "AngleScale",
+    "Curve",
+    "DriftCase",
     "ZoomWindow",
     "angle_scale",
     "nutation_period",
+    "plot_approximations",
+    "plot_drifts",
     "plot_trajectory",
+    "save_png",
     "trajectory_figure",
     "zoom_window",
 ]

@@ -1,0 +1,125 @@
+"""Figures that compare approximate solutions and predicted drifts with the exact ones.
+
+The caller computes every curve and number; these functions only draw them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from numpy.typing import NDArray
+
+from gyrocompass.plots.trajectory import angle_scale, save_png
+
+
+@dataclass(frozen=True)
+class Curve:
+    """One solution sampled on the common time grid: α(t) and β(t) in rad."""
+
+    alpha: NDArray[np.float64]
+    beta: NDArray[np.float64]
+
+
+def plot_approximations(
+    t: NDArray[np.float64],
+    exact: Curve,
+    approximations: Mapping[str, Curve],
+    path: str | Path,
+    *,
+    title: str = "",
+) -> Path:
+    """α(t), β(t) of the exact solution and of each approximation (top), and the
+    approximations' errors against the exact solution (bottom, logarithmic)."""
+    fig = Figure(figsize=(11, 7.5), layout="constrained")
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(2, 2, sharex=True)
+    scale = angle_scale(exact.alpha, exact.beta)
+    ms = 1e3 * t
+    for col, name in enumerate(("alpha", "beta")):
+        top, bottom = axes[0, col], axes[1, col]
+        ref = getattr(exact, name)
+        top.plot(ms, ref / scale.per_unit, color="black", lw=2.2, label="exact")
+        errors = {
+            label: np.abs(getattr(curve, name) - ref) / scale.per_unit
+            for label, curve in approximations.items()
+        }
+        # Errors start at zero (same initial state): show twelve decades below the largest.
+        floor = 1e-12 * max((float(e.max()) for e in errors.values()), default=1.0) or 1e-300
+        for label, curve in approximations.items():
+            top.plot(ms, getattr(curve, name) / scale.per_unit, lw=1.0, label=label)
+            bottom.semilogy(ms, np.maximum(errors[label], floor), lw=0.9, label=label)
+        bottom.set_ylim(bottom=floor)
+        symbol = "α" if name == "alpha" else "β"
+        top.set_ylabel(f"{symbol}, {scale.unit}")
+        bottom.set_ylabel(f"|{symbol} − exact|, {scale.unit}")
+        bottom.set_xlabel("time, ms")
+        top.grid(alpha=0.3)
+        bottom.grid(alpha=0.3, which="both")
+    axes[0, 0].legend(fontsize=8, loc="best")
+    axes[1, 0].legend(fontsize=8, loc="best")
+    if title:
+        fig.suptitle(title, fontsize=11)
+    return save_png(fig, path)
+
+
+@dataclass(frozen=True)
+class DriftCase:
+    """Drift rates of one case, rad/s: the measured value with its uncertainty and the
+    predictions to set beside it (name -> value)."""
+
+    label: str
+    measured: float
+    uncertainty: float
+    predicted: Mapping[str, float]
+
+
+def plot_drifts(cases: Sequence[DriftCase], path: str | Path, *, title: str = "") -> Path:
+    """|drift| of each case on a logarithmic axis: the measured value with its error bar
+    and each prediction; hollow markers are negative values."""
+    fig = Figure(figsize=(10, 0.6 * len(cases) + 2.2), layout="constrained")
+    FigureCanvasAgg(fig)
+    ax = fig.subplots()
+    names = sorted({name for case in cases for name in case.predicted})
+    markers = "sD^v<>"
+    for i, case in enumerate(cases):
+        y = len(cases) - 1 - i
+        neg = case.measured < 0
+        ax.errorbar(
+            abs(case.measured),
+            y,
+            xerr=case.uncertainty,
+            fmt="o",
+            color="black",
+            mfc="white" if neg else "black",
+            ms=8,
+            label="exact" if i == 0 else None,
+        )
+        for j, name in enumerate(names):
+            value = case.predicted.get(name)
+            if value is None or value == 0.0:
+                continue
+            ax.plot(
+                abs(value),
+                y + 0.12 * (j + 1),
+                markers[j % len(markers)],
+                color=f"C{j}",
+                mfc="white" if value < 0 else f"C{j}",
+                ms=7,
+                label=name if i == 0 else None,
+            )
+    ax.set_xscale("log")
+    ax.set_yticks(range(len(cases)), [c.label for c in reversed(cases)])
+    ax.set_xlabel(
+        "|mean drift rate| per unit initial rate squared, rad/s per (rad/s)²"
+        "  (hollow: negative)"
+    )
+    ax.grid(alpha=0.3, which="both", axis="x")
+    ax.legend(fontsize=8, loc="best")
+    if title:
+        ax.set_title(title, fontsize=11)
+    return save_png(fig, path)

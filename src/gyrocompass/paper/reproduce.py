@@ -426,7 +426,7 @@ def _constants_rows(sc: Scenario, runs: ExactRuns) -> list[Row]:
             cf.C_beta0,
             centre_beta / NUTATION_RATE,
             "s",
-            "J_e cos²β0/h",
+            "J_e cos²β0/h; the printed 2.75e-4 is the rounded 1.19e-4/0.433",
         ),
         Row(
             "C_α1, drift of the first approximation",

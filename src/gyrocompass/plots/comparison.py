@@ -115,8 +115,7 @@ def plot_drifts(cases: Sequence[DriftCase], path: str | Path, *, title: str = ""
     ax.set_xscale("log")
     ax.set_yticks(range(len(cases)), [c.label for c in reversed(cases)])
     ax.set_xlabel(
-        "|mean drift rate| per unit initial rate squared, rad/s per (rad/s)²"
-        "  (hollow: negative)"
+        "|mean drift rate| per unit initial rate squared, rad/s per (rad/s)²  (hollow: negative)"
     )
     ax.grid(alpha=0.3, which="both", axis="x")
     ax.legend(fontsize=8, loc="best")

@@ -49,33 +49,14 @@ import scipy
 
 from gyrocompass.equations import System
 from gyrocompass.equations import _generated as gen
-from gyrocompass.model import (
-    BaseMotion,
-    Earth,
-    Gyrocompass,
-    Harmonic,
-    InitialState,
-    Leg,
-    Rotor,
-    Scenario,
-)
+from gyrocompass.model import Harmonic, InitialState, Leg, Scenario
+from gyrocompass.paper import example
 from gyrocompass.solvers import Trajectory, simulate
-
-RPM = 2.0 * math.pi / 60.0
 
 
 def paper_scenario() -> Scenario:
-    rotor = Rotor.cylinder(0.03, 0.02, 20000.0 * RPM, mass=0.46)
-    base = BaseMotion(
-        latitude=math.radians(60.0),
-        speed=100.0 / 3.6,
-        course=math.radians(30.0),
-        acceleration=(1.0, 1.0, 0.0),
-        coriolis=False,
-    )
-    return Scenario(
-        Gyrocompass(rotor, 1e-4), base, Earth.preset("paper"), InitialState(alpha_rate=0.01)
-    )
+    """The paper's example with the nutation excited (initial azimuth rate 0.01 rad/s)."""
+    return example.paper_scenario(InitialState(alpha_rate=0.01))
 
 
 def voyage_scenario(sc: Scenario) -> Scenario:

@@ -11,51 +11,53 @@ import numpy as np
 import pytest
 
 from gyrocompass import (
-    BaseMotion,
-    Earth,
     Gyrocompass,
     InitialState,
     InputError,
     Leg,
-    Rotor,
     Scenario,
     base_kinematics,
     simulate,
 )
 from gyrocompass.analysis import equilibrium
 from gyrocompass.model import Harmonic
+from gyrocompass.paper import example
 
 EPS = np.finfo(float).eps
-RPM = 2.0 * math.pi / 60.0
 
 
-def instrument(offset: float = 1e-4, je_factor: float = 1.0) -> Gyrocompass:
-    """The paper's rotor (steel cylinder r = 3 cm, h = 2 cm, 0.46 kg, 20 000 rpm);
-    ``je_factor`` scales J_e with H kept."""
-    rotor = Rotor.cylinder(0.03, 0.02, 20000.0 * RPM, mass=0.46)
+def instrument(offset: float = example.OFFSET, je_factor: float = 1.0) -> Gyrocompass:
+    """The paper's instrument with the pendulum offset ``offset``; ``je_factor`` scales
+    J_e with H kept."""
+    inst = example.paper_instrument()
+    rotor = inst.rotor
     if je_factor != 1.0:
         rotor = replace(rotor, equatorial_inertia=je_factor * rotor.equatorial_inertia)
-    return Gyrocompass(rotor, offset)
+    return replace(inst, rotor=rotor, offset=offset)
 
 
 def scenario(
     *,
-    latitude: float = 60.0,
-    speed: float = 100.0 / 3.6,
-    course: float = 30.0,
+    latitude: float = example.LATITUDE_DEG,
+    speed: float = example.SPEED_KMH * example.KMH,
+    course: float = example.COURSE_DEG,
     acceleration: tuple[float, float, float] = (0.0, 0.0, 0.0),
     coriolis: bool = False,
-    offset: float = 1e-4,
+    offset: float = example.OFFSET,
     je_factor: float = 1.0,
 ) -> Scenario:
-    base = BaseMotion(
+    """The paper's example with the given changes (angles in degrees, speed in m/s); by
+    default without its base acceleration."""
+    sc = example.paper_scenario()
+    base = replace(
+        sc.base,
         latitude=math.radians(latitude),
         speed=speed,
         course=math.radians(course),
         acceleration=acceleration,
         coriolis=coriolis,
     )
-    return Scenario(instrument(offset, je_factor), base, Earth.preset("paper"))
+    return replace(sc, instrument=instrument(offset, je_factor), base=base)
 
 
 def numbers(sc: Scenario) -> dict[str, float]:

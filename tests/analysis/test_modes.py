@@ -12,43 +12,42 @@ import pytest
 import scipy.linalg
 import sympy as sp
 
-from gyrocompass import (
-    BaseMotion,
-    Earth,
-    Gyrocompass,
-    InitialState,
-    Rotor,
-    Scenario,
-    simulate,
-)
+from gyrocompass import BaseMotion, Earth, Gyrocompass, InitialState, Rotor, Scenario, simulate
 from gyrocompass.analysis import modes
 from gyrocompass.analysis._linearise import Conditions, state_matrix
 from gyrocompass.equations import derivation as dv
+from gyrocompass.paper import example
 
 EPS = np.finfo(float).eps
-RPM = 2.0 * math.pi / 60.0
 
 
 def scenario(
     *,
-    latitude: float = 60.0,
-    speed: float = 100.0 / 3.6,
-    course: float = 30.0,
+    latitude: float = example.LATITUDE_DEG,
+    speed: float = example.SPEED_KMH * example.KMH,
+    course: float = example.COURSE_DEG,
     acceleration: tuple[float, float, float] = (0.0, 0.0, 0.0),
     coriolis: bool = False,
-    offset: float = 1e-4,
+    offset: float = example.OFFSET,
     earth: Earth | None = None,
 ) -> Scenario:
-    """The paper's rotor (steel cylinder r = 3 cm, h = 2 cm, 0.46 kg, 20 000 rpm)."""
-    rotor = Rotor.cylinder(0.03, 0.02, 20000.0 * RPM, mass=0.46)
-    base = BaseMotion(
+    """The paper's example with the given changes (angles in degrees, speed in m/s); by
+    default without its base acceleration."""
+    sc = example.paper_scenario()
+    base = replace(
+        sc.base,
         latitude=math.radians(latitude),
         speed=speed,
         course=math.radians(course),
         acceleration=acceleration,
         coriolis=coriolis,
     )
-    return Scenario(Gyrocompass(rotor, offset), base, earth or Earth.preset("paper"))
+    return replace(
+        sc,
+        instrument=replace(sc.instrument, offset=offset),
+        base=base,
+        earth=earth or sc.earth,
+    )
 
 
 def exact_linear_roots(sc: Scenario, beta: float) -> tuple[float, float]:

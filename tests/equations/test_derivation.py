@@ -28,6 +28,7 @@ from numpy.typing import NDArray
 from gyrocompass.equations import _generated as gen
 from gyrocompass.equations import codegen
 from gyrocompass.equations import derivation as d
+from gyrocompass.paper.example import paper_scenario
 
 Array = NDArray[np.complex128]
 STEP = 1e-30  # complex step: no subtractive cancellation, any tiny step is exact
@@ -45,9 +46,14 @@ class Params:
 # O(1) parameters make every term of the equations count; the paper's rotor (20000 rpm,
 # H/Je ~ 3.6e3 1/s) checks the same identities where the gyroscopic terms dominate.
 UNIT = Params(je=0.7, j0=1.1, H=2.3, ml=0.4, g=9.81)
-_JE = 0.25 * 0.46 * (0.03**2 + 0.02**2 / 3.0)
-_J0 = 0.5 * 0.46 * 0.03**2
-PAPER = Params(je=_JE, j0=_J0, H=_J0 * 20000.0 * 2.0 * math.pi / 60.0, ml=0.46e-4, g=9.81)
+_PAPER = paper_scenario()
+PAPER = Params(
+    je=_PAPER.instrument.equatorial_inertia,
+    j0=_PAPER.instrument.rotor.axial_inertia,
+    H=_PAPER.instrument.angular_momentum,
+    ml=_PAPER.instrument.pendulosity,
+    g=_PAPER.earth.gravity,
+)
 
 
 @dataclass(frozen=True)

@@ -27,15 +27,8 @@ from scipy.integrate import solve_ivp
 
 from gyrocompass.equations import _generated as gen
 from gyrocompass.equations import base_kinematics
-from gyrocompass.model import (
-    BaseMotion,
-    Earth,
-    Gyrocompass,
-    Harmonic,
-    Leg,
-    Rotor,
-    Scenario,
-)
+from gyrocompass.model import BaseMotion, Earth, Harmonic, Leg, Scenario
+from gyrocompass.paper.example import paper_instrument
 
 STEP = 1e-30  # complex step
 
@@ -252,8 +245,7 @@ def test_acceleration_from_positions_of_an_integrated_track() -> None:
 
 
 def _scenario(base: BaseMotion) -> Scenario:
-    rotor = Rotor.cylinder(0.03, 0.02, 2094.0, mass=0.46)
-    return Scenario(Gyrocompass(rotor, 1e-4), base, Earth.preset("wgs84"))
+    return Scenario(paper_instrument(), base, Earth.preset("wgs84"))
 
 
 def test_base_kinematics_of_a_voyage_with_vibration() -> None:

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from gyrocompass import BaseMotion, Gyrocompass, Rotor, Scenario, SimulationSettings, Trajectory
+from gyrocompass import BaseMotion, Scenario, SimulationSettings, Trajectory
 from gyrocompass.io import (
     CSV_COLUMNS,
     atomic_write_text,
@@ -21,12 +21,13 @@ from gyrocompass.io import (
     write_csv,
     write_summary_json,
 )
+from gyrocompass.paper.example import paper_instrument
 
 
 def synthetic(n: int = 50) -> Trajectory:
     """A trajectory with awkward floats (no integration: export must not care)."""
     scenario = Scenario(
-        instrument=Gyrocompass(Rotor.cylinder(0.03, 0.02, 2094.0, mass=0.46), 1e-4),
+        instrument=paper_instrument(),
         base=BaseMotion(latitude=1.0, speed=7.5, course=0.5),
         simulation=SimulationSettings(duration=1.0, output_step=1.0 / 3.0),
         name="synthetic",

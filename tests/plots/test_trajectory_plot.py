@@ -10,16 +10,14 @@ import numpy as np
 import pytest
 
 from gyrocompass import (
-    BaseMotion,
-    Gyrocompass,
     InitialState,
     InputError,
-    Rotor,
     Scenario,
     SimulationSettings,
     Trajectory,
     simulate,
 )
+from gyrocompass.paper import example
 from gyrocompass.plots import (
     angle_scale,
     nutation_period,
@@ -28,23 +26,10 @@ from gyrocompass.plots import (
     zoom_window,
 )
 
-RPM = 2.0 * math.pi / 60.0
-
 
 def paper_scenario() -> Scenario:
-    return Scenario(
-        instrument=Gyrocompass(Rotor.cylinder(0.03, 0.02, 20000.0 * RPM, mass=0.46), 1e-4),
-        base=BaseMotion(
-            latitude=math.radians(60.0),
-            speed=100.0 / 3.6,
-            course=math.radians(30.0),
-            acceleration=(1.0, 1.0, 0.0),
-            coriolis=False,
-        ),
-        initial=InitialState(alpha_rate=0.01),
-        simulation=SimulationSettings(duration=0.02),
-        name="paper",
-    )
+    """The paper's example with the nutation excited, over 0.02 s."""
+    return example.paper_scenario(InitialState(alpha_rate=0.01), SimulationSettings(duration=0.02))
 
 
 def synthetic(step: float, duration: float, *, voyage: bool = False) -> Trajectory:
@@ -52,7 +37,7 @@ def synthetic(step: float, duration: float, *, voyage: bool = False) -> Trajecto
     scenario = paper_scenario()
     t = np.arange(0.0, duration + step / 2, step)
     w = 2.0 * math.pi / nutation_period_of(scenario)
-    course = np.full_like(t, math.radians(30.0))
+    course = np.full_like(t, scenario.base.course)
     if voyage:
         course = course + np.minimum(t, 1.0) * math.radians(90.0)
     return Trajectory(
@@ -61,8 +46,8 @@ def synthetic(step: float, duration: float, *, voyage: bool = False) -> Trajecto
         beta=3e-6 * (1.0 - np.cos(w * t)),
         alpha_rate=3e-6 * w * np.cos(w * t),
         beta_rate=3e-6 * w * np.sin(w * t),
-        latitude=np.full_like(t, math.radians(60.0)),
-        speed=np.full_like(t, 100.0 / 3.6),
+        latitude=np.full_like(t, scenario.base.latitude),
+        speed=np.full_like(t, scenario.base.speed),
         course=course,
         scenario=scenario,
         solver="taylor",
@@ -78,9 +63,9 @@ def synthetic(step: float, duration: float, *, voyage: bool = False) -> Trajecto
 
 def nutation_period_of(s: Scenario) -> float:
     # Written out from the cylinder's dimensions, independently of the model's properties.
-    m, r, h = 0.46, 0.03, 0.02
+    m, r, h = example.MASS, example.RADIUS, example.HEIGHT
     je, j0 = 0.25 * m * (r * r + h * h / 3.0), 0.5 * m * r * r
-    return 2.0 * math.pi * je / (j0 * 20000.0 * RPM)
+    return 2.0 * math.pi * je / (j0 * example.SPIN_RPM * example.RPM)
 
 
 def test_nutation_period_of_the_paper_instrument() -> None:

@@ -15,20 +15,15 @@ gyroscopic coupling.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
 from numpy.typing import NDArray
 
 from gyrocompass.equations import System, base_kinematics
-from gyrocompass.model import (
-    BaseMotion,
-    Earth,
-    Gyrocompass,
-    InitialState,
-    Rotor,
-    Scenario,
-)
+from gyrocompass.model import BaseMotion, Earth, InitialState, Scenario
+from gyrocompass.paper.example import paper_instrument
 from gyrocompass.solvers import simulate
 from gyrocompass.solvers.reference import ScipyStepper
 from gyrocompass.solvers.taylor import TaylorStepper
@@ -58,7 +53,7 @@ def momentum(y0: tuple[float, ...], w0: NDArray, je: float, H: float) -> NDArray
 
 
 # The paper's rotor without its pendulum (l = 0).
-INSTRUMENT = Gyrocompass(Rotor.cylinder(0.03, 0.02, 20000.0 * 2.0 * math.pi / 60.0, mass=0.46), 0.0)
+INSTRUMENT = replace(paper_instrument(), offset=0.0)
 JE, H = INSTRUMENT.equatorial_inertia, INSTRUMENT.angular_momentum
 
 

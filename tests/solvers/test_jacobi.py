@@ -17,7 +17,7 @@ import pytest
 
 from gyrocompass.equations import _generated as gen
 from gyrocompass.equations import base_kinematics
-from gyrocompass.model import Gyrocompass, InitialState, Rotor, Scenario
+from gyrocompass.model import InitialState, Rotor, Scenario
 from gyrocompass.solvers import Trajectory, simulate
 
 DURATION = 0.5
@@ -90,9 +90,9 @@ def test_the_jacobi_check_sees_a_wrong_equation(paper_scenario: Scenario) -> Non
     the bound: the check is not blind.  (h is evaluated with the true H.)"""
     rotor = paper_scenario.instrument.rotor
     wrong = Rotor(
-        rotor.axial_inertia * (1 + 1e-4), rotor.equatorial_inertia, rotor.spin_rate, mass=0.46
+        rotor.axial_inertia * (1 + 1e-4), rotor.equatorial_inertia, rotor.spin_rate, mass=rotor.mass
     )
-    sc_wrong = replace(paper_scenario, instrument=Gyrocompass(wrong, 1e-4))
+    sc_wrong = replace(paper_scenario, instrument=replace(paper_scenario.instrument, rotor=wrong))
     tr = simulate(sc_wrong, duration=0.05, tolerance=1e-14, output_step=1e-4)
     h = _jacobi(paper_scenario, (tr.alpha, tr.beta, tr.alpha_rate, tr.beta_rate))
     assert np.max(np.abs(h - h[0])) > 100 * _bound(paper_scenario, 1e-14, 0.05)

@@ -45,7 +45,7 @@ from __future__ import annotations
 import cmath
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields
 from functools import cache
 from typing import Any, Literal
 
@@ -54,9 +54,8 @@ import scipy.linalg as sla
 import sympy as sp
 from numpy.typing import ArrayLike, NDArray
 
-from gyrocompass.equations import base_kinematics
+from gyrocompass.analysis._linearise import Conditions as FrozenConditions
 from gyrocompass.equations import derivation as dv
-from gyrocompass.equations.system import is_steady
 from gyrocompass.model import InputError, Scenario
 
 # ---------------------------------------------------------------------------------------
@@ -363,61 +362,45 @@ def _numeric() -> _Numeric:
 
 
 @dataclass(frozen=True)
-class Conditions:
-    """The numbers the expansion is evaluated at.
+class Conditions(FrozenConditions):
+    """The numbers the expansion is evaluated at: the frozen base conditions of
+    :class:`gyrocompass.analysis._linearise.Conditions` and the expansion point.
 
     Attributes
     ----------
-    je, h, ml, g
-        :math:`J_e` (kg·m²), :math:`H` (N·m·s), :math:`ml` (kg·m), :math:`g` (m/s²).
     rates
         :math:`\\boldsymbol\\omega_0` (east, north, up), rad/s, at the start of the voyage.
     acceleration
         :math:`\\mathbf a` (east, north, up), m/s², harmonics left out.
+    je, h, ml, g
+        :math:`J_e` (kg·m²), :math:`H` (N·m·s), :math:`ml` (kg·m), :math:`g` (m/s²).
+    steady
+        True if the base motion is steady; otherwise the conditions are those at the
+        start, frozen (the paper's constant :math:`v, K, \\varphi`).
     alpha, beta
         The expansion point :math:`(\\alpha_0, \\beta_0)`, rad.
     alpha_rate, beta_rate
         The initial rates :math:`(\\dot\\alpha_0, \\dot\\beta_0)` of eq. (7), rad/s.
-    steady
-        True if the base motion is steady; otherwise the conditions are those at the
-        start, frozen (the paper's constant :math:`v, K, \\varphi`).
     """
 
-    je: float
-    h: float
-    ml: float
-    g: float
-    rates: tuple[float, float, float]
-    acceleration: tuple[float, float, float]
     alpha: float
     beta: float
     alpha_rate: float
     beta_rate: float
-    steady: bool
 
     @classmethod
     def of(cls, scenario: Scenario) -> Conditions:
         """The conditions at the start of ``scenario`` (harmonic accelerations, whose mean
-        is zero, and the rate derivatives of turns and speed changes left out)."""
-        if not isinstance(scenario, Scenario):
-            raise InputError(
-                f"scenario must be a gyrocompass.Scenario; got {type(scenario).__name__}"
-            )
-        quiet = replace(scenario, base=replace(scenario.base, harmonics=()))
-        kin = base_kinematics(quiet)
-        inst, init = scenario.instrument, scenario.initial
+        is zero, and the rate derivatives of turns and speed changes left out), expanded
+        about its initial state."""
+        frozen = FrozenConditions.of(scenario)
+        init = scenario.initial
         return cls(
-            je=inst.equatorial_inertia,
-            h=inst.angular_momentum,
-            ml=inst.pendulosity,
-            g=scenario.earth.gravity,
-            rates=kin.rates,
-            acceleration=kin.acceleration,
+            **{f.name: getattr(frozen, f.name) for f in fields(FrozenConditions)},
             alpha=init.alpha,
             beta=init.beta,
             alpha_rate=init.alpha_rate,
             beta_rate=init.beta_rate,
-            steady=is_steady(scenario),
         )
 
     def values(

@@ -1,6 +1,51 @@
-"""Analysis of the equations of motion: steady position, small oscillations, and more."""
+"""Analysis of the equations of motion: steady position, small oscillations, the paper's
+successive approximations and averaging, and drift measured on the exact solution.
+
+The successive approximations derive their expansions with SymPy; they are imported on
+first use, so that ``import gyrocompass`` stays light.
+"""
+
+from importlib import import_module
+from typing import Any
 
 from gyrocompass.analysis.equilibrium import Equilibrium, equilibrium
 from gyrocompass.analysis.modes import Modes, modes
 
-__all__ = ["Equilibrium", "Modes", "equilibrium", "modes"]
+_LAZY = {
+    "first_approximation": "gyrocompass.analysis.approximation",
+    "closed_form": "gyrocompass.analysis.approximation",
+    "FirstApproximation": "gyrocompass.analysis.approximation",
+    "ClosedForm": "gyrocompass.analysis.approximation",
+    "second_approximation": "gyrocompass.analysis.averaging",
+    "averaged_drift": "gyrocompass.analysis.averaging",
+    "SecondApproximation": "gyrocompass.analysis.averaging",
+    "AveragedDrift": "gyrocompass.analysis.averaging",
+    "exact_drift": "gyrocompass.analysis.drift",
+    "approximate_drift": "gyrocompass.analysis.drift",
+    "DriftMeasurement": "gyrocompass.analysis.drift",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        return getattr(import_module(_LAZY[name]), name)
+    raise AttributeError(f"module 'gyrocompass.analysis' has no attribute {name!r}")
+
+
+__all__ = [
+    "AveragedDrift",
+    "ClosedForm",
+    "DriftMeasurement",
+    "Equilibrium",
+    "FirstApproximation",
+    "Modes",
+    "SecondApproximation",
+    "approximate_drift",
+    "averaged_drift",
+    "closed_form",
+    "equilibrium",
+    "exact_drift",
+    "first_approximation",
+    "modes",
+    "second_approximation",
+]

@@ -47,8 +47,9 @@ import heyoka as hy
 import numpy as np
 import scipy
 
-from gyrocompass.equations import System
+from gyrocompass.equations import PARAMETERS, System
 from gyrocompass.equations import _generated as gen
+from gyrocompass.equations import rhs as system_rhs
 from gyrocompass.model import Harmonic, InitialState, Leg, Scenario
 from gyrocompass.paper import example
 from gyrocompass.solvers import Trajectory, simulate
@@ -187,14 +188,28 @@ def matched_ratio(points: list[Point], error: float) -> float | None:
 # The generated form, compiled directly (same system, same integrator options).
 
 
-def load_previous_form() -> Callable[..., Any]:
+def _previous_module() -> Any:
     path = Path(__file__).with_name("previous_form.py")
     spec = importlib.util.spec_from_file_location("previous_form", path)
     assert spec is not None and spec.loader is not None
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    acc: Callable[..., Any] = module.accelerations
+    return module
+
+
+def load_previous_form() -> Callable[..., Any]:
+    acc: Callable[..., Any] = _previous_module().accelerations
     return acc
+
+
+def voyage_integrator(sc: Scenario, rhs: Callable[..., Any], tol: float, n: int) -> Any:
+    """The 7-state voyage system of ``sc`` with the right-hand side ``rhs`` (the
+    signature of :func:`gyrocompass.equations.system.rhs`) reading ``n`` parameters."""
+    system = System.of(sc)
+    y = hy.make_vars(*system.states)
+    p = [hy.par[i] for i in range(n)]
+    sys_ = list(zip(y, rhs(hy, hy.time, y, p, system.layout), strict=True))
+    return hy.taylor_adaptive(sys_, [0.0] * len(y), pars=[0.0] * n, tol=tol)
 
 
 def steady_integrator(acc: Callable[..., Any], tol: float, **options: Any) -> Any:
@@ -221,10 +236,17 @@ def series_products(ta: Any) -> int:
 
 
 def time_direct(
-    tas: dict[str, Any], sc: Scenario, duration: float, grid: np.ndarray | None, repeats: int
+    tas: dict[str, Any],
+    sc: Scenario,
+    duration: float,
+    grid: np.ndarray | None,
+    repeats: int,
+    pars: list[float] | None = None,
 ) -> tuple[dict[str, Timing], dict[str, np.ndarray], dict[str, int]]:
     system = System.of(sc)
-    y0, pars = system.initial_state(sc), system.parameters(sc)
+    y0 = system.initial_state(sc)
+    if pars is None:
+        pars = system.parameters(sc)
     finals: dict[str, np.ndarray] = {}
     steps: dict[str, int] = {}
 
@@ -234,7 +256,7 @@ def time_direct(
         def run() -> float:
             ta.time = 0.0
             ta.state[:] = y0
-            ta.pars[:] = pars
+            ta.pars[:] = pars[: len(ta.pars)]
             start = time.perf_counter()
             res = ta.propagate_until(duration) if grid is None else ta.propagate_grid(grid)
             wall = time.perf_counter() - start
@@ -475,6 +497,37 @@ def main(argv: list[str] | None = None) -> None:
     )
     print("5. Longer runs and the voyage system (heyoka)")
     print(table(["run", "wall", "us/period", "notes"], rows))
+
+    # The voyage system's two forms side by side, on the turn leg (propagate_until).
+    turn_rate = voyage.base.legs[1].turn_rate
+    assert turn_rate is not None
+    turn_pars = System.of(voyage).parameters(voyage, 0.0, turn_rate)
+    n_previous = len(PARAMETERS) + 3 * len(voyage.base.harmonics)
+    tas = {
+        "previous": voyage_integrator(voyage, _previous_module().voyage_rhs, 1e-13, n_previous),
+        "current": voyage_integrator(voyage, system_rhs, 1e-13, len(turn_pars)),
+    }
+    timing, finals, steps = time_direct(tas, voyage, v_dur, None, form_repeats, turn_pars)
+    agree = relative_error(finals["current"][:4], finals["previous"][:4])
+    rows = [
+        [
+            key,
+            str(series_products(tas[key])),
+            us(timing[key].median / (v_dur / T)),
+            us(timing[key].best / (v_dur / T)),
+            timing[key].spread(),
+            str(steps[key]),
+            f"{timing['previous'].median / timing[key].median:.2f}x",
+            f"{agree:.0e}",
+        ]
+        for key in ("previous", "current")
+    ]
+    print(
+        f"\n   The voyage system's kinematics, previous form vs current (tol 1e-13, "
+        f"{v_dur:g} s of a turn at {turn_rate:g} rad/s, propagate_until):"
+    )
+    header = ["form", "series ops", "us/period", "best", "spread", "steps", "speed-up"]
+    print(table([*header, "results differ by"], rows))
 
     taylor13 = next(p for p in points if p.solver == "taylor" and p.tolerance == 1e-13)
     ratio = matched_ratio(points, taylor13.error)

@@ -136,3 +136,20 @@ def coriolis_acceleration(m, phi, v, K, Omega, R):  # noqa: PLR0913
     x1 = v/R
     x2 = v*(sin_K*tan_phi*x1 + sin_phi*x0)
     return (-cos_K*x2, sin_K*x2, -v*(cos_phi*sin_K*x0 + x1),)
+
+
+def voyage_kinematics(m, phi, r, K, Omega, v_dot, K_dot, follow, follow_Omega, v_dot_R, R_K_dot, coriolis_R, coriolis_2_Omega_R):  # noqa: PLR0913
+    """(w0, dw0, a0 without its constant and harmonic parts, phi_dot) of the voyage system from phi, r = v/R, K, Omega, v_dot, K_dot, the follow-latitude flag and the parameter products follow*Omega, v_dot/R, R*K_dot, coriolis*R, 2*coriolis*Omega*R."""
+    sin_phi = m.sin(phi)
+    cos_phi = m.cos(phi)
+    sin_K = m.sin(K)
+    cos_K = m.cos(K)
+    a = r*sin_K
+    b = cos_K*r
+    q = a/cos_phi
+    tq = q*sin_phi
+    g = K_dot*b + sin_K*v_dot_R
+    omega_sin = Omega*sin_phi
+    w0z = omega_sin + tq
+    e = omega_sin + w0z
+    return (-b, Omega*cos_phi + a, w0z, K_dot*a - cos_K*v_dot_R, g - b*follow_Omega*sin_phi, b*cos_phi*follow_Omega + (b*follow*q + g*sin_phi)/cos_phi, R_K_dot*b + sin_K*v_dot - b*coriolis_R*e, a*coriolis_R*e + cos_K*v_dot - R_K_dot*a, -(a*coriolis_2_Omega_R*cos_phi + coriolis_R*(r*r)), b*follow,)

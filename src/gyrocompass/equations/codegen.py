@@ -193,19 +193,134 @@ def _check_identity(
             raise ArithmeticError(f"codegen: output {k} differs from the derivation")
 
 
+_KIN_TRIG = {
+    sp.sin(d.phi): sp.Symbol("sin_phi"),
+    sp.cos(d.phi): sp.Symbol("cos_phi"),
+    sp.sin(d.course): sp.Symbol("sin_K"),
+    sp.cos(d.course): sp.Symbol("cos_K"),
+}
+# The voyage system's state v/R and its parameter-only products, which the voyage
+# parameter vector carries precomputed (a product of parameters would otherwise be one
+# more Taylor series in heyoka).
+speed_over_radius = sp.Symbol("r", real=True)
+follow, coriolis = sp.symbols("follow coriolis", real=True)
+DERIVED = {
+    sp.Symbol("follow_Omega"): follow * d.earth_rate,
+    sp.Symbol("v_dot_R"): d.speed_dot / d.earth_radius,
+    sp.Symbol("R_K_dot"): d.earth_radius * d.course_dot,
+    sp.Symbol("coriolis_R"): coriolis * d.earth_radius,
+    sp.Symbol("coriolis_2_Omega_R"): 2 * coriolis * d.earth_rate * d.earth_radius,
+}
+VOYAGE_ARGS = (
+    d.phi,
+    speed_over_radius,
+    d.course,
+    d.earth_rate,
+    d.speed_dot,
+    d.course_dot,
+    follow,
+    *DERIVED,
+)
+
+
+def _voyage_kinematics_form() -> tuple[list[tuple[sp.Symbol, sp.Expr]], list[sp.Expr]]:
+    r"""Base rates, their derivatives, the base acceleration and :math:`\dot\varphi`
+    for the voyage system, in terms of :math:`r = v/R`.
+
+    With :math:`a = r\sin K`, :math:`b = r\cos K`, :math:`q = a/\cos\varphi`,
+
+    .. math::
+
+        \boldsymbol\omega_0 = (-b,\ \Omega\cos\varphi + a,\ \Omega\sin\varphi + q\sin\varphi),
+        \qquad \dot\varphi = f b,
+
+    (:math:`f` the follow-latitude flag) and the rates and accelerations follow with
+    13 products and quotients of Taylor series besides the sines and cosines of
+    :math:`\varphi` and :math:`K`, and no tangent: the voyage system with one harmonic
+    then takes 47 such operations per step instead of 59 with the functions of
+    v above (``benchmarks/full_model.py``, section 5).  Every parameter multiplies a
+    series on its own; products of parameters are in :data:`DERIVED`.
+    The acceleration is the track's plus the coriolis flag times the Coriolis and
+    transport term; the constant and harmonic parts are added by the caller.
+
+    Returns the assignments ``(symbol, expression)`` in order and the ten outputs
+    :math:`(\boldsymbol\omega_0, \dot{\boldsymbol\omega}_0, \mathbf a, \dot\varphi)`.
+    """
+    s_phi, c_phi, s_k, c_k = _KIN_TRIG.values()
+    f_omega, vd_r, r_kd, c_r, c_2omega_r = DERIVED
+    r = speed_over_radius
+    names = "a b q tq g omega_sin w0z e"
+    a, b, q, tq, g, osp, w0z, e = sp.symbols(names)
+    assignments = [
+        (a, s_k * r),
+        (b, c_k * r),
+        (q, a / c_phi),
+        (tq, s_phi * q),  # tan(phi) v sin(K) / R
+        (g, vd_r * s_k + d.course_dot * b),
+        (osp, d.earth_rate * s_phi),
+        (w0z, osp + tq),
+        (e, w0z + osp),  # (w0 + Omega)_z, the factor of the horizontal Coriolis terms
+    ]
+    w0 = [-b, d.earth_rate * c_phi + a, w0z]
+    dw0 = [
+        d.course_dot * a - vd_r * c_k,
+        g - f_omega * (b * s_phi),
+        f_omega * (b * c_phi) + (s_phi * g + follow * (b * q)) / c_phi,
+    ]
+    acc = [
+        r_kd * b + d.speed_dot * s_k - c_r * (b * e),
+        d.speed_dot * c_k - r_kd * a + c_r * (a * e),
+        -(c_2omega_r * (c_phi * a) + c_r * (r * r)),
+    ]
+    return assignments, [*w0, *dw0, *acc, follow * b]
+
+
+def _check_kinematics(
+    assignments: Sequence[tuple[sp.Symbol, sp.Expr]], outputs: Sequence[sp.Expr]
+) -> None:
+    r"""Raise unless :func:`_voyage_kinematics_form` is identically the derivation's
+    base kinematics with :math:`v = rR`, :math:`\dot\varphi = f v\cos K/R` and the
+    acceleration track + coriolis flag x (Coriolis and transport)."""
+    kin = d.derive_base_kinematics()
+    v = speed_over_radius * d.earth_radius
+    phi_dot = follow * v * sp.cos(d.course) / d.earth_radius
+    track, cor = kin.track_acceleration, kin.coriolis_acceleration
+    reference = [
+        *kin.rates,
+        *kin.rate_derivatives,
+        *(track[i] + coriolis * cor[i] for i in range(3)),
+        phi_dot,
+    ]
+    s_phi, c_phi, s_k, c_k = _KIN_TRIG.values()
+    identities = [s_phi**2 + c_phi**2 - 1, s_k**2 + c_k**2 - 1]
+    for k, (out, ref) in enumerate(zip(outputs, reference, strict=True)):
+        for sym, expr in reversed(assignments):
+            out = out.subs(sym, expr)
+        out = out.subs(DERIVED)
+        ref = sp.sympify(ref).subs({d.phi_dot: phi_dot}).subs(d.speed, v)
+        ref = ref.rewrite(sp.sin, sp.cos).subs(sp.tan(d.phi), sp.sin(d.phi) / sp.cos(d.phi))
+        ref = sp.expand_trig(ref.subs(sp.tan(d.phi), sp.sin(d.phi) / sp.cos(d.phi)))
+        ref = ref.subs(_KIN_TRIG)
+        numerator = sp.expand(sp.fraction(sp.together(out - ref))[0])
+        remainder = sp.reduced(numerator, identities, s_phi, s_k, c_phi, c_k)[1]
+        if sp.expand(remainder) != 0:
+            raise ArithmeticError(f"codegen: voyage kinematics output {k} differs")
+
+
 def _structured_function(
     name: str,
     args: Sequence[sp.Symbol],
     assignments: Sequence[tuple[sp.Symbol, sp.Expr]],
     outputs: Sequence[sp.Expr],
     doc: str,
+    trig: dict[sp.Expr, sp.Symbol] = _TRIG_NAMES,
 ) -> str:
     """Source of a function written as the given sequence of assignments."""
     printer = _Printer({"fully_qualified_modules": False})
     arglist = ", ".join(["m", *(_name(a) for a in args)])
     rename = {a: sp.Symbol(_name(a)) for a in args}
     lines = [f"def {name}({arglist}):  # noqa: PLR0913", f'    """{doc}"""']
-    for expr, sym in _TRIG_NAMES.items():
+    for expr, sym in trig.items():
         lines.append(f"    {sym} = {printer.doprint(expr.subs(rename))}")
     for sym, expr in assignments:
         lines.append(f"    {sym} = {printer.doprint(expr.subs(rename))}")
@@ -249,6 +364,8 @@ def generate_source() -> str:
     kin = d.derive_base_kinematics()
     assignments, outputs = _resal_form()
     _check_identity(assignments, outputs, list(eom.accelerations()))
+    kin_assignments, kin_outputs = _voyage_kinematics_form()
+    _check_kinematics(kin_assignments, kin_outputs)
     state_doc = "state (alpha, beta, alpha_dot, beta_dot)"
     base_doc = "base rates w0, their derivatives dw0, base acceleration a0 (geographic E, N, Up)"
     blocks = [
@@ -297,6 +414,17 @@ def generate_source() -> str:
             KIN_STATE + EARTH,
             list(kin.coriolis_acceleration),
             "(w0 + Omega) x v: Coriolis and transport acceleration of the moving base.",
+        ),
+        _structured_function(
+            "voyage_kinematics",
+            VOYAGE_ARGS,
+            kin_assignments,
+            kin_outputs,
+            "(w0, dw0, a0 without its constant and harmonic parts, phi_dot) of the voyage "
+            "system from phi, r = v/R, K, Omega, v_dot, K_dot, the follow-latitude flag and "
+            "the parameter products follow*Omega, v_dot/R, R*K_dot, coriolis*R, "
+            "2*coriolis*Omega*R.",
+            _KIN_TRIG,
         ),
     ]
     head = (

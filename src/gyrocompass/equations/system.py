@@ -6,7 +6,9 @@ speed changes) is integrated exactly; within a leg :math:`\\dot v` and :math:`\\
 are constant parameters.
 
 Parameter vector: see :data:`PARAMETERS`, then three numbers (amplitude, angular
-frequency, phase) per harmonic, surge harmonics first, then sway, then heave.  The
+frequency, phase) per harmonic, surge harmonics first, then sway, then heave, then the
+products of parameters in :data:`DERIVED_PARAMETERS` (precomputed, since heyoka would
+make each such product one more Taylor series).  The
 same :func:`rhs` builds the heyoka expression graph (``m`` = heyoka, ``p`` = ``par[i]``)
 and evaluates numerically for SciPy (``m`` = :mod:`math`).
 """
@@ -38,6 +40,15 @@ PARAMETERS = (
     "accel_up",
 )
 _P = {name: i for i, name in enumerate(PARAMETERS)}
+# follow_latitude*earth_rate, speed_rate/earth_radius, earth_radius*course_rate,
+# coriolis*earth_radius, 2*coriolis*earth_rate*earth_radius (see derived_parameters).
+DERIVED_PARAMETERS = (
+    "follow_omega",
+    "speed_rate_over_radius",
+    "radius_course_rate",
+    "coriolis_radius",
+    "coriolis_2_omega_radius",
+)
 
 
 @dataclass(frozen=True)
@@ -75,7 +86,22 @@ def parameters(
         for h in base.harmonics:
             if h.axis == axis:
                 p += [h.amplitude, h.angular_frequency, h.phase]
-    return p
+    return p + derived_parameters(p)
+
+
+def derived_parameters(p: Sequence[float]) -> list[float]:
+    """The values of :data:`DERIVED_PARAMETERS` for the leading entries of ``p``
+    (:data:`PARAMETERS`)."""
+    follow, cor = p[_P["follow_latitude"]], p[_P["coriolis"]]
+    omega, radius = p[_P["earth_rate"]], p[_P["earth_radius"]]
+    speed_rate, course_rate = p[_P["speed_rate"]], p[_P["course_rate"]]
+    return [
+        follow * omega,
+        speed_rate / radius,
+        radius * course_rate,
+        cor * radius,
+        2.0 * cor * omega * radius,
+    ]
 
 
 def initial_state(scenario: Scenario) -> list[float]:
@@ -88,14 +114,19 @@ def base_acceleration(
     m: Any, t: Any, phi: Any, v: Any, K: Any, phi_dot: Any, p: Sequence[Any], layout: HarmonicLayout
 ) -> tuple[Any, Any, Any]:
     """Acceleration of the suspension point, geographic axes (E, N, Up)."""
-    sin_k, cos_k = m.sin(K), m.cos(K)
     track = gen.track_acceleration(m, phi, v, K, phi_dot, p[_P["speed_rate"]], p[_P["course_rate"]])
     cor = gen.coriolis_acceleration(m, phi, v, K, p[_P["earth_rate"]], p[_P["earth_radius"]])
     flag = p[_P["coriolis"]]
-    acc = [
-        track[i] + flag * cor[i] + p[_P[name]]
-        for i, name in enumerate(("accel_east", "accel_north", "accel_up"))
-    ]
+    acc = [track[i] + flag * cor[i] for i in range(3)]
+    return _add_given_acceleration(m, t, K, acc, p, layout)
+
+
+def _add_given_acceleration(
+    m: Any, t: Any, K: Any, acc: list[Any], p: Sequence[Any], layout: HarmonicLayout
+) -> tuple[Any, Any, Any]:
+    """``acc`` plus the constant acceleration and the harmonics of the parameters."""
+    sin_k, cos_k = m.sin(K), m.cos(K)
+    acc = [acc[i] + p[_P[name]] for i, name in enumerate(("accel_east", "accel_north", "accel_up"))]
     # Ship axes as (geographic index, component): surge along the track, sway to starboard.
     axes = {
         "surge": ((0, sin_k), (1, cos_k)),
@@ -117,20 +148,23 @@ def rhs(m: Any, t: Any, y: Sequence[Any], p: Sequence[Any], layout: HarmonicLayo
 
     The sixth state is the speed divided by the Earth's radius, :math:`v/R` (rad/s): a
     Taylor integrator's error is relative to the largest state, and the speed in m/s
-    (tens) would otherwise set it, loosening the angles by the same factor.
+    (tens) would otherwise set it, loosening the angles by the same factor.  The base
+    kinematics are :func:`~gyrocompass.equations._generated.voyage_kinematics`, written
+    in :math:`v/R` with the products of parameters precomputed
+    (:data:`DERIVED_PARAMETERS`).
     """
     al, be, ald, bed, phi, v_over_r, K = y
-    Omega, R = p[_P["earth_rate"]], p[_P["earth_radius"]]
-    v = v_over_r * R
+    n = len(PARAMETERS) + 3 * (layout.surge + layout.sway + layout.heave)
+    derived = p[n : n + len(DERIVED_PARAMETERS)]
     v_dot, K_dot = p[_P["speed_rate"]], p[_P["course_rate"]]
-    phi_dot = p[_P["follow_latitude"]] * v * m.cos(K) / R
-    w = gen.base_rates(m, phi, v, K, Omega, R)
-    dw = gen.base_rate_derivatives(m, phi, v, K, phi_dot, v_dot, K_dot, Omega, R)
-    a = base_acceleration(m, t, phi, v, K, phi_dot, p, layout)
-    acc = gen.accelerations(
-        m, al, be, ald, bed, *w, *dw, *a, p[_P["Je"]], p[_P["H"]], p[_P["ml"]], p[_P["g"]]
+    kin = gen.voyage_kinematics(
+        m, phi, v_over_r, K, p[_P["earth_rate"]], v_dot, K_dot, p[_P["follow_latitude"]], *derived
     )
-    return [ald, bed, acc[0], acc[1], phi_dot, v_dot / R, K_dot]
+    a = _add_given_acceleration(m, t, K, list(kin[6:9]), p, layout)
+    acc = gen.accelerations(
+        m, al, be, ald, bed, *kin[:6], *a, p[_P["Je"]], p[_P["H"]], p[_P["ml"]], p[_P["g"]]
+    )
+    return [ald, bed, acc[0], acc[1], kin[9], derived[1], K_dot]
 
 
 STEADY_STATE = STATE[:4]

@@ -155,22 +155,31 @@ def test_combination_frequencies() -> None:
 
 def test_second_approximation_solution_against_direct_integration() -> None:
     # Route 2: integrate x1' = A x1, x2' = A x2 + B f(y1) with SciPy's DOP853 and compare
-    # with the 20x20 matrix-exponential propagation of evaluate().
+    # with the matrix-exponential propagation of evaluate().  The coefficients move with
+    # the precession: here they are interpolated between the linearisations at both ends
+    # of the span (evaluate() uses their derivative and the first order in it).
     s = paper(0.0, 0.3, 1.0, 0.5)
     sa = av.second_approximation(s, corrected=True)
-    lin = sa.first.linearisation
-    a_mat, e = lin.state_matrix, lin.acceleration_rows()
-    minv = np.linalg.inv(lin.mass)
+    period = 2 * math.pi / sa.first.nutation_frequency
+    t = np.linspace(0.0, 30 * period, 601)
+    cond, ref = sa.first.conditions, sa.first.linearisation.reference_rates
 
-    def rhs(_t: float, z: np.ndarray) -> np.ndarray:
+    def parts(tt: float) -> tuple[np.ndarray, ...]:
+        c = replace(cond, alpha=cond.alpha + ref[0] * tt, beta=cond.beta + ref[1] * tt)
+        lin = ap.Linearisation.at(c, ref)
+        return lin.state_matrix, lin.acceleration_rows(), np.linalg.inv(lin.mass), lin.hessians
+
+    start, end = parts(0.0), parts(t[-1])
+
+    def rhs(tt: float, z: np.ndarray) -> np.ndarray:
+        w = tt / t[-1]
+        a_mat, e, minv, hess = ((1 - w) * x + w * y for x, y in zip(start, end, strict=True))
         y = e @ z[:4]
-        f = np.array([-0.5 * y @ lin.hessians[i] @ y for i in range(2)])
+        f = np.array([-0.5 * y @ hess[i] @ y for i in range(2)])
         d2 = a_mat @ z[4:]
         d2[2:] += minv @ f
         return np.concatenate([a_mat @ z[:4], d2])
 
-    period = 2 * math.pi / sa.first.nutation_frequency
-    t = np.linspace(0.0, 30 * period, 601)
     sol = si.solve_ivp(
         rhs,
         (0.0, t[-1]),
@@ -228,12 +237,13 @@ def _measured(name: str) -> tuple[dr.DriftMeasurement, dr.DriftMeasurement, av.A
     return exact, second, av.averaged_drift(s)
 
 
-# Relative accuracy of the second approximation seen on these cases: 1e-4 for alpha,
-# and for beta (a drift 3-10 times smaller) up to 1.1% at beta0 != 0 -- independent of
-# the window and of the rates' size, and gone without the base acceleration: an effect of
-# the zeroth-order precession at third order, which the second approximation does not
-# contain.
-REL = {"alpha": 1e-3, "beta": 2e-2}
+# Relative accuracy of the second approximation seen on these cases: 4e-4 for alpha and
+# 1.2e-3 for beta, all within 0.5 sigma of the measurement.  For beta at beta0 != 0 this
+# needs the coefficients moving with the precession (G(t) = G0 + G1 t in
+# SecondApproximation.evaluate and the averaged drift): with them frozen at the start the
+# beta drift is off by 1.1% here (3.6% at beta0 = 0.5), a term of the same order (G1 is of
+# the order of the torque) that does not grow with the window.
+REL = {"alpha": 1e-3, "beta": 1e-3}
 
 
 @pytest.mark.parametrize("name", list(CASES))
@@ -291,3 +301,20 @@ def test_papers_printed_drift_is_not_reproduced() -> None:
     printed = float(pf.PRINTED_DRIFT_ALPHA_0.subs(vals))
     exact = _measured("paper, beta0 = 0, alpha rate")[0].alpha_even.slope
     assert printed / exact == pytest.approx(8.7, rel=0.05)  # not reproduced: 8.7 times
+
+
+def test_coefficients_moving_with_the_precession_close_the_beta_gap() -> None:
+    # With the coefficients frozen at the start the beta drift at beta0 = 0.3 is off by
+    # 1.1% (8 sigma); the term of the moving coefficients (quadrature on a contour)
+    # makes up the difference, and the same quadrature without it is the closed form.
+    s = CASES["paper, beta0 = 0.3"]
+    exact, _, avg = _measured("paper, beta0 = 0.3")
+    fa = ap.first_approximation(s, corrected=True)
+    nu = np.array([0.0, 0.0, 1.0, 0.5])
+    frozen = av._Averager(fa.linearisation).second_order(nu).rate
+    moving = av._Averager(fa.linearisation, av._generator_rate(fa)).moving_rate(nu)
+    ex = exact.beta_even
+    assert abs(frozen[1] - ex.slope) > 0.008 * abs(ex.slope)
+    assert avg.beta_rate == pytest.approx(frozen[1] + moving[1], rel=1e-12)
+    assert abs(avg.beta_rate - ex.slope) <= 4 * ex.uncertainty + 1e-3 * abs(ex.slope)
+    assert abs(moving[0]) < 1e-6 * abs(avg.alpha_rate)  # alpha: negligible

@@ -37,12 +37,18 @@ complete second-order mean drift is the initial rate of the slow part of :math:`
 (:math:`\\Pi_q` the position rows), valid for times long against the nutation period
 and short against the slow (north-seeking) period.  The constant part of :math:`f` and
 the centre shift are both quadratic in the initial rates.
+
+About the precession the coefficients move with the reference :math:`q_0 + \\dot q_rt`.
+Their rate of change is of the order of the torque, like the β drift where the large
+terms cancel, and it adds a mean drift that does not grow with :math:`t`
+(:meth:`_Averager.moving_rate`; 1 % of the β drift at :math:`\\beta_0 = 0.3` in the
+paper's example, negligible for α); it is part of the complete drift.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cache
 from typing import Any
 
@@ -265,12 +271,18 @@ class _SecondOrder:
     rate: NDArray[np.float64]
 
 
+#: Points of the trapezoidal rule on the contour of :meth:`_Averager.moving_rate`.
+_CONTOUR_POINTS = 64
+
+
 class _Averager:
     """The second-order mean drift as a function of the first approximation's initial
     state, for one linearisation."""
 
-    def __init__(self, lin: ap.Linearisation) -> None:
+    def __init__(self, lin: ap.Linearisation, moving: NDArray[np.float64] | None = None) -> None:
         self.lin = lin
+        self.g0 = _generator(lin)
+        self.g1 = np.zeros_like(self.g0) if moving is None else moving
         self.a = lin.state_matrix
         self.e = lin.acceleration_rows()
         minv = np.linalg.inv(lin.mass)
@@ -294,6 +306,41 @@ class _Averager:
         coords = self.basis.T @ (self.ps @ y)
         return self.basis @ np.linalg.solve(mu * np.eye(2) - self.a_slow, coords)
 
+    def moving_rate(self, x0: ArrayLike) -> NDArray[np.float64]:
+        """The mean drift added by the coefficients moving with the reference,
+        :math:`G(t) = G_0 + G_1t` (see :meth:`SecondApproximation.evaluate`).
+
+        Notes
+        -----
+        The slow part of a solution of :math:`\\dot z = Gz` is :math:`\\Pi z`, with
+        :math:`\\Pi = \\tfrac{1}{2\\pi i}\\oint(\\zeta - G)^{-1}d\\zeta` over the circle
+        :math:`|\\zeta| = \\omega_0/2`, which separates the slow exponents (near zero)
+        from those at :math:`\\omega_0` and :math:`2\\omega_0`.  For the system
+        :math:`(Z, W, \\delta Z)` the resolvent is lower block-triangular: with
+        :math:`R = (\\zeta - G_0)^{-1}`, :math:`u_1 = Rz_0`, :math:`u_2 = Ru_1`,
+        :math:`u_3 = RG_1u_2`.  The initial rate of the slow part of :math:`\\delta Z`
+        is :math:`G_1\\Pi_2z_0 + G_0\\Pi_3z_0`, its :math:`\\dot q_2` rows the
+        correction.  (With :math:`G_1 = 0` the same quadrature of :math:`G_0\\Pi_1z_0`
+        gives the closed form of :meth:`second_order` to 1e-6.)  The trapezoidal rule
+        on the circle converges geometrically, as :math:`2^{-N}` here.
+        """
+        if not np.any(self.g1):
+            return np.zeros(2)
+        x = np.asarray(x0, dtype=float)
+        z0 = np.concatenate([np.kron(x, x), np.zeros(4)])
+        n, radius = len(self.g0), abs(self.lam.imag) / 2.0
+        s2 = np.zeros(n, dtype=complex)
+        s3 = np.zeros(n, dtype=complex)
+        for k in range(_CONTOUR_POINTS):
+            zeta = radius * np.exp(2j * np.pi * (k + 0.5) / _CONTOUR_POINTS)
+            m = zeta * np.eye(n) - self.g0
+            u2 = np.linalg.solve(m, np.linalg.solve(m, z0))
+            u3 = np.linalg.solve(m, self.g1 @ u2)
+            s2 += zeta * u2
+            s3 += zeta * u3
+        rate = (self.g1 @ s2 + self.g0 @ s3) / _CONTOUR_POINTS
+        return np.real(rate[16:18])
+
     def second_order(self, x0: ArrayLike) -> _SecondOrder:
         split = ap.ModalSplit.of(self.a, x0)
         yz = self.e @ split.nutation
@@ -306,7 +353,7 @@ class _Averager:
         delta = -2.0 * np.real(
             self._slow_solve(2.0 * self.lam, self.b @ w2) + self._slow_solve(self.lam, self.b @ w1)
         )
-        rate = (self.a @ delta + self.ps @ (self.b @ f0))[:2]
+        rate = (self.a @ delta + self.ps @ (self.b @ f0))[:2] + self.moving_rate(x0)
         balance = np.linalg.solve(self.lin.velocity, f0)
         return _SecondOrder(
             means=MeanProducts(means),
@@ -342,8 +389,8 @@ class AveragedDrift:
     constant_forcing
         :math:`\\langle f\\rangle` (α, β equations), N·m.
     alpha_rate, beta_rate
-        The complete second-order mean drift :math:`\\langle\\dot q_2\\rangle` (see the
-        module notes).
+        The complete second-order mean drift :math:`\\langle\\dot q_2\\rangle`, with the
+        part of the coefficients moving with the precession (see the module notes).
     alpha_rate_balance, beta_rate_balance
         The gyroscopic balance :math:`C^{-1}\\langle f\\rangle` with the same means: the
         paper's rule.
@@ -416,7 +463,7 @@ def averaged_drift(scenario: Scenario, *, corrected: bool = True) -> AveragedDri
     fa = ap.first_approximation(scenario, corrected=corrected)
     cond = fa.conditions
     lin = fa.linearisation
-    av = _Averager(lin)
+    av = _Averager(lin, _generator_rate(fa))
     nu = np.array([0.0, 0.0, cond.alpha_rate, cond.beta_rate])
     ref = np.array([0.0, 0.0, *lin.reference_rates])
     second = av.second_order(nu)
@@ -510,32 +557,76 @@ class SecondApproximation:
         :math:`q_2` is solved exactly: the products :math:`P = x_1\\otimes x_1` obey the
         linear system :math:`\\dot P = (A\\otimes I + I\\otimes A)P`, and
         :math:`\\dot x_2 = Ax_2 + B\\,f(P)`, so :math:`(P, x_2)` is propagated by one
-        20×20 matrix exponential (no averaging, no truncation of harmonics).  The
+        20×20 generator :math:`G` (no averaging, no truncation of harmonics).  The
         products are those of the homogeneous first approximation (about the precession,
         the response to the ramp of the reference is first order in the torque and its
         products are left out).
+
+        About the precession the coefficients move with the reference
+        :math:`q_0 + \\dot q_rt`: :math:`G(t) = G_0 + G_1t`, :math:`G_1 = (\\dot q_r
+        \\cdot\\partial_q)G`.  That is kept to first order in :math:`G_1` exactly by
+        the constant system :math:`\\dot Z = G_0Z`, :math:`\\dot W = G_0W + Z`
+        (:math:`W = tZ`), :math:`\\dot{\\delta Z} = G_0\\delta Z + G_1W`.  It is not of
+        higher order: :math:`G_1` is of the order of the torque, like the β drift where
+        its large terms cancel, and it changes the mean β drift by a rate that does not
+        grow with :math:`t` (1 % at :math:`\\beta_0 = 0.3` in the paper's example).
         """
         tt = ap.times(t)
-        lin = self.first.linearisation
-        a_mat = lin.state_matrix
-        e = lin.acceleration_rows()
-        minv = np.linalg.inv(lin.mass)
-        quad = np.array([(-0.5 * e.T @ lin.hessians[i] @ e).ravel() for i in range(2)])
-        gen = np.zeros((20, 20))
-        eye = np.eye(4)
-        gen[:16, :16] = np.kron(a_mat, eye) + np.kron(eye, a_mat)
-        gen[16:, 16:] = a_mat
-        gen[18:20, :16] = minv @ quad
-        x0 = self.first.initial_state
-        z = ap.propagate(gen, np.concatenate([np.kron(x0, x0), np.zeros(4)]), tt)
-        first = self.first.evaluate(tt)
+        fa = self.first
+        lin = fa.linearisation
+        g0 = _generator(lin)
+        n = len(g0)
+        big = np.zeros((3 * n, 3 * n))
+        for k in range(3):
+            big[k * n : (k + 1) * n, k * n : (k + 1) * n] = g0
+        big[n : 2 * n, :n] = np.eye(n)
+        big[2 * n :, n : 2 * n] = _generator_rate(fa)
+        x0 = fa.initial_state
+        z0 = np.zeros(3 * n)
+        z0[:16] = np.kron(x0, x0)
+        z = ap.propagate(big, z0, tt)
+        x2 = z[:, 16:20] + z[:, 2 * n + 16 : 2 * n + 20]
+        first = fa.evaluate(tt)
         return ap.ApproximateMotion(
             t=tt,
-            alpha=first.alpha + z[:, 16],
-            beta=first.beta + z[:, 17],
-            alpha_rate=first.alpha_rate + z[:, 18],
-            beta_rate=first.beta_rate + z[:, 19],
+            alpha=first.alpha + x2[:, 0],
+            beta=first.beta + x2[:, 1],
+            alpha_rate=first.alpha_rate + x2[:, 2],
+            beta_rate=first.beta_rate + x2[:, 3],
         )
+
+
+def _generator(lin: ap.Linearisation) -> NDArray[np.float64]:
+    """The 20×20 generator of :math:`(x_1\\otimes x_1, x_2)` for one linearisation."""
+    a_mat = lin.state_matrix
+    e = lin.acceleration_rows()
+    minv = np.linalg.inv(lin.mass)
+    quad = np.array([(-0.5 * e.T @ lin.hessians[i] @ e).ravel() for i in range(2)])
+    gen = np.zeros((20, 20))
+    eye = np.eye(4)
+    gen[:16, :16] = np.kron(a_mat, eye) + np.kron(eye, a_mat)
+    gen[16:, 16:] = a_mat
+    gen[18:20, :16] = minv @ quad
+    return gen
+
+
+def _generator_rate(fa: ap.FirstApproximation) -> NDArray[np.float64]:
+    """:math:`G_1 = (\\dot q_r\\cdot\\partial_q)G`: the rate of change of the generator
+    along the reference :math:`q_0 + \\dot q_rt` (zero about rest)."""
+    lin = fa.linearisation
+    ref = lin.reference_rates
+    if not any(ref):
+        return np.zeros((20, 20))
+    cond = fa.conditions
+    # Central difference over a step moving the axis by 1e-3 rad: truncation ~1e-6
+    # relative, rounding ~1e-13.
+    dt = 1e-3 / max(abs(ref[0]), abs(ref[1]))
+
+    def moved(s: float) -> NDArray[np.float64]:
+        c = replace(cond, alpha=cond.alpha + ref[0] * s, beta=cond.beta + ref[1] * s)
+        return _generator(ap.Linearisation.at(c, ref))
+
+    return (moved(dt) - moved(-dt)) / (2.0 * dt)
 
 
 def second_approximation(scenario: Scenario, *, corrected: bool = False) -> SecondApproximation:

@@ -464,7 +464,8 @@ def _drift_rows(sc: Scenario, runs: ExactRuns) -> list[Row]:
         printed = pf.printed_drift(sc_r)
         for axis in ("alpha", "beta"):
             sym = "⟨α̇2⟩" if axis == "alpha" else "⟨β̇2⟩"
-            even = getattr(exact, f"{axis}_even").slope / scale
+            fit = getattr(exact, f"{axis}_even")
+            even, sigma = fit.slope / scale, fit.uncertainty / scale
             rule = getattr(pred, f"{axis}_rate_paper_rule") / scale
             full = getattr(pred, f"{axis}_rate") / scale
             printed_value = getattr(printed, f"{axis}_rate_numeric") / scale
@@ -492,8 +493,9 @@ def _drift_rows(sc: Scenario, runs: ExactRuns) -> list[Row]:
                     even,
                     "rad/s per (rad/s)²",
                     "with the stiffness acting on the second-order shift of the nutation "
-                    f"centre, which the paper's rule leaves out: {full / even - 1:+.1%} from "
-                    "the exact drift",
+                    f"centre, which the paper's rule leaves out: {full / even - 1:+.2%} from "
+                    "the exact drift"
+                    f", whose measurement uncertainty is ±{sigma / abs(even):.2%}",
                 )
             )
     return rows

@@ -95,3 +95,21 @@ def test_report_is_written(reproduction: Reproduction, tmp_path) -> None:  # typ
     for fig in files.figures:
         assert fig.stat().st_size > 10_000
     assert len(files.figures) == 3
+
+
+@pytest.mark.parametrize(("label", "which"), [("α̇0", "alpha"), ("β̇0", "beta")])
+def test_complete_tilt_drift_matches_the_exact_rate_at_the_start(
+    reproduction: Reproduction, label: str, which: str
+) -> None:
+    # The tilt drift changes within the window (its 0.5 s slope differs from its 1 s
+    # slope by several percent), and the prediction is the rate at t = 0.  A slope over
+    # [0, T] of r0*t + c*t^2 is r0 + c*T, so two windows give r0; allow three of its
+    # standard deviations.
+    runs = reproduction.runs
+    full = getattr(runs, f"drift_{which}").beta_even
+    half = getattr(runs, f"drift_{which}_half").beta_even
+    start = 2 * half.slope - full.slope
+    sigma = math.hypot(2 * half.uncertainty, full.uncertainty)
+    row = reproduction.row(f"⟨β̇2⟩ / {label}², complete second order")
+    assert row.recomputed is not None
+    assert abs(row.recomputed * 0.01**2 - start) < 3 * sigma

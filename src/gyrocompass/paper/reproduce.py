@@ -47,6 +47,9 @@ class ExactRuns:
     drift_alpha, drift_beta
         Drift rates measured on runs of ``DRIFT_RUN`` from each of these initial rates
         (with the zero-rate and reversed-rate runs that isolate the nutation's part).
+    drift_alpha_half, drift_beta_half
+        The same over half the window: with the full window they extrapolate a drift
+        rate that changes within the window to its value at t = 0.
     """
 
     rest: Trajectory
@@ -54,6 +57,8 @@ class ExactRuns:
     nutation_beta: Trajectory
     drift_alpha: DriftMeasurement
     drift_beta: DriftMeasurement
+    drift_alpha_half: DriftMeasurement
+    drift_beta_half: DriftMeasurement
 
 
 def exact_runs(scenario: Scenario | None = None) -> ExactRuns:
@@ -68,9 +73,9 @@ def exact_runs(scenario: Scenario | None = None) -> ExactRuns:
             tolerance=1e-15,
         )
 
-    def drift(alpha_rate: float, beta_rate: float) -> DriftMeasurement:
+    def drift(alpha_rate: float, beta_rate: float, window: float = DRIFT_RUN) -> DriftMeasurement:
         init = InitialState(base.initial.alpha, base.initial.beta, alpha_rate, beta_rate)
-        return exact_drift(_with_state(base, init), duration=DRIFT_RUN)
+        return exact_drift(_with_state(base, init), duration=window)
 
     return ExactRuns(
         rest=run(InitialState()),
@@ -78,6 +83,8 @@ def exact_runs(scenario: Scenario | None = None) -> ExactRuns:
         nutation_beta=run(InitialState(beta_rate=NUTATION_RATE)),
         drift_alpha=drift(NUTATION_RATE, 0.0),
         drift_beta=drift(0.0, NUTATION_RATE),
+        drift_alpha_half=drift(NUTATION_RATE, 0.0, DRIFT_RUN / 2),
+        drift_beta_half=drift(0.0, NUTATION_RATE, DRIFT_RUN / 2),
     )
 
 
@@ -454,10 +461,10 @@ def _drift_rows(sc: Scenario, runs: ExactRuns) -> list[Row]:
     """Averaged drift rates per unit initial rate squared, at α0 = β0 = 0."""
     rows = []
     cases = (
-        ("α̇0", (NUTATION_RATE, 0.0), runs.drift_alpha),
-        ("β̇0", (0.0, NUTATION_RATE), runs.drift_beta),
+        ("α̇0", (NUTATION_RATE, 0.0), runs.drift_alpha, runs.drift_alpha_half),
+        ("β̇0", (0.0, NUTATION_RATE), runs.drift_beta, runs.drift_beta_half),
     )
-    for label, rates, exact in cases:
+    for label, rates, exact, half in cases:
         sc_r = _with_rates(sc, *rates)
         scale = NUTATION_RATE**2
         pred = av.averaged_drift(sc_r)
@@ -466,6 +473,11 @@ def _drift_rows(sc: Scenario, runs: ExactRuns) -> list[Row]:
             sym = "⟨α̇2⟩" if axis == "alpha" else "⟨β̇2⟩"
             fit = getattr(exact, f"{axis}_even")
             even, sigma = fit.slope / scale, fit.uncertainty / scale
+            # The least-squares slope of r0*t + c*t^2 over [0, T] is r0 + c*T: two
+            # windows give the rate at t = 0.
+            fit_half = getattr(half, f"{axis}_even")
+            start = (2 * fit_half.slope - fit.slope) / scale
+            start_sigma = math.hypot(2 * fit_half.uncertainty, fit.uncertainty) / scale
             rule = getattr(pred, f"{axis}_rate_paper_rule") / scale
             full = getattr(pred, f"{axis}_rate") / scale
             printed_value = getattr(printed, f"{axis}_rate_numeric") / scale
@@ -495,7 +507,9 @@ def _drift_rows(sc: Scenario, runs: ExactRuns) -> list[Row]:
                     "with the stiffness acting on the second-order shift of the nutation "
                     f"centre, which the paper's rule leaves out: {full / even - 1:+.2%} from "
                     "the exact drift"
-                    f", whose measurement uncertainty is ±{sigma / abs(even):.2%}",
+                    f" (measured to ±{sigma / abs(even):.2%}); the exact drift at t = 0, "
+                    f"extrapolated from windows of {DRIFT_RUN / 2:g} s and {DRIFT_RUN:g} s, is "
+                    f"{start:.4g} ± {start_sigma:.1g}: {full / start - 1:+.2%} from it",
                 )
             )
     return rows

@@ -345,17 +345,7 @@ def _function(
                 trig[fn(arg)] = sp.Symbol(f"{fn.__name__}_{_name(arg)}")
     outs = [e.subs(trig) for e in outs]
     replacements, reduced = sp.cse(outs, symbols=sp.numbered_symbols("x"), optimizations="basic")
-    printer = _Printer({"fully_qualified_modules": False})
-    arglist = ", ".join(["m", *(_name(a) for a in args)])
-    rename = {a: sp.Symbol(_name(a)) for a in args}
-    lines = [f"def {name}({arglist}):  # noqa: PLR0913", f'    """{doc}"""']
-    for expr, sym in trig.items():
-        lines.append(f"    {sym} = {printer.doprint(expr.subs(rename))}")
-    for sym, expr in replacements:
-        lines.append(f"    {sym} = {printer.doprint(expr.subs(rename))}")
-    rendered = ", ".join(printer.doprint(e.subs(rename)) for e in reduced)
-    lines.append(f"    return ({rendered},)")
-    return "\n".join(lines)
+    return _structured_function(name, args, replacements, reduced, doc, trig)
 
 
 def generate_source() -> str:

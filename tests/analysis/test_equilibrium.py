@@ -11,7 +11,6 @@ import numpy as np
 import pytest
 
 from gyrocompass import (
-    Gyrocompass,
     InitialState,
     InputError,
     Leg,
@@ -21,43 +20,9 @@ from gyrocompass import (
 )
 from gyrocompass.analysis import equilibrium
 from gyrocompass.model import Harmonic
-from gyrocompass.paper import example
+from paper_variants import scenario
 
 EPS = np.finfo(float).eps
-
-
-def instrument(offset: float = example.OFFSET, je_factor: float = 1.0) -> Gyrocompass:
-    """The paper's instrument with the pendulum offset ``offset``; ``je_factor`` scales
-    J_e with H kept."""
-    inst = example.paper_instrument()
-    rotor = inst.rotor
-    if je_factor != 1.0:
-        rotor = replace(rotor, equatorial_inertia=je_factor * rotor.equatorial_inertia)
-    return replace(inst, rotor=rotor, offset=offset)
-
-
-def scenario(
-    *,
-    latitude: float = example.LATITUDE_DEG,
-    speed: float = example.SPEED_KMH * example.KMH,
-    course: float = example.COURSE_DEG,
-    acceleration: tuple[float, float, float] = (0.0, 0.0, 0.0),
-    coriolis: bool = False,
-    offset: float = example.OFFSET,
-    je_factor: float = 1.0,
-) -> Scenario:
-    """The paper's example with the given changes (angles in degrees, speed in m/s); by
-    default without its base acceleration."""
-    sc = example.paper_scenario()
-    base = replace(
-        sc.base,
-        latitude=math.radians(latitude),
-        speed=speed,
-        course=math.radians(course),
-        acceleration=acceleration,
-        coriolis=coriolis,
-    )
-    return replace(sc, instrument=instrument(offset, je_factor), base=base)
 
 
 def numbers(sc: Scenario) -> dict[str, float]:

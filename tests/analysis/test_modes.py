@@ -16,38 +16,9 @@ from gyrocompass import BaseMotion, Earth, Gyrocompass, InitialState, Rotor, Sce
 from gyrocompass.analysis import modes
 from gyrocompass.analysis._linearise import Conditions, state_matrix
 from gyrocompass.equations import derivation as dv
-from gyrocompass.paper import example
+from paper_variants import scenario
 
 EPS = np.finfo(float).eps
-
-
-def scenario(
-    *,
-    latitude: float = example.LATITUDE_DEG,
-    speed: float = example.SPEED_KMH * example.KMH,
-    course: float = example.COURSE_DEG,
-    acceleration: tuple[float, float, float] = (0.0, 0.0, 0.0),
-    coriolis: bool = False,
-    offset: float = example.OFFSET,
-    earth: Earth | None = None,
-) -> Scenario:
-    """The paper's example with the given changes (angles in degrees, speed in m/s); by
-    default without its base acceleration."""
-    sc = example.paper_scenario()
-    base = replace(
-        sc.base,
-        latitude=math.radians(latitude),
-        speed=speed,
-        course=math.radians(course),
-        acceleration=acceleration,
-        coriolis=coriolis,
-    )
-    return replace(
-        sc,
-        instrument=replace(sc.instrument, offset=offset),
-        base=base,
-        earth=earth or sc.earth,
-    )
 
 
 def exact_linear_roots(sc: Scenario, beta: float) -> tuple[float, float]:

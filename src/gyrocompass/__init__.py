@@ -1,27 +1,68 @@
 """gyrocompass: dynamics of a pendulous gyrocompass on a moving base.
 
-The public API is re-exported here; SI units and radians throughout.
+The public API is re-exported here; SI units and radians throughout.  The names are
+imported on first use, so that ``import gyrocompass`` (and ``gyrocompass --help``) loads
+no numerics.
 """
 
-from importlib.metadata import version as _version
+from __future__ import annotations
 
-from gyrocompass.analysis import Equilibrium, Modes, equilibrium, modes
-from gyrocompass.equations import base_kinematics
-from gyrocompass.model import (
-    BaseMotion,
-    Earth,
-    Gyrocompass,
-    Harmonic,
-    InitialState,
-    InputError,
-    Leg,
-    Rotor,
-    Scenario,
-    SimulationSettings,
-)
-from gyrocompass.solvers import Trajectory, simulate
+from importlib import import_module
+from typing import TYPE_CHECKING, Any
 
-__version__ = _version("gyrocompass")
+if TYPE_CHECKING:
+    from gyrocompass.analysis import Equilibrium, Modes, equilibrium, modes
+    from gyrocompass.equations import base_kinematics
+    from gyrocompass.model import (
+        BaseMotion,
+        Earth,
+        Gyrocompass,
+        Harmonic,
+        InitialState,
+        InputError,
+        Leg,
+        Rotor,
+        Scenario,
+        SimulationSettings,
+    )
+    from gyrocompass.solvers import Trajectory, simulate
+
+_LAZY = {
+    "Equilibrium": "gyrocompass.analysis",
+    "Modes": "gyrocompass.analysis",
+    "equilibrium": "gyrocompass.analysis",
+    "modes": "gyrocompass.analysis",
+    "base_kinematics": "gyrocompass.equations",
+    "BaseMotion": "gyrocompass.model",
+    "Earth": "gyrocompass.model",
+    "Gyrocompass": "gyrocompass.model",
+    "Harmonic": "gyrocompass.model",
+    "InitialState": "gyrocompass.model",
+    "InputError": "gyrocompass.model",
+    "Leg": "gyrocompass.model",
+    "Rotor": "gyrocompass.model",
+    "Scenario": "gyrocompass.model",
+    "SimulationSettings": "gyrocompass.model",
+    "Trajectory": "gyrocompass.solvers",
+    "simulate": "gyrocompass.solvers",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name == "__version__":
+        from importlib.metadata import version
+
+        return version("gyrocompass")
+    if name in _LAZY:
+        value = getattr(import_module(_LAZY[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'gyrocompass' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *_LAZY, "__version__"])
+
 
 __all__ = [
     "BaseMotion",

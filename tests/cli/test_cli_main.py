@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import io
+import subprocess
+import sys
 import time
 from importlib.metadata import version
 from pathlib import Path
@@ -103,3 +105,33 @@ def test_quantity_option_names_the_option() -> None:
     assert _common.quantity(None, "time", "--duration") is None
     with pytest.raises(_common.ScenarioError, match=r"^--duration: expected a duration"):
         _common.quantity("2 m", "time", "--duration")
+
+
+def test_summaries_in_commands_are_the_modules_own() -> None:
+    # --help lists the commands by the summaries of COMMANDS without importing them.
+    full = build_parser()
+    registered = {a.dest: a.help for a in full._subparsers._group_actions[0]._choices_actions}  # type: ignore[union-attr]
+    listed = {name: text for cmds in COMMANDS.values() for name, text in cmds.items()}
+    assert registered == listed
+
+
+def test_help_imports_no_numerics_and_states_the_exit_codes() -> None:
+    probe = (
+        "import sys, contextlib, io\n"
+        "from gyrocompass.cli.main import main\n"
+        "out = io.StringIO()\n"
+        "with contextlib.redirect_stdout(out):\n"
+        "    code = main(['--help'])\n"
+        "heavy = [m for m in ('numpy', 'scipy', 'sympy', 'pint', 'heyoka') if m in sys.modules]\n"
+        "print(code, heavy, out.getvalue().replace(chr(10), ' '))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
+    assert done.stdout.startswith("0 [] ")
+    text = " ".join(done.stdout.split())
+    assert "exit status: 0 success; 1 a computation failed; 2 bad input" in text
+    assert "130 interrupted" in text
+
+
+def test_the_parser_for_one_command_is_complete() -> None:
+    args = build_parser(["modes", "x.toml"]).parse_args(["modes", "x.toml"])
+    assert args.command == "modes" and callable(args.handler)

@@ -1,6 +1,7 @@
 """The ``gyrocompass`` command: one sub-command per module listed in :data:`COMMANDS`.
 
-Adding a command is one line in :data:`COMMANDS`.  Each command module provides::
+Adding a command is one entry in :data:`COMMANDS` (its module, and each command's name
+and one-line summary).  Each command module provides::
 
     def register(subparsers: argparse._SubParsersAction) -> None:
         parser = subparsers.add_parser("name", help="...", description="...")
@@ -10,10 +11,14 @@ Adding a command is one line in :data:`COMMANDS`.  Each command module provides:
     def run(args: argparse.Namespace) -> int:
         ...
 
+Only the module of the command being run is imported: the others appear in
+``gyrocompass --help`` by the summaries of :data:`COMMANDS` (a test checks that they are
+the modules' own), so that ``--help`` and a usage error need no numerics.
+
 The handler contract:
 
-* ``run`` returns the exit code: 0 success, 1 a computation that failed, 130 an
-  interruption (Ctrl-C) after which the partial results were written.
+* ``run`` returns the exit code (:data:`EXIT_STATUS`): 0 success, 1 a computation that
+  failed, 130 an interruption (Ctrl-C) after which the partial results were written.
 * Bad input raises :class:`gyrocompass.InputError` (a scenario file's
   :class:`gyrocompass.io.ScenarioError` is one): :func:`main` prints its one-line
   message as ``gyrocompass <command>: error: <message>`` on stderr and exits with 2,
@@ -22,7 +27,7 @@ The handler contract:
   progress, notes and warnings go to stderr.  Warnings are shown as one line each.
 * Commands use the public API (``gyrocompass``, ``gyrocompass.io``, ``gyrocompass.plots``,
   ...) and the helpers of :mod:`gyrocompass.cli._common`; heavy imports belong inside
-  ``run`` so that ``gyrocompass --help`` stays fast.
+  ``run`` so that a command's ``--help`` stays fast.
 """
 
 from __future__ import annotations
@@ -32,33 +37,81 @@ import importlib
 import sys
 import warnings
 from collections.abc import Sequence
-from importlib.metadata import version
 from typing import Any, TextIO
 
-# The command modules, in the order ``--help`` lists them.
-COMMANDS: tuple[str, ...] = (
-    "gyrocompass.cli.simulate",
-    "gyrocompass.cli.steady",
-    "gyrocompass.cli.equations_cmd",
-    "gyrocompass.cli.approximate",
-    "gyrocompass.cli.paper",
-)
+#: The command modules, in the order ``--help`` lists them, with the commands each one
+#: registers and their one-line summaries.
+COMMANDS: dict[str, dict[str, str]] = {
+    "gyrocompass.cli.simulate": {
+        "simulate": "integrate the full nonlinear equations for a scenario file",
+    },
+    "gyrocompass.cli.steady": {
+        "equilibrium": "steady position of the spin axis (speed error and tilt)",
+        "modes": "nutation and north-seeking frequencies about the steady position",
+    },
+    "gyrocompass.cli.equations_cmd": {
+        "equations": "print the derived equations M(q) q'' = F, or compare them with the paper's",
+    },
+    "gyrocompass.cli.approximate": {
+        "approximate": "first and second approximations, characteristic roots, averaged drift",
+    },
+    "gyrocompass.cli.paper": {
+        "paper": "reproduce the paper's numerical example row by row",
+    },
+}
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
 
+#: The exit status of every command, as ``--help`` states it.
+EXIT_STATUS = (
+    f"exit status: {EXIT_OK} success; {EXIT_FAILED} a computation failed; {EXIT_USAGE} bad "
+    f"input or usage (one line on stderr names the argument); {EXIT_INTERRUPTED} "
+    "interrupted (what was computed before the stop is written)"
+)
 
-def build_parser() -> argparse.ArgumentParser:
-    """The top-level parser with every command of :data:`COMMANDS` registered."""
+
+class _Version(argparse.Action):
+    """``--version``: the installed version, looked up only when asked for."""
+
+    def __call__(self, parser: argparse.ArgumentParser, *args: Any, **kwargs: Any) -> None:
+        from importlib.metadata import version
+
+        print(f"gyrocompass {version('gyrocompass')}")
+        parser.exit()
+
+
+def _command(argv: Sequence[str]) -> str | None:
+    """The command named in ``argv``: the first word that is not an option (the
+    top-level options ``--help`` and ``--version`` take no value)."""
+    return next((word for word in argv if not word.startswith("-")), None)
+
+
+def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
+    """The top-level parser.
+
+    With ``argv`` only the module of the command it names is imported and registered in
+    full; the other commands are listed by their summaries.  Without, every module of
+    :data:`COMMANDS` is registered.
+    """
     parser = argparse.ArgumentParser(
         prog="gyrocompass",
         description="Dynamics of a pendulous gyrocompass on a moving base.",
+        epilog=EXIT_STATUS,
     )
     parser.add_argument(
-        "--version", action="version", version=f"gyrocompass {version('gyrocompass')}"
+        "--version", action=_Version, nargs=0, help="show the version number and exit"
     )
     subparsers = parser.add_subparsers(title="commands", dest="command", metavar="COMMAND")
-    for name in COMMANDS:
-        importlib.import_module(name).register(subparsers)
+    chosen = None if argv is None else _command(argv)
+    for module, commands in COMMANDS.items():
+        if argv is None or chosen in commands:
+            importlib.import_module(module).register(subparsers)
+            for name in commands:
+                if subparsers.choices[name].epilog is None:
+                    subparsers.choices[name].epilog = EXIT_STATUS
+        else:
+            for name, summary in commands.items():
+                subparsers.add_parser(name, help=summary, add_help=False)
     return parser
 
 
@@ -83,8 +136,9 @@ def _exit_code(exc: SystemExit) -> int:
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line with ``argv`` (default ``sys.argv[1:]``); return the exit code."""
     try:
-        parser = build_parser()
-        args = parser.parse_args(argv)
+        words = sys.argv[1:] if argv is None else list(argv)
+        parser = build_parser(words)
+        args = parser.parse_args(words)
     except SystemExit as exc:  # --help, --version and usage errors: argparse has printed
         return _exit_code(exc)
     handler = getattr(args, "handler", None)

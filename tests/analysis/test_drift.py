@@ -133,3 +133,31 @@ def test_default_sampling_resolves_the_nutation() -> None:
     assert m.nutation_frequency == pytest.approx(omega, rel=1e-12)
     assert m.output_step == pytest.approx(2 * math.pi / omega / dr.SAMPLES_PER_PERIOD, rel=1e-12)
     assert m.source == "exact" and m.solver == "taylor"
+
+
+def test_one_factorisation_serves_every_signal() -> None:
+    # Signals of very different size fitted together give each the fit it gets alone,
+    # and that fit is the least-squares solution of NumPy's SVD-based solver.
+    rng = np.random.default_rng(7)
+    w = 3648.3
+    t = np.arange(4096) * (2 * np.pi / w / 16)
+    big = 3.9e-5 * t + 2e-6 * np.sin(w * t) + 1e-9 * rng.standard_normal(t.size)
+    small = -1e-15 * t + 3e-13 * np.cos(2 * w * t) + 1e-19 * rng.standard_normal(t.size)
+    both = dr.fit_drifts(t, [big, small], frequency=w)
+    for x, fit in zip((big, small), both, strict=True):
+        alone = dr.fit_drift(t, x, frequency=w)
+        # Not bit for bit: LAPACK blocks the factorisation by the matrix's width.
+        assert fit.slope == pytest.approx(alone.slope, rel=1e-9)
+        assert fit.uncertainty == pytest.approx(alone.uncertainty, rel=1e-6)
+        cols = [np.ones_like(t), t - t[0]]
+        for k in (1, 2, 3):
+            cols += [np.cos(k * w * (t - t[0])), np.sin(k * w * (t - t[0]))]
+        cols += [(t - t[0]) * np.cos(w * (t - t[0])), (t - t[0]) * np.sin(w * (t - t[0]))]
+        a = np.column_stack(cols)
+        s = np.max(np.abs(a), axis=0)
+        coef = np.linalg.lstsq(a / s, x, rcond=None)[0] / s
+        resid = x - a @ coef
+        # Two backward-stable solvers of a well-conditioned (column-scaled) problem agree
+        # to a few ulps of the data over the slope's lever arm t_end.
+        assert abs(fit.slope - coef[1]) <= 1e-12 * np.max(np.abs(x)) / t[-1]
+        assert fit.rms_residual == pytest.approx(np.sqrt(np.mean(resid**2)), rel=1e-6)

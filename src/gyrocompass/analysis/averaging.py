@@ -43,190 +43,45 @@ Their rate of change is of the order of the torque, like the β drift where the 
 terms cancel, and it adds a mean drift that does not grow with :math:`t`
 (:meth:`_Averager.moving_rate`; 1 % of the β drift at :math:`\\beta_0 = 0.3` in the
 paper's example, negligible for α); it is part of the complete drift.
+
+The symbolic counterparts (the means of the spun-up nutation, the paper's rule with the
+derived coefficients) are in :mod:`gyrocompass.analysis.expansion`, importable from here
+too (with SymPy, on first use); the numbers use the generated module.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
-from functools import cache
+from importlib import import_module
 from typing import Any
 
 import numpy as np
-import sympy as sp
 from numpy.typing import ArrayLike, NDArray
 
 from gyrocompass.analysis import approximation as ap
-from gyrocompass.equations import derivation as dv
+from gyrocompass.analysis._kernels import kernels
+from gyrocompass.analysis.first_order import SMALL_NAMES
 from gyrocompass.model import Scenario
 
-# ---------------------------------------------------------------------------------------
-# Symbolic
-# ---------------------------------------------------------------------------------------
-
-#: The gyroscopic coefficient :math:`h = H\\cos\\beta_0 - B_1` (coefficient of
-#: :math:`\\dot\\beta_1` in the α equation) kept as one symbol in the means.
-h = sp.Symbol("h", real=True, nonzero=True)
-
-SMALL_NAMES = ("alpha_1", "beta_1", "alpha_1_dot", "beta_1_dot", "alpha_1_ddot", "beta_1_ddot")
-
-
-@dataclass(frozen=True)
-class SecondApproximationExpressions:
-    """Eqs. (22)–(23) as derived, at rest.
-
-    Attributes
-    ----------
-    mass, velocity, stiffness
-        The operator acting on :math:`(\\alpha_2, \\beta_2)`: the same matrices as in
-        (15).
-    rhs
-        The right-hand sides :math:`f = -N_2` (2×1) in the first-approximation
-        quantities :data:`~gyrocompass.analysis.approximation.SMALL`.
-    characteristic
-        (24) as derived: :math:`\\det(M_0\\lambda^2 + C\\lambda + K)`, the polynomial of
-        (16).
-    """
-
-    mass: sp.Matrix
-    velocity: sp.Matrix
-    stiffness: sp.Matrix
-    rhs: sp.Matrix
-    characteristic: sp.Poly
+#: The symbolic names, in :mod:`gyrocompass.analysis.expansion`.
+_SYMBOLIC = frozenset(
+    {
+        "AveragedDriftExpressions",
+        "MeanProductExpressions",
+        "SecondApproximationExpressions",
+        "averaged_drift_expressions",
+        "h",
+        "mean_product_expressions",
+        "second_approximation_expressions",
+    }
+)
 
 
-@cache
-def second_approximation_expressions() -> SecondApproximationExpressions:
-    """The derived second-approximation system (22)–(23) and its determinant (24)."""
-    ex = ap.expansion().at_rest()
-    return SecondApproximationExpressions(
-        mass=ex.mass,
-        velocity=ex.velocity,
-        stiffness=ex.stiffness,
-        rhs=-ex.second,
-        characteristic=ap.first_approximation_expressions().characteristic,
-    )
-
-
-@dataclass(frozen=True)
-class MeanProductExpressions:
-    """Means over one nutation period of the products of the first approximation of a
-    spun-up rotor (the closed form (19)–(21) generalised to any :math:`\\beta_0`).
-
-    Attributes
-    ----------
-    matrix
-        :math:`\\langle y_iy_j\\rangle` (6×6) for :math:`y = (\\alpha_1, \\beta_1,
-        \\dot\\alpha_1, \\dot\\beta_1, \\ddot\\alpha_1, \\ddot\\beta_1)`, in
-        :math:`J_e, h, \\beta_0` and the initial rates :math:`\\dot\\alpha_0,
-        \\dot\\beta_0`.
-    """
-
-    matrix: sp.Matrix
-
-    def mean(self, x: str, y: str) -> sp.Expr:
-        """:math:`\\langle xy\\rangle` by the names of :data:`SMALL_NAMES`."""
-        return self.matrix[SMALL_NAMES.index(x), SMALL_NAMES.index(y)]
-
-
-@cache
-def mean_product_expressions() -> MeanProductExpressions:
-    """The means :math:`\\langle\\alpha_1^2\\rangle, \\langle\\dot\\alpha_1\\beta_1\\rangle,
-    \\dots` symbolically.
-
-    Notes
-    -----
-    With the stiffness neglected the first approximation is (see
-    :func:`~gyrocompass.analysis.approximation.closed_form`)
-
-    .. math::
-
-        \\alpha_1 = \\frac{\\dot\\alpha_0}{\\omega}\\sin\\omega t
-        + \\frac{J_e\\dot\\beta_0}{h}(\\cos\\omega t - 1),\\qquad
-        \\beta_1 = \\frac{\\dot\\beta_0}{\\omega}\\sin\\omega t
-        - \\frac{J_e\\cos^2\\beta_0\\,\\dot\\alpha_0}{h}(\\cos\\omega t - 1),
-
-    :math:`\\omega^2 = h^2/(J_e^2\\cos^2\\beta_0)`.  Each of the six quantities is
-    :math:`x_0 + x_c\\cos\\omega t + x_s\\sin\\omega t`, so
-    :math:`\\langle xy\\rangle = x_0y_0 + \\tfrac12(x_cy_c + x_sy_s)`.  At
-    :math:`\\beta_0 = 0`, :math:`h = H` these are the paper's means, e.g.
-    :math:`\\langle\\alpha_1^2\\rangle = \\tfrac{J_e^2}{2H^2}(\\dot\\alpha_0^2 +
-    3\\dot\\beta_0^2)`, :math:`\\langle\\dot\\alpha_1\\beta_1\\rangle =
-    -\\tfrac{J_e}{2H}(\\dot\\alpha_0^2 + \\dot\\beta_0^2)`.
-    """
-    w = sp.Symbol("omega", positive=True)
-    je, cb = dv.Je, sp.cos(ap.beta_0)
-    ad, bd = ap.alpha_rate_0, ap.beta_rate_0
-    qa, qb = je * bd / h, -je * cb**2 * ad / h
-    # (constant, cos, sin) of alpha_1, beta_1 and their first two derivatives.
-    rows = [
-        (-qa, qa, ad / w),
-        (-qb, qb, bd / w),
-        (0, ad, -w * qa),
-        (0, bd, -w * qb),
-        (0, -(w**2) * qa, -w * ad),
-        (0, -(w**2) * qb, -w * bd),
-    ]
-    w2 = h**2 / (je**2 * cb**2)
-
-    def mean(i: int, j: int) -> sp.Expr:
-        x, y = rows[i], rows[j]
-        e = sp.expand(x[0] * y[0] + (x[1] * y[1] + x[2] * y[2]) / 2)
-        e = e.subs(w**2, w2).subs(w**4, w2**2)
-        return sp.simplify(e)
-
-    return MeanProductExpressions(sp.Matrix(6, 6, mean))
-
-
-@dataclass(frozen=True)
-class AveragedDriftExpressions:
-    """The paper's averaged drift, symbolically, with the derived coefficients.
-
-    Attributes
-    ----------
-    constant_forcing
-        :math:`\\langle f\\rangle = -\\tfrac12\\sum_{ij}Q_{ij}\\langle y_iy_j\\rangle`
-        (2×1) for the α and β equations, with the means of
-        :func:`mean_product_expressions`; in :data:`~gyrocompass.analysis.approximation.PARAMETERS`
-        (reference rates zero), the initial rates and :data:`h`.
-    alpha_rate, beta_rate
-        The gyroscopic balance at rest (the paper's rule):
-        :math:`\\langle\\dot\\alpha_2\\rangle = -\\langle f_\\beta\\rangle/h`,
-        :math:`\\langle\\dot\\beta_2\\rangle = \\langle f_\\alpha\\rangle/h`, since the
-        velocity matrix at rest is :math:`\\begin{pmatrix}0 & h\\\\ -h & 0\\end{pmatrix}`.
-    gyroscopic
-        The expression :data:`h` stands for, :math:`H\\cos\\beta_0 - B_1`.
-    """
-
-    constant_forcing: sp.Matrix
-    alpha_rate: sp.Expr
-    beta_rate: sp.Expr
-    gyroscopic: sp.Expr
-
-
-@cache
-def averaged_drift_expressions() -> AveragedDriftExpressions:
-    """The mean drift rates by the paper's rule (constant part of the right-hand sides of
-    (22)–(23) over the velocity coefficient), symbolically."""
-    ex = ap.expansion().at_rest()
-    means = mean_product_expressions().matrix
-    forcing = []
-    for q in ex.hessians():
-        forcing.append(-sum(q[i, j] * means[i, j] for i in range(6) for j in range(6)) / 2)
-    f = sp.Matrix([sp.expand(x) for x in forcing])
-    return AveragedDriftExpressions(
-        constant_forcing=f,
-        alpha_rate=-f[1] / h,
-        beta_rate=f[0] / h,
-        gyroscopic=ex.velocity[0, 1],
-    )
-
-
-@cache
-def _paper_rule_numeric() -> Any:
-    e = averaged_drift_expressions()
-    args = (*ap.PARAMETERS, ap.alpha_rate_0, ap.beta_rate_0, h)
-    return sp.lambdify(args, [e.alpha_rate, e.beta_rate], modules="math")
+def __getattr__(name: str) -> Any:
+    if name in _SYMBOLIC:
+        return getattr(import_module("gyrocompass.analysis.expansion"), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 # ---------------------------------------------------------------------------------------
@@ -474,7 +329,7 @@ def averaged_drift(scenario: Scenario, *, corrected: bool = True) -> AveragedDri
     nutation = d1 + run.rate - zero.rate
     total = np.array(lin.reference_rates) + d1_run + run.rate
     rest = ap.Linearisation.at(cond)
-    paper = _paper_rule_numeric()(
+    paper = kernels().paper_rule(
         *cond.values(), cond.alpha_rate, cond.beta_rate, rest.velocity[0, 1]
     )
     return AveragedDrift(

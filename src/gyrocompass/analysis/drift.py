@@ -26,6 +26,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
+import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 
 from gyrocompass.analysis.approximation import first_approximation
@@ -88,30 +89,36 @@ def _design(
 
 def _lstsq(
     t: NDArray[np.float64],
-    x: NDArray[np.float64],
+    signals: NDArray[np.float64],
     frequencies: Sequence[float],
     secular: float | None,
-) -> tuple[float, float, float, float]:
-    """Slope, its formal standard error, offset and rms residual."""
+) -> NDArray[np.float64]:
+    """Slope, its formal standard error, offset and rms residual of each column of
+    ``signals`` (rows: the four, columns: the signals).
+
+    Notes
+    -----
+    One Householder factorisation of the design matrix :math:`A` bordered by the signals,
+    :math:`[A\\;X] = Q\\begin{pmatrix}R & Q_1^TX\\\\ 0 & R_{22}\\end{pmatrix}`,
+    serves every signal: only the triangular factor is formed (no :math:`Q`), the
+    coefficients are :math:`R^{-1}Q_1^TX` and the residual of column :math:`j` has the
+    norm of column :math:`j` of the block below :math:`Q_1^TX`, exactly as a
+    least-squares solve of each signal alone would give.
+    """
     tc = t - t[0]
     a_mat = _design(tc, frequencies, secular)
-    # Column scaling keeps the normal equations well conditioned (t spans many periods).
+    n, k = a_mat.shape
+    # Column scaling keeps the factorisation well conditioned (t spans many periods).
     scale = np.max(np.abs(a_mat), axis=0)
     scale[scale == 0.0] = 1.0
-    coef, *_ = np.linalg.lstsq(a_mat / scale, x, rcond=None)
-    coef = coef / scale
-    resid = x - a_mat @ coef
-    dof = max(len(t) - a_mat.shape[1], 1)
-    s2 = float(resid @ resid) / dof
-    r = np.linalg.qr(a_mat / scale).R
-    rinv = np.linalg.solve(r, np.eye(len(r)))
-    cov = s2 * (rinv @ rinv.T) / np.outer(scale, scale)
-    return (
-        float(coef[1]),
-        math.sqrt(max(float(cov[1, 1]), 0.0)),
-        float(coef[0]),
-        math.sqrt(float(resid @ resid) / len(t)),
-    )
+    r_full = np.asarray(np.linalg.qr(np.column_stack([a_mat / scale, signals]), mode="r"))
+    r = r_full[:k, :k]
+    coef = sla.solve_triangular(r, r_full[:k, k:]) / scale[:, None]
+    rss = np.sum(r_full[k:, k:] ** 2, axis=0)
+    rinv = sla.solve_triangular(r, np.eye(k))
+    var_slope = float(rinv[1] @ rinv[1]) / scale[1] ** 2
+    s2 = rss / max(n - k, 1)
+    return np.vstack([coef[1], np.sqrt(np.maximum(s2 * var_slope, 0.0)), coef[0], np.sqrt(rss / n)])
 
 
 def fit_drift(
@@ -146,12 +153,29 @@ def fit_drift(
         If the arrays differ in shape, have fewer than 32 samples per sub-window, or the
         times do not increase.
     """
+    return fit_drifts(t, [x], frequency=frequency, harmonics=harmonics, windows=windows)[0]
+
+
+def fit_drifts(
+    t: ArrayLike,
+    signals: Sequence[ArrayLike],
+    *,
+    frequency: float | None = None,
+    harmonics: int = 3,
+    windows: int = 4,
+) -> tuple[DriftFit, ...]:
+    """:func:`fit_drift` of several signals sampled at the same times ``t``.
+
+    The design matrix of the window and of each sub-window is factorised once for all
+    the signals.
+    """
     tt = np.asarray(t, dtype=float)
-    xx = np.asarray(x, dtype=float)
-    if tt.ndim != 1 or tt.shape != xx.shape:
-        raise InputError(
-            f"fit_drift needs two 1-D arrays of equal length; got shapes {tt.shape}, {xx.shape}"
-        )
+    xs = [np.asarray(x, dtype=float) for x in signals]
+    for xx in xs:
+        if tt.ndim != 1 or tt.shape != xx.shape:
+            raise InputError(
+                f"fit_drift needs two 1-D arrays of equal length; got shapes {tt.shape}, {xx.shape}"
+            )
     if windows < 2:
         raise InputError(f"windows must be at least 2; got {windows}")
     if harmonics < 0:
@@ -160,25 +184,31 @@ def fit_drift(
         raise InputError(
             f"fit_drift needs at least {32 * windows} samples for {windows} windows; got {len(tt)}"
         )
-    if np.any(np.diff(tt) <= 0.0) or not np.all(np.isfinite(tt)) or not np.all(np.isfinite(xx)):
+    x_mat = np.column_stack(xs)
+    if np.any(np.diff(tt) <= 0.0) or not np.all(np.isfinite(tt)) or not np.all(np.isfinite(x_mat)):
         raise InputError("fit_drift needs finite samples at increasing times")
     if frequency is not None and not (math.isfinite(frequency) and frequency > 0.0):
         raise InputError(f"frequency must be a positive number of rad/s; got {frequency!r}")
     freqs = [] if frequency is None else [k * frequency for k in range(1, harmonics + 1)]
     secular = frequency
-    slope, formal, offset, rms = _lstsq(tt, xx, freqs, secular)
+    whole = _lstsq(tt, x_mat, freqs, secular)
     edges = np.linspace(0, len(tt), windows + 1).astype(int)
-    sub = [_lstsq(tt[i:j], xx[i:j], freqs, secular)[0] for i, j in itertools.pairwise(edges)]
-    spread = float(np.std(sub, ddof=1)) / math.sqrt(windows)
-    return DriftFit(
-        slope=slope,
-        uncertainty=max(formal, spread),
-        formal_uncertainty=formal,
-        window_spread=spread,
-        windows=windows,
-        offset=offset,
-        rms_residual=rms,
-        frequencies=tuple(freqs),
+    sub = np.array(
+        [_lstsq(tt[i:j], x_mat[i:j], freqs, secular)[0] for i, j in itertools.pairwise(edges)]
+    )
+    spread = np.std(sub, axis=0, ddof=1) / math.sqrt(windows)
+    return tuple(
+        DriftFit(
+            slope=float(whole[0, j]),
+            uncertainty=max(float(whole[1, j]), float(spread[j])),
+            formal_uncertainty=float(whole[1, j]),
+            window_spread=float(spread[j]),
+            windows=windows,
+            offset=float(whole[2, j]),
+            rms_residual=float(whole[3, j]),
+            frequencies=tuple(freqs),
+        )
+        for j in range(len(xs))
     )
 
 
@@ -290,22 +320,14 @@ def _measure(
     **info: object,
 ) -> DriftMeasurement:
     (ra, rb), (za, zb), (va, vb) = runs
-
-    def fit(x: NDArray[np.float64]) -> DriftFit:
-        return fit_drift(t, x, frequency=omega, windows=windows)
-
+    parts = ("", "_zero", "_nutation", "_even", "_odd")
+    names = [f"{q}{part}" for part in parts for q in ("alpha", "beta")]
+    signals = [ra, rb, za, zb, ra - za, rb - zb]
+    signals += [0.5 * (ra + va) - za, 0.5 * (rb + vb) - zb, 0.5 * (ra - va), 0.5 * (rb - vb)]
+    fits = fit_drifts(t, signals, frequency=omega, windows=windows)
     return DriftMeasurement(
         source=source,
-        alpha=fit(ra),
-        beta=fit(rb),
-        alpha_zero=fit(za),
-        beta_zero=fit(zb),
-        alpha_nutation=fit(ra - za),
-        beta_nutation=fit(rb - zb),
-        alpha_even=fit(0.5 * (ra + va) - za),
-        beta_even=fit(0.5 * (rb + vb) - zb),
-        alpha_odd=fit(0.5 * (ra - va)),
-        beta_odd=fit(0.5 * (rb - vb)),
+        **dict(zip(names, fits, strict=True)),  # type: ignore[arg-type]
         nutation_frequency=omega,
         **info,  # type: ignore[arg-type]
     )

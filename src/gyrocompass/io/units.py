@@ -59,8 +59,16 @@ _LEADING_NUMBER = re.compile(r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?(\s|$|[a
 
 @cache
 def registry() -> pint.UnitRegistry:
-    """The unit registry (built once: it takes a noticeable fraction of a second)."""
-    return pint.UnitRegistry()
+    """The unit registry, built once per process.
+
+    Parsing pint's definitions takes most of a second; pint keeps the parsed result in
+    the user's cache directory and reloads it in a tenth of that.  Where that directory
+    cannot be written the registry is parsed every time.
+    """
+    try:
+        return pint.UnitRegistry(cache_folder=":auto:")
+    except OSError:
+        return pint.UnitRegistry()
 
 
 def _describe(value: Any) -> str:

@@ -1,0 +1,179 @@
+"""Generate :mod:`gyrocompass.analysis._generated` from the symbolic side of the method.
+
+The successive approximations need, for each scenario, numbers of expressions that do
+not depend on the scenario: the expansion of the equations of motion (:math:`r_0, M_0,
+C, K` and the Hessians of :math:`N_2`), the coefficients and determinants of (16) and
+(17), the paper's averaging rule with the derived coefficients, and the paper's printed
+formulas.  Deriving them takes SymPy seconds in every process; they are written here
+once, as plain functions (common subexpressions shared, by the printer of
+:mod:`gyrocompass.equations.codegen`), and evaluated through
+:mod:`gyrocompass.analysis._kernels`.
+
+Run ``python -m gyrocompass.analysis.codegen`` to rewrite the module; the test suite
+regenerates it in memory and compares it with the committed file, and evaluates both
+routes (generated and lambdified) at random points.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import fields
+from pathlib import Path
+from typing import Any
+
+import sympy as sp
+
+from gyrocompass._files import atomic_write_text
+from gyrocompass.analysis import expansion as ex
+from gyrocompass.analysis import paper_expressions as pe
+from gyrocompass.analysis._kernels import Kernels
+from gyrocompass.analysis.first_order import COEFFICIENT_NAMES
+from gyrocompass.equations.codegen import _function
+
+GENERATED = Path(__file__).with_name("_generated.py")
+
+Spec = tuple[tuple[sp.Symbol, ...], list[sp.Expr], str]
+
+
+def _coefficients(poly: sp.Expr) -> list[sp.Expr]:
+    """The five coefficients of a quartic in :data:`~gyrocompass.analysis.expansion.lam`,
+    highest power first."""
+    cs = sp.Poly(sp.expand(poly), ex.lam).all_coeffs()
+    return [sp.Integer(0)] * (5 - len(cs)) + cs
+
+
+def specifications() -> dict[str, Spec]:
+    """For each evaluator of :class:`~gyrocompass.analysis._kernels.Kernels`: its
+    arguments, its outputs (flat, matrices row by row) and a line of documentation."""
+    expn = ex.expansion()
+    fa = ex.first_approximation_expressions()
+    q_alpha, q_beta = expn.hessians()
+    avg = ex.averaged_drift_expressions()
+    params = ex.PARAMETERS
+    printed = pe.SYMBOLS
+    coeffs = (pe.A1s, pe.A2s, pe.A3s, pe.B1s, pe.B2s, pe.B3s)
+    cubic = sp.Poly(sp.cancel(pe.EQUATION_17 / ex.lam), ex.lam)
+    doc = "arguments: analysis.expansion.PARAMETERS"
+    return {
+        "zeroth": (params, list(expn.zeroth), f"r0 (alpha, beta rows); {doc}."),
+        "mass": (params, list(expn.mass), f"M0 (2x2, row by row); {doc}."),
+        "velocity": (params, list(expn.velocity), f"C (2x2, row by row); {doc}."),
+        "stiffness": (params, list(expn.stiffness), f"K (2x2, row by row); {doc}."),
+        "hessians": (
+            params,
+            [*q_alpha, *q_beta],
+            f"Hessians of N2 (2x6x6, row by row) in the small quantities; {doc}.",
+        ),
+        "coefficients": (
+            params,
+            [fa.coefficients[n] for n in COEFFICIENT_NAMES],
+            f"A1, A2, A3, B1, B2, B3 of (16) at rest; {doc} (reference rates unused).",
+        ),
+        "characteristic": (
+            params,
+            _coefficients(fa.characteristic.as_expr()),
+            f"Coefficients of (16) as derived, highest power first; {doc}.",
+        ),
+        "spun_up": (
+            params,
+            _coefficients(fa.spun_up.as_expr()),
+            f"Coefficients of (17) as derived, highest power first; {doc}.",
+        ),
+        "paper_rule": (
+            (*params, ex.alpha_rate_0, ex.beta_rate_0, ex.h),
+            [avg.alpha_rate, avg.beta_rate],
+            f"Mean drift by the paper's rule with the derived coefficients; {doc}, "
+            "then the initial rates and h = H cos(beta0) - B1.",
+        ),
+        "printed_coefficients": (
+            printed,
+            [pe.COEFFICIENTS[n] for n in COEFFICIENT_NAMES],
+            "A1 ... B3 by the printed expressions; arguments: paper_expressions.SYMBOLS.",
+        ),
+        "printed_example_coefficients": (
+            (ex.alpha_0, ex.beta_0),
+            [pe.PRINTED_COEFFICIENTS[n] for n in COEFFICIENT_NAMES],
+            "The printed numerical A1 ... B3 of the example at (alpha0, beta0).",
+        ),
+        "printed_16": (
+            (*printed, *coeffs),
+            _coefficients(pe.DETERMINANT_16.det()),
+            "The printed determinant (16); arguments: SYMBOLS, then A1 ... B3.",
+        ),
+        "printed_17": (
+            printed,
+            _coefficients(pe.EQUATION_17),
+            "The printed (17); arguments: SYMBOLS.",
+        ),
+        "printed_24": (
+            (*printed, *coeffs),
+            _coefficients(pe.DETERMINANT_24.det()),
+            "The printed determinant (24); arguments: SYMBOLS, then A1 ... B3.",
+        ),
+        "printed_discriminant": (
+            printed,
+            [pe.DISCRIMINANT_17],
+            "The printed discriminant of (17)/lambda; arguments: SYMBOLS.",
+        ),
+        "cubic_discriminant": (
+            printed,
+            [sp.discriminant(cubic, ex.lam)],
+            "The discriminant of the printed cubic (17)/lambda; arguments: SYMBOLS.",
+        ),
+        "printed_drift": (
+            (*printed, pe.B1s),
+            [pe.DRIFT_ALPHA, pe.DRIFT_BETA],
+            "The printed averaged drift (alpha, beta); arguments: SYMBOLS, then B1.",
+        ),
+        "printed_drift_numeric": (
+            printed,
+            [pe.PRINTED_DRIFT_ALPHA, pe.PRINTED_DRIFT_BETA],
+            "The printed numerical drift formulas of the example; arguments: SYMBOLS.",
+        ),
+    }
+
+
+def _checked(specs: dict[str, Spec]) -> dict[str, Spec]:
+    names = [f.name for f in fields(Kernels)]
+    if list(specs) != names:
+        raise RuntimeError(f"codegen: specifications {list(specs)} are not the kernels {names}")
+    return specs
+
+
+def generate_source() -> str:
+    """The full text of ``_generated.py``."""
+    blocks = [
+        _function(name, args, outputs, doc)
+        for name, (args, outputs, doc) in _checked(specifications()).items()
+    ]
+    head = (
+        '"""Numbers of the successive approximations, generated from '
+        ":mod:`gyrocompass.analysis.expansion`\nand :mod:`gyrocompass.analysis."
+        "paper_expressions`.\n\n"
+        "Do not edit: run ``python -m gyrocompass.analysis.codegen``.  Each function takes\n"
+        "a math namespace ``m`` first and returns a flat tuple.\n"
+        '"""\n\n'
+        "# ruff: noqa\n# fmt: off\n"
+    )
+    return head + "\n\n" + "\n\n\n".join(blocks) + "\n"
+
+
+def lambdified() -> Kernels:
+    """The evaluators lambdified from the expressions derived in this process (the route
+    the generated module replaces)."""
+
+    def f(args: Sequence[sp.Symbol], outputs: list[sp.Expr]) -> Any:
+        return sp.lambdify(args, outputs, modules="math")
+
+    specs = _checked(specifications())
+    return Kernels(**{name: f(args, outputs) for name, (args, outputs, _) in specs.items()})
+
+
+def write(path: Path = GENERATED) -> None:
+    """Write the generated module atomically."""
+    atomic_write_text(path, generate_source())
+
+
+if __name__ == "__main__":
+    write()
+    print(f"wrote {GENERATED}")

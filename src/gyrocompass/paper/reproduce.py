@@ -17,9 +17,9 @@ from gyrocompass.analysis import paper_formulas as pf
 from gyrocompass.analysis.drift import DriftMeasurement, exact_drift
 from gyrocompass.analysis.signal import fit_sine
 from gyrocompass.equations import base_kinematics
-from gyrocompass.equations.paper import compare_with_paper
 from gyrocompass.model import InitialState, Scenario
 from gyrocompass.paper import example as ex
+from gyrocompass.paper._generated import EQUATION_DIFFERENCES
 from gyrocompass.paper.table import Row
 from gyrocompass.solvers import Trajectory, simulate
 
@@ -516,19 +516,21 @@ def _drift_rows(sc: Scenario, runs: ExactRuns) -> list[Row]:
 
 
 def _equation_rows() -> list[Row]:
-    """Every term in which the printed equations (6), (9)-(11) differ from the derived."""
+    """Every term in which the printed equations (6), (9)-(11) differ from the derived
+    (found by :func:`gyrocompass.equations.paper.compare_with_paper`, generated ahead in
+    :mod:`gyrocompass.paper._generated`)."""
     rows = []
-    for dif in compare_with_paper().differences:
+    for equation, term, printed, derived, kind, size, relative in EQUATION_DIFFERENCES:
         rows.append(
             Row(
-                f"{dif.equation}: {dif.term}",
-                dif.equation.split()[0],
-                str(float(dif.printed_coefficient)),
-                float(dif.derived_coefficient),
+                f"{equation}: {term}",
+                equation.split()[0],
+                str(printed),
+                derived,
                 None,
                 "coefficient",
-                f"{dif.kind}: derived − printed is {dif.size_at_example:.2g} N·m at the "
-                f"example, {dif.relative_size:.1e} of the equation's largest term",
+                f"{kind}: derived − printed is {size:.2g} N·m at the "
+                f"example, {relative:.1e} of the equation's largest term",
             )
         )
     return rows

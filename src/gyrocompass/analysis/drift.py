@@ -28,6 +28,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
+from threadpoolctl import threadpool_limits
 
 from gyrocompass.analysis.approximation import first_approximation
 from gyrocompass.analysis.averaging import second_approximation
@@ -191,11 +192,14 @@ def fit_drifts(
         raise InputError(f"frequency must be a positive number of rad/s; got {frequency!r}")
     freqs = [] if frequency is None else [k * frequency for k in range(1, harmonics + 1)]
     secular = frequency
-    whole = _lstsq(tt, x_mat, freqs, secular)
     edges = np.linspace(0, len(tt), windows + 1).astype(int)
-    sub = np.array(
-        [_lstsq(tt[i:j], x_mat[i:j], freqs, secular)[0] for i, j in itertools.pairwise(edges)]
-    )
+    # A factorisation of a tall matrix of a few tens of columns is fastest on one core:
+    # BLAS threads only contend (tenfold slower on a shared two-core machine).
+    with threadpool_limits(limits=1, user_api="blas"):
+        whole = _lstsq(tt, x_mat, freqs, secular)
+        sub = np.array(
+            [_lstsq(tt[i:j], x_mat[i:j], freqs, secular)[0] for i, j in itertools.pairwise(edges)]
+        )
     spread = np.std(sub, axis=0, ddof=1) / math.sqrt(windows)
     return tuple(
         DriftFit(

@@ -1,0 +1,105 @@
+"""Start-up of the commands, cold, with the analysis's symbolic results generated ahead
+(the default) and with them derived in the process (the route before, forced).
+
+Usage::
+
+    .venv/bin/python benchmarks/analytic_start.py [--repeat N]
+
+Each command runs in a fresh interpreter, ``--repeat`` times; the table gives the median
+wall time and the median CPU time (user + system) of the process.  On a machine shared
+with other work the wall time includes the waits for a core; the CPU time does not.
+The targets (issue 7): ``--help`` within 0.3 s, ``approximate examples/paper.toml``
+within 2 s, ``paper --report DIR`` within 4 s.  A run also checks that both routes print
+the same numbers for ``approximate --json``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+EXAMPLE = str(ROOT / "examples" / "paper.toml")
+
+# The route before: the kernels lambdified from the SymPy derivation in the process, and
+# the symbolic comparison of the printed equations redone (as the reproduction did).
+DERIVED = (
+    "import sys\n"
+    "from gyrocompass.analysis import _kernels\n"
+    "_kernels.use_derivation()\n"
+    "if sys.argv[1] == 'paper':\n"
+    "    from gyrocompass.equations.paper import compare_with_paper\n"
+    "    compare_with_paper()\n"
+    "from gyrocompass.cli.main import main\n"
+    "raise SystemExit(main(sys.argv[1:]))\n"
+)
+GENERATED = (
+    "import sys\nfrom gyrocompass.cli.main import main\nraise SystemExit(main(sys.argv[1:]))\n"
+)
+
+
+def _run(script: str, args: list[str]) -> tuple[float, float, str]:
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    start = time.perf_counter()
+    done = subprocess.run(
+        [sys.executable, "-c", script, *args], capture_output=True, text=True, check=True
+    )
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, cpu, done.stdout
+
+
+def _differences(a: object, b: object, key: str = "") -> list[tuple[float, str]]:
+    """Relative differences of the numbers of two JSON documents, with their keys."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        return [d for k in a for d in _differences(a[k], b[k], k)]
+    if isinstance(a, list) and isinstance(b, list):
+        return [d for x, y in zip(a, b, strict=True) for d in _differences(x, y, key)]
+    if isinstance(a, float) and isinstance(b, float) and math.isfinite(a):
+        return [(abs(a - b) / max(abs(a), abs(b), 1e-300), key)]
+    return []
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=3)
+    repeat = parser.parse_args().repeat
+    out = tempfile.mkdtemp(prefix="gyrocompass-bench-")
+    cases = [
+        ("--help", ["--help"], None, 0.3),
+        ("approximate examples/paper.toml", ["approximate", EXAMPLE], "approximate", 2.0),
+        ("paper --report DIR", ["paper", "--report", out], "paper", 4.0),
+    ]
+    pycache = any(ROOT.glob(".venv/lib/python*/site-packages/numpy/__pycache__"))
+    print(f"bytecode of the installed packages compiled: {pycache}")
+    print(f"load average at start: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
+    print(f"{'command':34s} {'route':10s} {'wall s':>8s} {'cpu s':>8s} {'target s':>9s}")
+    for label, args, derived, target in cases:
+        routes = [("generated", GENERATED)] + ([("derived", DERIVED)] if derived else [])
+        for route, script in routes:
+            times = [_run(script, args)[:2] for _ in range(repeat)]
+            wall = statistics.median(t[0] for t in times)
+            cpu = statistics.median(t[1] for t in times)
+            shown = f"{target:9.1f}" if route == "generated" else f"{'':9s}"
+            print(f"{label:34s} {route:10s} {wall:8.2f} {cpu:8.2f} {shown}")
+    gen = json.loads(_run(GENERATED, ["approximate", EXAMPLE, "--json"])[2])
+    der = json.loads(_run(DERIVED, ["approximate", EXAMPLE, "--json"])[2])
+    diffs = sorted(_differences(gen, der), reverse=True)
+    print(f"approximate --json, generated against derived, {len(diffs)} numbers; largest")
+    print("relative differences (rounding, magnified where the value is a cancellation):")
+    for rel, key in diffs[:4]:
+        print(f"  {rel:.1e}  {key}")
+
+
+if __name__ == "__main__":
+    main()

@@ -282,7 +282,7 @@ ERRORS: list[tuple[dict[str, Any], str, str]] = [
         "pendulum.mass",
         "is required",
     ),
-    ({"pendulum.offset": "-0.1 mm"}, "pendulum.offset", "must not be negative"),
+    ({"pendulum.mass": "-0.1 kg"}, "pendulum.mass", "must not be negative"),
     ({"base.acceleration": ["1 m/s^2", "1 m/s^2"]}, "base.acceleration", "list of 3"),
     (
         {"base.acceleration": ["1 m/s^2", "1 m/s", "0 m/s^2"]},

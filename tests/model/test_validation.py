@@ -80,19 +80,13 @@ CASES: list[tuple[Callable[[], Any], str, str, str]] = [
     ),
     (lambda: _rotor(spin_rate="fast"), "rotor.spin_rate", "finite number", "'fast'"),
     # Gyrocompass
-    (
-        lambda: Gyrocompass(_rotor(mass=0.46), -1e-4),
-        "pendulum.offset",
-        "must not be negative",
-        "-0.0001 m",
-    ),
     (lambda: Gyrocompass(_rotor(mass=0.46), math.nan), "pendulum.offset", "finite number", "nan"),
     (lambda: Gyrocompass(_rotor(), 1e-4), "pendulum.mass", "is required", "got none"),
     (
-        lambda: Gyrocompass(_rotor(), 1e-4, pendulum_mass=0.0),
+        lambda: Gyrocompass(_rotor(), 1e-4, pendulum_mass=-0.1),
         "pendulum.mass",
-        "must be positive",
-        "0 kg",
+        "must not be negative",
+        "-0.1 kg",
     ),
     # Earth
     (

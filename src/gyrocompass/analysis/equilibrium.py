@@ -108,14 +108,20 @@ def classical_speed_error(rates: tuple[float, float, float]) -> float:
 
 
 def tilt_balance(cond: Conditions, alpha: float, effective_momentum: float) -> float:
-    """:math:`\\beta` solving eq. (E3) at azimuth ``alpha`` for a given :math:`H_e`, rad."""
+    """:math:`\\beta` solving eq. (E3) at azimuth ``alpha`` for a given :math:`H_e`, rad.
+
+    (E3) gives :math:`\\tan\\beta`: of its two roots, :math:`\\beta` and
+    :math:`\\beta \\pm \\pi`, the one within :math:`\\pm 90^\\circ` of the horizon.  The
+    denominator is negative for a top-heavy rotor (:math:`m l < 0`), whose steady position
+    is near the horizon too, tilted the other way (and unstable).
+    """
     wx, wy, wz = cond.rates
     ax, ay, az = cond.acceleration
     s = wx * math.sin(alpha) - wy * math.cos(alpha)
     a2 = ax * math.sin(alpha) - ay * math.cos(alpha)
-    return math.atan2(
-        effective_momentum * wz + cond.ml * a2, cond.ml * (cond.g + az) - effective_momentum * s
-    )
+    num = effective_momentum * wz + cond.ml * a2
+    den = cond.ml * (cond.g + az) - effective_momentum * s
+    return math.atan(num / den) if den != 0.0 else math.copysign(math.pi / 2, num)
 
 
 def equilibrium(scenario: Scenario) -> Equilibrium:
@@ -214,7 +220,7 @@ def equilibrium(scenario: Scenario) -> Equilibrium:
             break
     f, _ = fun(q)
     residual = float(np.max(np.abs(f)))
-    scale = abs(cond.h) * math.hypot(*cond.rates) / cond.je + cond.ml * cond.g / cond.je
+    scale = abs(cond.h) * math.hypot(*cond.rates) / cond.je + abs(cond.ml) * cond.g / cond.je
     if not (np.all(np.isfinite(q)) and residual <= 1e-9 * scale and abs(q[1]) < MAX_TILT):
         raise InputError(
             "no equilibrium with |beta| < 80 deg found near the classical guess "

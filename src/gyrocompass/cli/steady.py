@@ -99,8 +99,9 @@ def modes_text(name: str, mo: Any) -> str:
 def run_equilibrium(args: argparse.Namespace) -> int:
     """Print the equilibrium of the scenario file."""
     from gyrocompass.analysis import equilibrium
+    from gyrocompass.io import load_scenario
 
-    scenario = _common.load(args.scenario)
+    scenario = load_scenario(args.scenario, simulation=False)  # nothing is integrated
     eq = equilibrium(scenario)
     if args.json:
         _common.print_json({"scenario": scenario.name, **eq.to_dict()})
@@ -112,8 +113,9 @@ def run_equilibrium(args: argparse.Namespace) -> int:
 def run_modes(args: argparse.Namespace) -> int:
     """Print the modes of the scenario file."""
     from gyrocompass.analysis import modes
+    from gyrocompass.io import load_scenario
 
-    scenario = _common.load(args.scenario)
+    scenario = load_scenario(args.scenario, simulation=False)  # nothing is integrated
     mo = modes(scenario)
     if args.json:
         _common.print_json({"scenario": scenario.name, **mo.to_dict()})

@@ -287,7 +287,7 @@ def _simulation(t: _Table | None) -> SimulationSettings:
         return SimulationSettings(duration, step, solver, tolerance)
 
 
-def _scenario(data: Mapping[str, Any], default_name: str) -> Scenario:
+def _scenario(data: Mapping[str, Any], default_name: str, simulation: bool = True) -> Scenario:
     top = _Table(data, "")
     name = top.string("name", default_name)
     if not name.strip():
@@ -307,14 +307,19 @@ def _scenario(data: Mapping[str, Any], default_name: str) -> Scenario:
     assert base_table is not None
     base = _base(base_table)
     initial = _initial(top.table("initial", required=False))
-    simulation = _simulation(top.table("simulation", required=False))
+    sim_table = top.table("simulation", required=False)
+    settings = _simulation(sim_table if simulation else None)
     top.done()
     with _model(""):
-        return Scenario(instrument, base, earth, initial, simulation, name)
+        return Scenario(instrument, base, earth, initial, settings, name)
 
 
 def parse_scenario(
-    data: str | Mapping[str, Any], *, source: str | None = None, default_name: str = "scenario"
+    data: str | Mapping[str, Any],
+    *,
+    source: str | None = None,
+    default_name: str = "scenario",
+    simulation: bool = True,
 ) -> Scenario:
     """Build a :class:`~gyrocompass.model.Scenario` from TOML text or an already-parsed table.
 
@@ -327,6 +332,9 @@ def parse_scenario(
         Where the text came from, put in front of every error message.
     default_name
         The scenario's name when the file has no ``name`` key.
+    simulation
+        False to leave the ``[simulation]`` table unread, for analyses that integrate
+        nothing (the scenario then has the default settings).
 
     Returns
     -------
@@ -349,13 +357,16 @@ def parse_scenario(
             table = data
         else:
             raise ScenarioError(f"expected TOML text or a table; got {type(data).__name__}")
-        return _scenario(table, default_name)
+        return _scenario(table, default_name, simulation)
     except ScenarioError as exc:
         raise exc.with_source(source) from None
 
 
-def load_scenario(path: str | Path) -> Scenario:
+def load_scenario(path: str | Path, *, simulation: bool = True) -> Scenario:
     """Read a scenario file (TOML); the name defaults to the file's stem.
+
+    ``simulation=False`` leaves the ``[simulation]`` table unread (see
+    :func:`parse_scenario`).
 
     Raises
     ------
@@ -368,7 +379,7 @@ def load_scenario(path: str | Path) -> Scenario:
     except (OSError, UnicodeDecodeError) as exc:
         reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
         raise ScenarioError(f"cannot read the file: {reason}", source=str(path)) from None
-    return parse_scenario(text, source=str(path), default_name=p.stem)
+    return parse_scenario(text, source=str(path), default_name=p.stem, simulation=simulation)
 
 
 # ---------------------------------------------------------------------------------------

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import ClassVar
 
-from gyrocompass.model._checks import InputError, positive
+from gyrocompass.model._checks import InputError, non_negative, positive
 
 
 @dataclass(frozen=True)
@@ -31,7 +31,8 @@ class Earth:
     def __post_init__(self) -> None:
         object.__setattr__(self, "rate", positive("earth.rate", self.rate, "rad/s"))
         object.__setattr__(self, "radius", positive("earth.radius", self.radius, "m"))
-        object.__setattr__(self, "gravity", positive("earth.gravity", self.gravity, "m/s^2"))
+        # g = 0 is valid (a free gyro in orbit, or with no pendulosity to act on).
+        object.__setattr__(self, "gravity", non_negative("earth.gravity", self.gravity, "m/s^2"))
 
     @classmethod
     def preset(cls, name: str) -> Earth:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from gyrocompass.model._checks import InputError, finite, positive
+from gyrocompass.model._checks import InputError, finite, non_negative, positive
 
 
 @dataclass(frozen=True)
@@ -135,11 +135,9 @@ class Gyrocompass:
     pendulum_mass: float | None = None
 
     def __post_init__(self) -> None:
+        # A negative offset (centre of mass above the suspension point: a top-heavy rotor)
+        # is a valid instrument; the analyses say that its steady position is unstable.
         off = finite("pendulum.offset", self.offset)
-        if off < 0.0:
-            raise InputError(
-                f"pendulum.offset must not be negative (it is measured downwards); got {off:g} m"
-            )
         object.__setattr__(self, "offset", off)
         mass = self.pendulum_mass if self.pendulum_mass is not None else self.rotor.mass
         if mass is None:
@@ -147,7 +145,8 @@ class Gyrocompass:
                 "pendulum.mass is required when the rotor is given by its inertias "
                 "(no rotor mass to default to); got none"
             )
-        object.__setattr__(self, "pendulum_mass", positive("pendulum.mass", mass, "kg"))
+        # A zero pendulum mass, like a zero offset, leaves no pendulosity: a free gyro.
+        object.__setattr__(self, "pendulum_mass", non_negative("pendulum.mass", mass, "kg"))
 
     @property
     def mass(self) -> float:

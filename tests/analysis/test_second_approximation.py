@@ -237,6 +237,12 @@ def _measured(name: str) -> tuple[dr.DriftMeasurement, dr.DriftMeasurement, av.A
     return exact, second, av.averaged_drift(s)
 
 
+@cache
+def _half_window(name: str) -> dr.DriftMeasurement:
+    full = _measured(name)[0]
+    return dr.exact_drift(CASES[name], duration=WINDOW / 2, output_step=full.output_step)
+
+
 # Relative accuracy of the second approximation seen on these cases: 4e-4 for alpha and
 # 1.2e-3 for beta, all within 0.5 sigma of the measurement.  For beta at beta0 != 0 this
 # needs the coefficients moving with the precession (G(t) = G0 + G1 t in
@@ -258,8 +264,13 @@ def test_averaged_drift_against_the_exact_solution(name: str, q: str) -> None:
     tol = 4 * ex.uncertainty + REL[q] * abs(ex.slope)
     assert abs(sec - ex.slope) <= tol
     # The averaged rate is the rate at t = 0; within the window the mean forcing changes
-    # with the drifting nutation centre, by what the second approximation shows.
-    assert abs(pred - ex.slope) <= tol + abs(sec - pred)
+    # with the drifting nutation centre.  A rate changing linearly within the window T
+    # has the slope r(T/2): two windows give r(0) = 2 slope(T/2) - slope(T), with the
+    # uncertainties of both (the extrapolation doubles the short window's).
+    half = getattr(_half_window(name), f"{q}_even")
+    start = 2.0 * half.slope - ex.slope
+    sigma = math.hypot(2.0 * half.uncertainty, ex.uncertainty)
+    assert abs(pred - start) <= 4 * sigma + REL[q] * abs(start)
     # Linear in the rates: the odd part is the first approximation's (window slope).
     odd = getattr(exact, f"{q}_odd")
     first = getattr(second, f"{q}_odd").slope
@@ -318,3 +329,60 @@ def test_coefficients_moving_with_the_precession_close_the_beta_gap() -> None:
     assert avg.beta_rate == pytest.approx(frozen[1] + moving[1], rel=1e-12)
     assert abs(avg.beta_rate - ex.slope) <= 4 * ex.uncertainty + 1e-3 * abs(ex.slope)
     assert abs(moving[0]) < 1e-6 * abs(avg.alpha_rate)  # alpha: negligible
+
+
+def test_printed_left_sides_of_22_23_are_not_the_operator_of_16() -> None:
+    # The operator of (22)-(23) is that of (15) (derived).  The printed left sides, with
+    # the derived A1 ... B3 put in, differ from it by terms of their own: an extra
+    # 2 Je b k sin(2 alpha0) cos^2(beta0) alpha2 in (22); Je c in place of A2 =
+    # Je (2 c cos^2 beta0 + a sin 2 beta0) in (23); B2 replaced by its H d and Je a d
+    # terms; and -A3 (= -B2, derived) by -m l (a0x cos alpha0 - a0y sin alpha0) cos beta0.
+    s = paper(0.4, 0.3)
+    fa = ap.first_approximation(s)
+    lin = fa.linearisation
+    vals = pf.values(s)
+    vals.update({getattr(pf, f"{n}s"): getattr(fa.coefficients, n) for n in ap.COEFFICIENT_NAMES})
+    groups = ((pf.aldd2, pf.bedd2), (pf.ald2, pf.bed2), (pf.al2, pf.be2))
+    printed = [
+        np.array([[float(sp.diff(lhs, v).subs(vals)) for v in g] for lhs in pf.LHS_22_23])
+        for g in groups
+    ]
+    derived = [lin.mass, lin.velocity, lin.stiffness]
+    sh, cond, b2 = fa.shorthand, fa.conditions, fa.coefficients.B2
+    je, h, ml, (b0, a0) = cond.je, cond.h, cond.ml, (cond.beta, cond.alpha)
+    ax, ay = cond.acceleration[:2]
+    k01 = -(h * math.sin(b0) + je * sh.a * math.cos(2 * b0)) * sh.d + b2
+    expected = [
+        np.zeros((2, 2)),
+        np.array([[0.0, 0.0], [-je * (sh.c * math.cos(2 * b0) + sh.a * math.sin(2 * b0)), 0.0]]),
+        np.array(
+            [
+                [2 * je * sh.b * sh.k * math.sin(2 * a0) * math.cos(b0) ** 2, k01],
+                [-ml * (ax * math.cos(a0) - ay * math.sin(a0)) * math.cos(b0) + b2, 0.0],
+            ]
+        ),
+    ]
+    for p, d, e in zip(printed, derived, expected, strict=True):
+        # Rounding of the evaluation: 1e-12 of the largest coefficient.
+        assert np.max(np.abs((p - d) - e)) <= 1e-12 * np.max(np.abs(d))
+    # None of the differences is rounding (1e-16 of the coefficient): each is above 1e-10.
+    assert abs(expected[1][1, 0]) > 1e-10 * abs(derived[1][1, 0])
+    assert abs(expected[2][0, 0]) > 1e-10 * abs(derived[2][0, 0])
+    assert abs(expected[2][0, 1]) > 1e-10 * abs(b2)
+    assert abs(expected[2][1, 0]) > 1e-10 * abs(derived[2][1, 0])
+
+
+@pytest.mark.parametrize("beta0", [0.0, 0.3])
+def test_nutation_roots_of_24_are_the_frequency_of_the_exact_run(beta0: float) -> None:
+    # The nutation pair of (24) (the operator of (15), about the precession) against the
+    # frequency of an exact run fitted over 60 periods: they agree to 2e-10 relative (the
+    # amplitude of the nutation shifts its frequency at second order, ~1e-11 here, and
+    # the slow terms bias the fit less than that); 1e-9 leaves a margin.
+    from gyrocompass.analysis.signal import fit_sine
+
+    s = paper(0.0, beta0, 0.01, 0.005)
+    w = av.second_approximation(s, corrected=True).characteristic.nutation_frequency
+    period = 2 * math.pi / w
+    tr = simulate(s, duration=60 * period, output_step=period / 32, tolerance=1e-16)
+    for x in (tr.alpha, tr.beta):
+        assert fit_sine(tr.t, x).angular_frequency == pytest.approx(w, rel=1e-9)

@@ -264,3 +264,20 @@ def test_to_dict_is_json() -> None:
     assert data["slow_period_s"] == pytest.approx(2 * math.pi / data["slow_rad_s"], rel=1e-15)
     assert [complex(*z) for z in data["eigenvalues"]] == list(mo.eigenvalues)
     assert len(data["characteristic_polynomial"]) == 5
+
+
+def test_nutation_frequency_to_first_order_in_the_stiffness() -> None:
+    # docs/steady-state-and-modes.md: omega_n = H/J_e - 2P + (m l g cos b/H + P +
+    # omega_h/cos b)/2 for a = 0; the pendulum's term m l g/(2H) is 6 times the 2P kept
+    # by a formula without it.  Next order: J_e (stiffness/H)^2, ~1e-10 rad/s here.
+    sc = scenario()
+    mo = modes(sc)
+    cond = Conditions.of(sc)
+    beta = mo.equilibrium.beta
+    wx, wy, wz = cond.rates
+    wh = math.hypot(wx, wy)
+    p = wz * math.sin(beta) + wh * math.cos(beta)
+    first = cond.h / cond.je - 2 * p
+    stiff = 0.5 * (cond.ml * cond.g * math.cos(beta) / cond.h + p + wh / math.cos(beta))
+    assert abs(mo.nutation_angular_frequency - (first + stiff)) < 1e-9
+    assert stiff > 5 * 2 * p

@@ -281,3 +281,22 @@ def test_nutation_frequency_to_first_order_in_the_stiffness() -> None:
     stiff = 0.5 * (cond.ml * cond.g * math.cos(beta) / cond.h + p + wh / math.cos(beta))
     assert abs(mo.nutation_angular_frequency - (first + stiff)) < 1e-9
     assert stiff > 5 * 2 * p
+
+
+def test_values_zero_to_rounding_are_shown_as_zero_and_real_ones_kept() -> None:
+    # The model is conservative: the odd coefficients of det(lambda I - A) and the real
+    # parts of a stable spectrum are zero, computed as rounding; a top-heavy rotor's real
+    # slow pair and every even coefficient are results and must survive.
+    from gyrocompass.analysis.roots import coefficients_to_rounding, zero_to_rounding
+
+    stable = modes(scenario())
+    top = modes(scenario(offset=-1e-4))
+    for mo in (stable, top):
+        poly = coefficients_to_rounding(mo.characteristic_polynomial, mo.eigenvalues)
+        assert poly[1] == poly[3] == 0.0
+        assert poly[0] == 1.0 and poly[2] > 0.0 and poly[4] != 0.0
+    assert all(z.real == 0.0 for z in zero_to_rounding(stable.eigenvalues))
+    assert any(z.real != 0.0 for z in stable.eigenvalues)  # computed as rounding
+    slow = zero_to_rounding(top.eigenvalues)[2:]
+    assert [z.imag for z in slow] == [0.0, 0.0]
+    assert slow[0].real == pytest.approx(top.slow_growth, rel=1e-12) and slow[0].real > 1e-4

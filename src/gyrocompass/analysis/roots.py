@@ -255,3 +255,51 @@ def determinant_coefficients(
     while len(cs) < 5:
         cs.insert(0, 0.0)
     return tuple(float(x) for x in cs[-5:])  # type: ignore[return-value]
+
+
+#: Rounding allowance, in units of the machine epsilon, of a computed root or
+#: coefficient relative to its scale (a few tens of operations each).
+ROUNDING = 64 * float(np.finfo(float).eps)
+
+
+def zero_to_rounding(roots: Sequence[complex]) -> tuple[complex, ...]:
+    """``roots`` with every real or imaginary part within rounding of zero set to 0.
+
+    Notes
+    -----
+    An eigenvalue solver, or a root finder on the companion matrix, returns the roots to
+    a backward error of order :math:`\\epsilon` times the largest root modulus (the norm
+    of the matrix): a part below :data:`ROUNDING` times that (:math:`1.4\\cdot10^{-14}`
+    of :math:`\\omega_0`, :math:`5\\cdot10^{-11}` 1/s for the paper's example) is not a
+    result.  For display: the values themselves are kept as computed.
+    """
+    scale = max((abs(z) for z in roots), default=0.0)
+    tol = ROUNDING * scale
+
+    def clean(x: float) -> float:
+        return 0.0 if abs(x) <= tol else x
+
+    return tuple(complex(clean(z.real), clean(z.imag)) for z in roots)
+
+
+def coefficients_to_rounding(
+    coefficients: Sequence[float], roots: Sequence[complex]
+) -> tuple[float, ...]:
+    """The coefficients of :math:`\\prod(\\lambda - \\lambda_i)` times the leading one,
+    highest power first, with those within rounding of zero set to 0.
+
+    Notes
+    -----
+    The coefficient of :math:`\\lambda^{n-k}` is :math:`\\pm c_0 e_k(\\lambda_1, \\dots)`,
+    the elementary symmetric function of the roots; computed from the entries of a
+    matrix it carries a rounding error of order :math:`\\epsilon\\,|c_0|\\,e_k(|\\lambda_1|,
+    \\dots)`, the same function of the moduli.  A coefficient below :data:`ROUNDING`
+    times that is set to 0 (for the paper's example the odd ones, ~1e-21 and ~1e-13,
+    against scales ~7e3).
+    """
+    moduli = np.abs(np.asarray(roots, dtype=complex))
+    scales = np.poly(-moduli) * abs(float(coefficients[0]))  # e_k of the moduli
+    return tuple(
+        0.0 if abs(c) <= ROUNDING * s else float(c)
+        for c, s in zip(coefficients, scales, strict=True)
+    )

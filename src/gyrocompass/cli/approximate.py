@@ -162,7 +162,11 @@ def _fmt(x: float) -> str:
 
 
 def _roots(pairs: list[list[float]]) -> str:
-    return ", ".join(f"{re:.4g}{im:+.7g}i" for re, im in pairs)
+    from gyrocompass.analysis.roots import zero_to_rounding
+
+    # Parts zero to rounding are printed as 0 (the JSON keeps them as computed).
+    roots = zero_to_rounding([complex(re, im) for re, im in pairs])
+    return ", ".join(f"{z.real:.4g}{z.imag:+.7g}i" for z in roots)
 
 
 def text(data: dict[str, Any]) -> str:

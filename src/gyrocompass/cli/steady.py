@@ -77,8 +77,16 @@ def modes_text(name: str, mo: Any) -> str:
         )
     else:
         slow = "no oscillation (the slow pair is real)"
-    lam = ", ".join(f"{z.real:.4g}{z.imag:+.10g}i" for z in mo.eigenvalues)
-    poly = mo.characteristic_polynomial
+    from gyrocompass.analysis.roots import coefficients_to_rounding, zero_to_rounding
+
+    # Values zero to rounding are printed as 0 (the JSON keeps them as computed); the
+    # growth rates are real parts of the eigenvalues, with the same allowance.
+    shown = zero_to_rounding(mo.eigenvalues)
+    lam = ", ".join(f"{z.real:.4g}{z.imag:+.10g}i" for z in shown)
+    poly = coefficients_to_rounding(mo.characteristic_polynomial, mo.eigenvalues)
+    growth = zero_to_rounding(
+        [*mo.eigenvalues, complex(mo.nutation_growth), complex(mo.slow_growth)]
+    )[4:]
     return "\n".join(
         [
             f"{name}: small oscillations about alpha* = {_angle(eq.alpha)}, "
@@ -86,8 +94,8 @@ def modes_text(name: str, mo: Any) -> str:
             f"  nutation        = {mo.nutation_angular_frequency:.10g} rad/s "
             f"= {mo.nutation_frequency:.8g} Hz",
             f"  north-seeking   = {slow}",
-            f"  growth rates    = nutation {mo.nutation_growth:.3g} 1/s, slow "
-            f"{mo.slow_growth:.3g} 1/s ({'stable' if mo.stable else 'UNSTABLE'})",
+            f"  growth rates    = nutation {growth[0].real:.3g} 1/s, slow "
+            f"{growth[1].real:.3g} 1/s ({'stable' if mo.stable else 'UNSTABLE'})",
             f"  eigenvalues     = {lam} (1/s)",
             "  det(lambda I - A) = lambda^4 "
             + " ".join(f"{poly[i]:+.6g} {power}" for i, power in _POWERS)

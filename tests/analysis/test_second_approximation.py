@@ -386,3 +386,18 @@ def test_nutation_roots_of_24_are_the_frequency_of_the_exact_run(beta0: float) -
     tr = simulate(s, duration=60 * period, output_step=period / 32, tolerance=1e-16)
     for x in (tr.alpha, tr.beta):
         assert fit_sine(tr.t, x).angular_frequency == pytest.approx(w, rel=1e-9)
+
+
+def test_papers_rule_for_beta_at_beta0_0_is_a_result_not_rounding() -> None:
+    # At beta0 = 0 the rule's large terms cancel to H - h = B1 = 2 Je c (2e-8 of H): the
+    # tiny <beta2_dot> (~1e-25 rad/s here) is the rule's value, as 30-digit evaluation of
+    # the symbolic expression shows; double precision holds it to 1e-6.
+    s = CASES["paper, beta0 = 0, alpha rate"]
+    avg = av.averaged_drift(s)
+    fa = ap.first_approximation(s)
+    e = av.averaged_drift_expressions()
+    vals = dict(zip(ap.PARAMETERS, fa.conditions.values(), strict=True))
+    vals.update({ap.alpha_rate_0: 1.0, ap.beta_rate_0: 0.0, av.h: fa.linearisation.velocity[0, 1]})
+    exact = float(sp.N(e.beta_rate.subs(vals), 30))
+    assert exact != 0.0 and abs(exact) < 1e-6 * abs(avg.alpha_rate_paper_rule)
+    assert avg.beta_rate_paper_rule == pytest.approx(exact, rel=1e-6)

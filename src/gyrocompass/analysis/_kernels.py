@@ -32,7 +32,7 @@ class Kernels:
     coefficients: Kernel
     characteristic: Kernel
     spun_up: Kernel
-    paper_rule: Kernel
+    spun_up_means: Kernel
     printed_coefficients: Kernel
     printed_example_coefficients: Kernel
     printed_16: Kernel

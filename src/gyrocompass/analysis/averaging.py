@@ -292,6 +292,23 @@ def _pair(x: Sequence[float] | NDArray[Any]) -> tuple[float, float]:
     return float(x[0]), float(x[1])
 
 
+def _paper_rule(cond: ap.Conditions) -> NDArray[np.float64]:
+    """The paper's rule with the derived coefficients, (α, β) rad/s: the constant part
+    :math:`\\langle f\\rangle = -\\tfrac12\\sum Q_{ij}\\langle y_iy_j\\rangle` of the
+    forcing at rest, with the means of the spun-up nutation, over the gyroscopic
+    coefficient (:func:`~gyrocompass.analysis.expansion.averaged_drift_expressions`, in
+    numbers).
+    """
+    rest = ap.Linearisation.at(cond)
+    h_rest = float(rest.velocity[0, 1])
+    means = np.reshape(
+        kernels().spun_up_means(cond.je, h_rest, cond.beta, cond.alpha_rate, cond.beta_rate),
+        (6, 6),
+    )
+    forcing = -0.5 * np.sum(rest.hessians * means, axis=(1, 2))
+    return np.array([-forcing[1] / h_rest, forcing[0] / h_rest])
+
+
 def averaged_drift(scenario: Scenario, *, corrected: bool = True) -> AveragedDrift:
     """The mean drift rates of ``scenario``'s spin axis by averaging (eqs. 22–23).
 
@@ -328,10 +345,7 @@ def averaged_drift(scenario: Scenario, *, corrected: bool = True) -> AveragedDri
     d1_run = av.first_order(nu - ref)
     nutation = d1 + run.rate - zero.rate
     total = np.array(lin.reference_rates) + d1_run + run.rate
-    rest = ap.Linearisation.at(cond)
-    paper = kernels().paper_rule(
-        *cond.values(), cond.alpha_rate, cond.beta_rate, rest.velocity[0, 1]
-    )
+    paper = _paper_rule(cond)
     return AveragedDrift(
         corrected=corrected,
         initial_rates=(cond.alpha_rate, cond.beta_rate),

@@ -3,8 +3,8 @@
 The successive approximations need, for each scenario, numbers of expressions that do
 not depend on the scenario: the expansion of the equations of motion (:math:`r_0, M_0,
 C, K` and the Hessians of :math:`N_2`), the coefficients and determinants of (16) and
-(17), the paper's averaging rule with the derived coefficients, and the paper's printed
-formulas.  Deriving them takes SymPy seconds in every process; they are written here
+(17), the means over the spun-up nutation behind the paper's averaging rule, and the
+paper's printed formulas.  Deriving them takes SymPy seconds in every process; they are written here
 once, as plain functions (common subexpressions shared, by the printer of
 :mod:`gyrocompass.equations.codegen`), and evaluated through
 :mod:`gyrocompass.analysis._kernels`.
@@ -28,6 +28,7 @@ from gyrocompass.analysis import expansion as ex
 from gyrocompass.analysis import paper_expressions as pe
 from gyrocompass.analysis._kernels import Kernels
 from gyrocompass.analysis.first_order import COEFFICIENT_NAMES
+from gyrocompass.equations import derivation as dv
 from gyrocompass.equations.codegen import _function
 
 GENERATED = Path(__file__).with_name("_generated.py")
@@ -48,7 +49,6 @@ def specifications() -> dict[str, Spec]:
     expn = ex.expansion()
     fa = ex.first_approximation_expressions()
     q_alpha, q_beta = expn.hessians()
-    avg = ex.averaged_drift_expressions()
     params = ex.PARAMETERS
     printed = pe.SYMBOLS
     coeffs = (pe.A1s, pe.A2s, pe.A3s, pe.B1s, pe.B2s, pe.B3s)
@@ -79,11 +79,11 @@ def specifications() -> dict[str, Spec]:
             _coefficients(fa.spun_up.as_expr()),
             f"Coefficients of (17) as derived, highest power first; {doc}.",
         ),
-        "paper_rule": (
-            (*params, ex.alpha_rate_0, ex.beta_rate_0, ex.h),
-            [avg.alpha_rate, avg.beta_rate],
-            f"Mean drift by the paper's rule with the derived coefficients; {doc}, "
-            "then the initial rates and h = H cos(beta0) - B1.",
+        "spun_up_means": (
+            (dv.Je, ex.h, ex.beta_0, ex.alpha_rate_0, ex.beta_rate_0),
+            list(ex.mean_product_expressions().matrix),
+            "Means <y_i y_j> (6x6, row by row) of the spun-up nutation; arguments: Je, "
+            "h = H cos(beta0) - B1, beta0 and the initial rates.",
         ),
         "printed_coefficients": (
             printed,

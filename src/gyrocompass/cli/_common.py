@@ -1,16 +1,22 @@
-"""Helpers shared by the command modules: scenarios, quantities, JSON, notes, progress."""
+"""Helpers shared by the command modules: scenarios, quantities, JSON, notes, output
+directories, progress."""
 
 from __future__ import annotations
 
 import re
+import signal
 import sys
+import threading
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from pathlib import Path
+from types import FrameType
 from typing import Any, TextIO
 
+from gyrocompass._files import AtomicFile, DirectoryBusyError, DirectoryLock
 from gyrocompass.io import Kind, ScenarioError, load_scenario, parse_quantity, to_json
-from gyrocompass.model import Scenario
+from gyrocompass.model import InputError, Scenario
 
 
 def load(path: str | Path) -> Scenario:
@@ -44,20 +50,133 @@ def note(message: str) -> None:
     print(message, file=sys.stderr)
 
 
+#: Longest directory name made from a scenario's name (most file systems allow 255 bytes).
+MAX_SLUG = 80
+
+
 def output_dir(name: str, base: str | Path = "out") -> Path:
     """``out/<name>`` with characters other than letters, digits, ``-``, ``_``, ``.``
-    replaced by ``_`` (a scenario name is free text; a directory name is not)."""
-    slug = re.sub(r"[^A-Za-z0-9._-]+", "_", name).strip("._") or "scenario"
-    return Path(base) / slug
+    replaced by ``_`` (a scenario name is free text; a directory name is not), and cut
+    to :data:`MAX_SLUG` characters."""
+    slug = re.sub(r"[^A-Za-z0-9._-]+", "_", name).strip("._")[:MAX_SLUG].strip("._")
+    return Path(base) / (slug or "scenario")
+
+
+def prepare_output(directory: Path, names: Sequence[str], what: str) -> DirectoryLock:
+    """Make ``directory``, check that files can be written into it and that none of
+    ``names`` is in the way (a directory of that name), and lock it against a second
+    run; all before any work, so that a run never ends unable to save its results.
+
+    ``what`` names the directory in errors (``"--out"``, or the default directory
+    and where it comes from).  Returns the held lock; a problem raises
+    :class:`InputError` (one line).
+    """
+
+    def refuse(rule: str) -> InputError:
+        return InputError(f"{what} {rule}; got {str(directory)!r}")
+
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise refuse(f"must be a directory that can be created ({exc.strerror})") from None
+    for name in names:
+        if (directory / name).is_dir():
+            raise refuse(f"must not hold a directory named {name!r}, which the results replace")
+    try:
+        AtomicFile(directory / ".write-test").discard()  # the directory takes new files
+        return DirectoryLock(directory).acquire()
+    except DirectoryBusyError as exc:
+        raise refuse(f"is in use by another gyrocompass run ({exc}); wait for it to end") from None
+    except OSError as exc:
+        raise refuse(f"must be a directory where files can be written ({exc.strerror})") from None
+
+
+def remove_stale(directory: Path, names: Sequence[str], written: Sequence[str]) -> list[str]:
+    """Remove the files of ``names`` that this run did not write (left by an earlier
+    run with other options); returns the names removed."""
+    removed = []
+    for name in names:
+        path = directory / name
+        if name not in written and path.is_file():
+            path.unlink(missing_ok=True)
+            removed.append(name)
+    return removed
+
+
+#: Signals that interrupt a command as Ctrl-C does (a run stops and keeps its results).
+STOP_SIGNALS = tuple(
+    getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, name)
+)
+
+
+class Aborted(BaseException):
+    """Raised by :func:`signals_interrupt` with ``abort=True``: not a
+    :class:`KeyboardInterrupt`, so that no library code turns it into a partial result
+    (as :func:`~gyrocompass.solvers.simulate` does with Ctrl-C) and the whole command
+    stops."""
+
+
+@contextmanager
+def signals_interrupt(signums: Sequence[int], *, abort: bool = False) -> Iterator[None]:
+    """Within the block, each of ``signums`` raises :class:`KeyboardInterrupt` as Ctrl-C
+    does (SIGTERM from a batch scheduler, SIGHUP from a closed terminal), so that
+    every interruption gets the same handling; or :class:`Aborted` with ``abort``.
+    Main thread only; elsewhere a no-op."""
+    error = Aborted if abort else KeyboardInterrupt
+
+    def interrupt(signum: int, frame: FrameType | None) -> None:
+        raise error(signal.Signals(signum).name)
+
+    with _handlers(signums, interrupt):
+        yield
+
+
+class Deferred:
+    """What :func:`signals_deferred` saw: the first signal number, or None."""
+
+    signum: int | None = None
+
+
+@contextmanager
+def signals_deferred(signums: Sequence[int], doing: str) -> Iterator[Deferred]:
+    """Within the block, ``signums`` do not interrupt: the work under way (``doing``) is
+    finished first, with a note saying so; the caller then exits as interrupted."""
+    seen = Deferred()
+
+    def defer(signum: int, frame: FrameType | None) -> None:
+        if seen.signum is None:
+            seen.signum = signum
+            note(
+                f"gyrocompass: {signal.Signals(signum).name} received while {doing}: "
+                "finishing that first"
+            )
+
+    with _handlers(signums, defer):
+        yield seen
+
+
+@contextmanager
+def _handlers(
+    signums: Sequence[int], handler: Callable[[int, FrameType | None], None]
+) -> Iterator[None]:
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = {s: signal.signal(s, handler) for s in signums}
+    try:
+        yield
+    finally:
+        for s, old in previous.items():
+            signal.signal(s, old)
 
 
 class ProgressBar:
-    """``progress(t, t_end)`` callback drawing a bar on stderr for long runs only.
+    """``progress(t, t_end)`` callback drawing a bar with the time to go, for long runs only.
 
-    On a terminal the bar appears once the run has taken ``delay`` seconds and is
-    redrawn at most ten times a second.  When stderr is not a terminal (CI, a pipe),
-    nothing is printed unless the run takes longer than ``quiet_for`` seconds; then a
-    plain line at every tenth of the run.
+    On a terminal, a :mod:`tqdm` bar appears once the run has taken ``delay``
+    seconds.  When stderr is not a terminal (CI, a pipe, a batch job's log), nothing is
+    printed unless the run takes longer than ``quiet_for`` seconds; then a plain line at
+    every tenth of the run, in tqdm's format.
 
     Parameters
     ----------
@@ -69,7 +188,13 @@ class ProgressBar:
         Wall-clock seconds before anything is drawn (terminal, other stream).
     """
 
-    WIDTH = 30
+    FORMAT = (
+        "{desc} {percentage:5.1f}%|{bar:30}| t = {n:.4g} s of {total:g} s [{elapsed}<{remaining}]"
+    )
+    LINE = (
+        "{desc} {percentage:5.1f}%  t = {n:.4g} s of {total:g} s  "
+        "[{elapsed} elapsed, {remaining} to go]"
+    )
 
     def __init__(
         self,
@@ -84,42 +209,45 @@ class ProgressBar:
         self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
         self.delay = delay if self.tty else quiet_for
         self.start = time.perf_counter()
-        self._last_draw = -1.0
+        self._bar: Any = None
         self._last_tenth = -1
-        self._drawn = False
-        self._width = 0
 
     def __call__(self, t: float, t_end: float) -> None:
         now = time.perf_counter()
         if now - self.start < self.delay:
             return
-        fraction = min(max(t / t_end, 0.0), 1.0) if t_end > 0 else 1.0
-        text = f"{self.label} {100 * fraction:5.1f}%  t = {t:.4g} s of {t_end:g} s"
+        t = min(max(t, 0.0), t_end)
         if self.tty:
-            if now - self._last_draw < 0.1 and fraction < 1.0:
-                return
-            filled = round(self.WIDTH * fraction)
-            bar = "#" * filled + "-" * (self.WIDTH - filled)
-            line = f"[{bar}] {text}"
-            # Pad to the previous length: a shorter line must not leave old characters.
-            self.stream.write("\r" + line.ljust(self._width))
-            self._width = len(line)
-        else:
-            tenth = int(10 * fraction)
-            if tenth == self._last_tenth:
-                return
+            if self._bar is None:
+                from tqdm import tqdm
+
+                self._bar = tqdm(
+                    total=t_end,
+                    initial=t,
+                    desc=self.label,
+                    file=self.stream,
+                    bar_format=self.FORMAT,
+                    mininterval=0.1,
+                    leave=True,
+                )
+            self._bar.update(t - self._bar.n)
+            return
+        tenth = int(10 * t / t_end) if t_end > 0 else 10
+        if tenth != self._last_tenth:
+            from tqdm import tqdm
+
             self._last_tenth = tenth
-            self.stream.write(text + "\n")
-        self.stream.flush()
-        self._last_draw = now
-        self._drawn = True
+            line = tqdm.format_meter(
+                n=t, total=t_end, elapsed=now - self.start, prefix=self.label, bar_format=self.LINE
+            )
+            self.stream.write(line + "\n")
+            self.stream.flush()
 
     def close(self) -> None:
         """End the bar's line (on a terminal), so that what follows starts clean."""
-        if self._drawn and self.tty:
-            self.stream.write("\n")
-            self.stream.flush()
-        self._drawn = False
+        if self._bar is not None:
+            self._bar.close()
+            self._bar = None
 
     def __enter__(self) -> ProgressBar:
         return self

@@ -87,6 +87,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         args = parser.parse_args(argv)
     except SystemExit as exc:  # --help, --version and usage errors: argparse has printed
         return _exit_code(exc)
+    except KeyboardInterrupt:  # Ctrl-C while the command modules load
+        print("gyrocompass: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
     handler = getattr(args, "handler", None)
     if handler is None:
         parser.print_help(sys.stderr)

@@ -3,14 +3,26 @@
 from __future__ import annotations
 
 import argparse
+import os
+import shutil
 import sys
+import tempfile
 from pathlib import Path
+from typing import Any
+
+#: The files ``--report`` writes (none of them may be a directory).
+REPORT_FILES = ("report.md", "approximations.png", "approximations_tilted.png", "drift.png")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
         "paper",
         help="reproduce the paper's numerical example row by row",
+        epilog=(
+            "exit status: 0 done; 1 the report could not be written (the table is still "
+            "printed); 2 bad input; 130 interrupted by Ctrl-C, SIGTERM or SIGHUP (no report "
+            "is written)"
+        ),
         description=(
             "Recompute every number the paper prints for its example, beside the printed "
             "value and the exact numerical solution, with a verdict for each row."
@@ -18,7 +30,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     parser.add_argument("--json", action="store_true", help="print the rows as JSON")
     parser.add_argument(
-        "--report", metavar="DIR", help="write a Markdown report with figures into DIR"
+        "--report",
+        metavar="DIR",
+        help="write a Markdown report with figures into DIR (all files or none: an "
+        "interrupted or failed write leaves DIR as it was)",
     )
     parser.set_defaults(handler=run)
 
@@ -49,18 +64,75 @@ def _table(rows: list[dict[str, object]]) -> str:
     return "\n".join(lines)
 
 
-def run(args: argparse.Namespace) -> int:
-    from gyrocompass.cli._common import note
-    from gyrocompass.io import to_json
-    from gyrocompass.paper import reproduce_paper, write_report
+def _report(rep: Any, directory: Path) -> list[Path]:
+    """Write the report into a staging directory inside ``directory``, then move every
+    file into place: a report is all of one run, never part of one and part of another.
+    An interruption or a write failure removes the staging directory (``directory``
+    keeps what it had) and raises."""
+    from gyrocompass.cli._common import STOP_SIGNALS, Aborted, signals_deferred
+    from gyrocompass.paper import write_report
 
-    rep = reproduce_paper()
-    rows = rep.to_list()
+    staging = Path(tempfile.mkdtemp(prefix=".report-", dir=directory))
+    try:
+        files = write_report(rep, staging)
+        written = []
+        # Moving is quick: a signal now waits until every file is in place.
+        with signals_deferred(STOP_SIGNALS, "moving the report into place") as seen:
+            for path in (files.markdown, *files.figures):
+                os.replace(path, directory / path.name)
+                written.append(directory / path.name)
+        if seen.signum is not None:
+            raise Aborted("after the report was written")
+        return written
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
+
+
+def _write(rep: Any, directory: Path) -> int:
+    """Write the report; a write failure is one note (exit status 1)."""
+    from gyrocompass.cli._common import note
+
+    try:
+        written = _report(rep, directory)
+    except OSError as exc:
+        note(
+            f"gyrocompass paper: the report could not be written into {directory} "
+            f"({exc.strerror}); {directory} was left as it was"
+        )
+        return 1
+    note(f"report written to {written[0]}")
+    return 0
+
+
+def run(args: argparse.Namespace) -> int:
+    from gyrocompass.cli import _common
+    from gyrocompass.io import to_json
+    from gyrocompass.paper import reproduce_paper
+
+    lock = None
     if args.report:
-        files = write_report(rep, Path(args.report))
-        note(f"report written to {files.markdown}")
+        # Checked before the minutes of work, not after them.
+        lock = _common.prepare_output(Path(args.report), REPORT_FILES, "--report")
+    code = 0
+    try:
+        with _common.signals_interrupt(_common.STOP_SIGNALS, abort=True):
+            rep = reproduce_paper()
+            if lock is not None:
+                code = _write(rep, Path(args.report))
+    except _common.Aborted as exc:
+        if lock is not None:
+            done = "after the report was written" in str(exc)
+            _common.note(
+                f"gyrocompass paper: interrupted; the report in {args.report} is "
+                + ("complete" if done else "not written (the directory was left as it was)")
+            )
+        raise KeyboardInterrupt from None
+    finally:
+        if lock is not None:
+            lock.release()
+    rows = rep.to_list()
     if args.json:
         sys.stdout.write(to_json(rows))
     else:
         sys.stdout.write(_table(rows) + "\n")
-    return 0
+    return code

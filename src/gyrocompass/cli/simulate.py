@@ -4,13 +4,26 @@ from __future__ import annotations
 
 import argparse
 import math
+import threading
 from pathlib import Path
 from typing import Any
 
 from gyrocompass.cli import _common
+from gyrocompass.io.export import CSV_ROW_BYTES
 
 CSV_NAME, SUMMARY_NAME, PLOT_NAME = "trajectory.csv", "summary.json", "trajectory.png"
+OUTPUTS = (CSV_NAME, SUMMARY_NAME, PLOT_NAME)
 _EXIT = {"completed": 0, "failed": 1, "interrupted": 130}
+EXIT_LOST = 1  # an output could not be written
+
+#: Default limits, checked against the estimate before the run (``--no-limits`` lifts them).
+MAX_SAMPLES = 10_000_000
+MAX_RUN_TIME, MAX_RUN_TIME_TEXT = 86_400.0, "24 h"
+MAX_COMPILE = 300.0
+#: A run estimated longer than this, s, is announced with its estimate.
+LONG_RUN = 60.0
+#: Samples kept in memory for the plot (every k-th): the CSV gets them all.
+PLOT_SAMPLES = 200_000
 
 
 def register(subparsers: Any) -> None:
@@ -21,7 +34,15 @@ def register(subparsers: Any) -> None:
         description=(
             "Integrate the full nonlinear equations of motion for SCENARIO (a TOML file, "
             "see docs/scenario-format.md) and write trajectory.csv, summary.json and "
-            "trajectory.png into the output directory."
+            "trajectory.png into the output directory.  Before integrating, the run's "
+            "samples and time are estimated and checked against --max-samples and "
+            "--max-run-time."
+        ),
+        epilog=(
+            "exit status: 0 completed; 1 the solver failed, or an output could not be "
+            "written; 2 bad input (nothing is run); 130 interrupted by Ctrl-C, SIGTERM or "
+            "SIGHUP (the samples computed up to the stop and the state at the stop are "
+            "written)"
         ),
     )
     parser.add_argument("scenario", metavar="SCENARIO.toml", help="scenario file")
@@ -44,6 +65,24 @@ def register(subparsers: Any) -> None:
         "--tolerance", type=float, metavar="X", help="override simulation.tolerance, e.g. 1e-14"
     )
     parser.add_argument("--no-plots", action="store_true", help="do not draw trajectory.png")
+    parser.add_argument(
+        "--max-samples",
+        type=int,
+        metavar="N",
+        default=MAX_SAMPLES,
+        help=f"refuse a run of more than N output samples (default {MAX_SAMPLES:,}, "
+        f"about {MAX_SAMPLES * CSV_ROW_BYTES / 1e9:.0f} GB of CSV)",
+    )
+    parser.add_argument(
+        "--max-run-time",
+        metavar="QUANTITY",
+        help=f"refuse a run estimated to take longer (default {MAX_RUN_TIME_TEXT})",
+    )
+    parser.add_argument(
+        "--no-limits",
+        action="store_true",
+        help="run even above --max-samples, --max-run-time or the compilation limit",
+    )
     parser.set_defaults(handler=run)
 
 
@@ -64,7 +103,10 @@ def _human_summary(summary: dict[str, Any], files: dict[str, str]) -> str:
     lines = [
         f"{s['name']}: {s['status']}, t = {s['t_reached_s']:.6g} s of {s['t_end_s']:g} s "
         f"({s['solver']}, tolerance {s['tolerance']:g}, {s['steps']} steps, "
-        f"{s['wall_time_s']:.3g} s wall, {s['n_samples']} samples)",
+        f"{s['n_samples']} samples)",
+        f"  time: import {s['import_time_s']:.2g} s, "
+        f"{'compile' if s['setup'] == 'compiled' else 'set-up'} {s['setup_time_s']:.2g} s, "
+        f"integrate {s['wall_time_s']:.3g} s",
     ]
     if s["final_state"] is not None:
         alpha, beta, alpha_rate, beta_rate = s["final_state"]
@@ -101,10 +143,160 @@ def _check_overrides(settings: Any, overrides: dict[str, Any]) -> None:
         raise
 
 
-def run(args: argparse.Namespace) -> int:
-    """Load, integrate, write the files, report; the exit code follows the run's status."""
-    import gyrocompass
+def _duration(seconds: float) -> str:
+    """A wall-clock duration in the unit a person reads best."""
+    if not math.isfinite(seconds):
+        return "forever"
+    for unit, size in (("years", 3.15576e7), ("days", 86400.0), ("h", 3600.0), ("min", 60.0)):
+        if seconds >= 2 * size:
+            return f"{seconds / size:.3g} {unit}"
+    return f"{seconds:.2g} s"
+
+
+def _size(n_bytes: float) -> str:
+    for unit, size in (("TB", 1e12), ("GB", 1e9), ("MB", 1e6), ("kB", 1e3)):
+        if n_bytes >= size:
+            return f"{n_bytes / size:.3g} {unit}"
+    return f"{n_bytes:.0f} B"
+
+
+def _check_cost(args: argparse.Namespace, scenario: Any, overrides: dict[str, Any]) -> Any:
+    """Estimate the run and refuse it (one line naming the key) above the limits; warn of
+    a long one.  The calibration compiles the integrator, which the run then reuses."""
+    from gyrocompass.solvers.estimate import estimate_run
+
+    if args.max_samples < 1:
+        raise _common.InputError(
+            f"--max-samples must be a positive integer; got {args.max_samples}"
+        )
+    max_time = _common.quantity(args.max_run_time, "time", "--max-run-time") or MAX_RUN_TIME
+    limits = not args.no_limits
+    source = args.scenario
+    sim = scenario.simulation
+    est = estimate_run(scenario, calibrate=False, **overrides)
+    if limits and est.n_samples > args.max_samples:
+        key = "--output-step" if overrides["output_step"] is not None else "simulation.output_step"
+        duration = overrides["duration"] or sim.duration
+        step = overrides["output_step"] or sim.step()
+        where = key if key.startswith("--") else f"{source}: {key}"
+        raise _common.InputError(
+            f"{where}: {step:g} s over {duration:g} s gives {est.n_samples:,} samples "
+            f"(~{_size(est.n_samples * CSV_ROW_BYTES)} of CSV), more than --max-samples "
+            f"{args.max_samples:,}; choose a longer output step, or raise --max-samples"
+        )
+    if limits and est.compile_seconds > MAX_COMPILE:
+        n = len(scenario.base.harmonics)
+        raise _common.InputError(
+            f"{source}: base.harmonics: {n} harmonics would take about "
+            f"{_duration(est.compile_seconds)} to compile for the taylor solver (limit "
+            f"{_duration(MAX_COMPILE)}); use fewer, --solver dop853, or --no-limits"
+        )
+    est = estimate_run(scenario, **overrides)
+    total = est.compile_seconds + est.integration_seconds
+    fastest = est.fastest
+    detail = (
+        f"{fastest.what} at {fastest.rate:.3g} rad/s, about {est.steps:.2g} integrator steps"
+        + ("" if est.measured else ", the integrator failing at once")
+    )
+    if limits and not total <= max_time:
+        raise _common.InputError(
+            f"{source}: {fastest.key}: the run is estimated to take {_duration(total)} "
+            f"({detail}), more than --max-run-time {_duration(max_time)}; check the value, "
+            "shorten the duration, or raise --max-run-time"
+        )
+    if total > LONG_RUN:
+        _common.note(
+            f"gyrocompass simulate: this run will take about {_duration(total)} ({detail}) "
+            f"and write {est.n_samples:,} samples (~{_size(est.n_samples * CSV_ROW_BYTES)})"
+        )
+    return est
+
+
+class _CsvSink:
+    """Streams the samples into the CSV; a write error stops the run (its results
+    could not be kept) and is reported afterwards."""
+
+    def __init__(self, path: Path, stop: threading.Event) -> None:
+        from gyrocompass.io.export import CsvStream
+
+        self.stream = CsvStream(path)
+        self.stop = stop
+        self.error: OSError | None = None
+        self.t_written = math.nan
+
+    def __call__(self, t: Any, states: Any) -> None:
+        if self.error is not None:
+            return
+        try:
+            self.stream(t, states)
+            self.t_written = float(t[-1])
+        except OSError as exc:
+            self.error = exc
+            self.stop.set()
+
+
+def _write_outputs(
+    args: argparse.Namespace, trajectory: Any, estimate: Any, sink: _CsvSink, out: Path
+) -> tuple[dict[str, Any], dict[str, str], list[str], list[str]]:
+    """Write the CSV, the plot and the summary; each failure is recorded in the list of
+    what was lost (the summary says it too) instead of losing the others.  When all
+    were written, the outputs of an earlier run that this one did not replace (a plot,
+    after a run with --no-plots) are removed; returns summary, files, lost, removed."""
     from gyrocompass import io, plots
+
+    files: dict[str, str] = {}
+    lost: list[str] = []
+    if sink.error is not None:
+        sink.stream.discard()
+        after = "" if math.isnan(sink.t_written) else f" after t = {sink.t_written:.9g} s"
+        lost.append(f"{CSV_NAME} ({sink.error.strerror}{after}; the run was stopped)")
+    else:
+        try:
+            files["csv"] = str(sink.stream.commit())
+        except OSError as exc:
+            lost.append(f"{CSV_NAME} ({exc.strerror})")
+    if not args.no_plots:
+        if len(trajectory.t):
+            try:
+                files["plot"] = str(plots.plot_trajectory(trajectory, out / PLOT_NAME))
+            except OSError as exc:
+                lost.append(f"{PLOT_NAME} ({exc.strerror})")
+        else:
+            _common.note("gyrocompass simulate: no samples were computed; no plot drawn")
+    summary = io.trajectory_summary(trajectory)
+    # The estimate set the integrator up (import, compilation) for the run to reuse.
+    summary["import_time_s"] += estimate.import_time
+    summary["setup_time_s"] += estimate.setup_time
+    if estimate.setup != "none":
+        summary["setup"] = estimate.setup
+    if sink.error is not None:  # the run was stopped because its results could not be kept
+        summary["status"] = "failed"
+        summary["message"] = (
+            f"stopped: {CSV_NAME} could not be written ({sink.error.strerror}); "
+            f"stopped at t = {trajectory.t_reached:.9g} s"
+        )
+    files["summary"] = str(out / SUMMARY_NAME)
+    summary["files"] = files
+    summary["lost"] = lost
+    try:
+        io.atomic_write_text(files["summary"], io.to_json(summary))
+    except OSError as exc:
+        del files["summary"]
+        lost.append(f"{SUMMARY_NAME} ({exc.strerror}; the summary is printed only)")
+    written = [Path(f).name for f in files.values()]
+    removed = _common.remove_stale(out, OUTPUTS, written) if not lost else []
+    return summary, files, lost, removed
+
+
+def run(args: argparse.Namespace) -> int:
+    """Load, estimate, integrate while streaming the CSV, write the files, report; the
+    exit code follows the run's status (see the command's epilog)."""
+    with _common.signals_interrupt(_common.STOP_SIGNALS):
+        return _run(args)
+
+
+def _run(args: argparse.Namespace) -> int:
+    import gyrocompass
 
     scenario = _common.load(args.scenario)
     overrides = {
@@ -114,36 +306,52 @@ def run(args: argparse.Namespace) -> int:
         "tolerance": args.tolerance,
     }
     _check_overrides(scenario.simulation, overrides)
-    out = Path(args.out) if args.out else _common.output_dir(scenario.name)
+    estimate = _check_cost(args, scenario, overrides)
+    if args.out:
+        out, what = Path(args.out), "--out"
+    else:
+        out = _common.output_dir(scenario.name)
+        what = "the default output directory (from the scenario's name; choose one with --out)"
+    lock = _common.prepare_output(out, OUTPUTS, what)
     try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise gyrocompass.InputError(
-            f"--out must be a directory that can be created; got {str(out)!r} ({exc.strerror})"
-        ) from None
-
-    with _common.ProgressBar(f"simulate {scenario.name}") as progress:
-        trajectory = gyrocompass.simulate(scenario, progress=progress, **overrides)
-
-    summary = io.trajectory_summary(trajectory)
-    files = {"csv": str(out / CSV_NAME), "summary": str(out / SUMMARY_NAME)}
-    io.write_csv(trajectory, files["csv"])
-    if not args.no_plots:
-        if len(trajectory.t):
-            files["plot"] = str(plots.plot_trajectory(trajectory, out / PLOT_NAME))
-        else:
-            _common.note("gyrocompass simulate: no samples were computed; no plot drawn")
-    summary["files"] = files
-    io.atomic_write_text(files["summary"], io.to_json(summary))
+        stop = threading.Event()
+        sink = _CsvSink(out / CSV_NAME, stop)
+        try:
+            with _common.ProgressBar(f"simulate {scenario.name}") as progress:
+                trajectory = gyrocompass.simulate(
+                    scenario,
+                    progress=progress,
+                    sink=sink,
+                    keep=PLOT_SAMPLES,
+                    stop=stop,
+                    stop_signals=_common.STOP_SIGNALS,
+                    **overrides,
+                )
+            with _common.signals_deferred(_common.STOP_SIGNALS, "writing the results") as deferred:
+                summary, files, lost, removed = _write_outputs(
+                    args, trajectory, estimate, sink, out
+                )
+        finally:
+            sink.stream.discard()  # a no-op once committed
+    finally:
+        lock.release()
 
     if args.json:
         _common.print_json(summary)
     else:
         print(_human_summary(summary, files))
-    if not trajectory.completed:
+    for item in lost:
+        _common.note(f"gyrocompass simulate: not written: {item}")
+    if removed:
+        _common.note(
+            f"gyrocompass simulate: removed {', '.join(removed)} of an earlier run from {out}"
+        )
+    if not trajectory.completed and sink.error is None:
         _common.note(
             f"gyrocompass simulate: {trajectory.status} at t = {trajectory.t_reached:.9g} s "
             f"of {trajectory.scenario.simulation.duration:g} s; "
             f"the samples computed so far are in {out}"
         )
-    return _EXIT[trajectory.status]
+    if deferred.signum is not None or (trajectory.status == "interrupted" and not lost):
+        return _EXIT["interrupted"]
+    return EXIT_LOST if lost else _EXIT[trajectory.status]

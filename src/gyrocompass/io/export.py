@@ -2,21 +2,23 @@
 
 Files are written atomically: to a temporary file in the same directory, then moved
 over the target with :func:`os.replace`, so a reader never sees half a file and an
-interrupted write leaves the previous file intact.
+interrupted write leaves the previous file intact.  :class:`CsvStream` writes the
+samples of a run chunk by chunk as they are computed, so memory stays bounded whatever
+the number of samples.
 """
 
 from __future__ import annotations
 
-import io
 import json
 import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import IO, Any
 
 import numpy as np
+from numpy.typing import NDArray
 
-from gyrocompass._files import atomic_write_text
+from gyrocompass._files import AtomicFile, atomic_write_text
 from gyrocompass.io.scenario import scenario_to_dict
 from gyrocompass.solvers import Trajectory
 
@@ -41,31 +43,67 @@ def trajectory_table(trajectory: Trajectory) -> np.ndarray:
     )
 
 
+#: Bytes per CSV row, for estimates: 8 numbers of up to 24 characters ("%.17g" of a
+#: negative number with a 3-digit exponent) and their separators.
+CSV_ROW_BYTES = 8 * 25
+
+
+def _write_rows(f: IO[str], table: np.ndarray) -> None:
+    # 17 significant digits round-trip any IEEE double exactly.
+    np.savetxt(f, table, fmt="%.17g", delimiter=",")
+
+
+class CsvStream:
+    """The CSV of :func:`write_csv`, written chunk by chunk while a run computes it.
+
+    Use it as the ``sink`` of :func:`~gyrocompass.solvers.simulate`: each call writes
+    one chunk of rows to a temporary file next to ``path``; :meth:`commit` moves the
+    complete file to ``path``, :meth:`discard` removes it (``path`` keeps its previous
+    content either way until then).
+
+    Parameters
+    ----------
+    path
+        Where the file appears on :meth:`commit`.
+    """
+
+    def __init__(self, path: str | Path) -> None:
+        self._file = AtomicFile(path)
+        self.path = self._file.path
+        self.rows = 0
+        self._file.file.write(",".join(CSV_COLUMNS) + "\n")
+
+    def __call__(self, t: NDArray[np.float64], states: NDArray[np.float64]) -> None:
+        """Append rows: times ``t`` and the ``(n, 7)`` states in the order of the columns."""
+        _write_rows(self._file.file, np.column_stack([t, states]))
+        self.rows += len(t)
+
+    def commit(self) -> Path:
+        return self._file.commit()
+
+    def discard(self) -> None:
+        self._file.discard()
+
+
 def write_csv(trajectory: Trajectory, path: str | Path) -> Path:
     """Write the samples to ``path`` as CSV with a header row of :data:`CSV_COLUMNS`.
 
     Values are SI units and radians, written with 17 significant digits, which read
     back to the same binary floats.
     """
-    buffer = io.StringIO()
-    # 17 significant digits round-trip any IEEE double exactly.
-    np.savetxt(
-        buffer,
-        trajectory_table(trajectory),
-        fmt="%.17g",
-        delimiter=",",
-        header=",".join(CSV_COLUMNS),
-        comments="",
-    )
-    return atomic_write_text(path, buffer.getvalue())
+    stream = CsvStream(path)
+    try:
+        table = trajectory_table(trajectory)
+        for i in range(0, len(table), 10_000):  # bounded formatting buffers
+            stream(table[i : i + 10_000, 0], table[i : i + 10_000, 1:])
+        return stream.commit()
+    except BaseException:
+        stream.discard()
+        raise
 
 
 def _finite_or_none(x: float) -> float | None:
     return float(x) if math.isfinite(x) else None
-
-
-def _max_abs(values: np.ndarray) -> float | None:
-    return float(np.max(np.abs(values))) if len(values) else None
 
 
 def trajectory_summary(trajectory: Trajectory) -> dict[str, Any]:
@@ -75,14 +113,16 @@ def trajectory_summary(trajectory: Trajectory) -> dict[str, Any]:
     ``message``, ``t_end_s`` (the end time asked for), ``t_reached_s`` (the time the
     integrator reached), ``final_time_s`` and ``final_state`` = [α, β, α̇, β̇] (rad,
     rad/s) at the last sample (both None if there is none), ``state_order``,
-    ``solver``, ``tolerance``, ``steps``, ``wall_time_s``, ``setup_time_s``,
-    ``n_samples``, ``output_step_s``, ``max_abs_alpha_rad``, ``max_abs_beta_rad`` and
-    ``inputs`` (:func:`~gyrocompass.io.scenario_to_dict`).  Non-finite numbers become
-    None so the result is strict JSON.
+    ``solver``, ``tolerance``, ``steps``, the times ``import_time_s`` (loading the
+    integrator's library), ``setup_time_s`` (compiling it, or fetching a copy compiled
+    earlier: ``setup`` says which) and ``wall_time_s`` (integrating), ``n_samples``,
+    ``output_step_s``, ``max_abs_alpha_rad``, ``max_abs_beta_rad`` (over every sample)
+    and ``inputs`` (:func:`~gyrocompass.io.scenario_to_dict`).  Non-finite numbers
+    become None so the result is strict JSON.
     """
     tr = trajectory
-    n = len(tr.t)
-    has_samples = n > 0
+    n = tr.n_samples
+    has_samples = len(tr.t) > 0
     return {
         "name": tr.scenario.name,
         "status": tr.status,
@@ -95,12 +135,14 @@ def trajectory_summary(trajectory: Trajectory) -> dict[str, Any]:
         "solver": tr.solver,
         "tolerance": float(tr.tolerance),
         "steps": int(tr.steps),
-        "wall_time_s": float(tr.wall_time),
+        "import_time_s": float(tr.import_time),
         "setup_time_s": float(tr.setup_time),
+        "setup": tr.setup,
+        "wall_time_s": float(tr.wall_time),
         "n_samples": n,
         "output_step_s": float(tr.scenario.simulation.step()),
-        "max_abs_alpha_rad": _max_abs(tr.alpha),
-        "max_abs_beta_rad": _max_abs(tr.beta),
+        "max_abs_alpha_rad": tr.max_abs_alpha,
+        "max_abs_beta_rad": tr.max_abs_beta,
         "inputs": scenario_to_dict(tr.scenario),
     }
 

@@ -2,22 +2,33 @@
 
 from __future__ import annotations
 
+import math
+import signal
+import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import replace
+from types import FrameType
 
 import numpy as np
+from numpy.typing import NDArray
 
 from gyrocompass.equations import System
-from gyrocompass.model import Scenario, Segment, SimulationSettings
+from gyrocompass.model import Scenario, SimulationSettings
 from gyrocompass.solvers.reference import ScipyStepper
 from gyrocompass.solvers.taylor import TaylorStepper
-from gyrocompass.solvers.trajectory import Status, Trajectory
+from gyrocompass.solvers.trajectory import SampleStats, Status, Trajectory
 
 Progress = Callable[[float, float], None]
+#: ``sink(t, states)``: every chunk of samples as soon as it is computed; ``states`` is
+#: ``(n, 7)``: α, β, α̇, β̇ (rad, rad/s), latitude (rad), speed (m/s), course (rad).
+Sink = Callable[[NDArray[np.float64], NDArray[np.float64]], None]
 
-# Samples handed to the integrator at a time: progress and Ctrl-C are seen between chunks.
+# Samples handed to the integrator at a time (the size of what a sink receives).
 CHUNK = 2000
+# Wall-clock seconds between progress reports from inside a long chunk.
+PROGRESS_INTERVAL = 0.2
 
 
 def _stepper(
@@ -28,6 +39,114 @@ def _stepper(
     return ScipyStepper(solver, system, tolerance)
 
 
+class _Grid:
+    """The output times ``min(i*step, t_end)``, ``i = 0..n-1``, and ``t_end`` itself if
+    the steps do not land on it; computed a chunk at a time, never as one array."""
+
+    def __init__(self, t_end: float, step: float) -> None:
+        self.t_end, self.step = t_end, step
+        self.n_regular = int(np.floor(t_end / step + 1e-9)) + 1
+        # Clamp: n*step can round above the duration, and the last sample must be kept.
+        last = min((self.n_regular - 1) * step, t_end)
+        self.n = self.n_regular + (1 if last < t_end - 1e-12 * t_end else 0)
+
+    def times(self, i0: int, i1: int) -> NDArray[np.float64]:
+        t = np.minimum(np.arange(i0, min(i1, self.n_regular)) * self.step, self.t_end)
+        if i1 > self.n_regular:
+            t = np.append(t, self.t_end)
+        return t
+
+    def time(self, i: int) -> float:
+        return float(self.times(i, i + 1)[0])
+
+    def first(self, b: float, *, inclusive: bool) -> int:
+        """The first index whose time is ``>= b`` (``inclusive``) or ``> b``."""
+        i = min(max(math.floor(b / self.step) - 1, 0), self.n)
+
+        def before(k: int) -> bool:
+            t = self.time(k)
+            return t < b if inclusive else t <= b
+
+        while i < self.n and before(i):
+            i += 1
+        return i
+
+
+def count_samples(duration: float, output_step: float) -> int:
+    """Number of output samples of a run (the grid of :func:`simulate`), without making it."""
+    return _Grid(duration, output_step).n
+
+
+class _Recorder:
+    """Collects the samples: all of them, or every ``stride``-th plus the last when a
+    sink takes them all; keeps the figures of :class:`SampleStats` over every one."""
+
+    def __init__(self, n_cols: int, stride: int, sink: Sink | None) -> None:
+        self.stride, self.sink = stride, sink
+        self.kept_t: list[np.ndarray] = []
+        self.kept: list[np.ndarray] = []
+        self.n = 0
+        self.max_alpha = self.max_beta = -math.inf
+        self.last: tuple[float, np.ndarray] | None = None
+        self.n_cols = n_cols
+
+    def add(self, t: np.ndarray, rows: np.ndarray) -> None:
+        if not len(rows):
+            return
+        if self.sink is not None:
+            self.sink(t, rows)
+        idx = np.arange(self.n, self.n + len(rows))
+        keep = idx % self.stride == 0
+        self.kept_t.append(t[keep])
+        self.kept.append(rows[keep])
+        self.n += len(rows)
+        self.max_alpha = max(self.max_alpha, float(np.max(np.abs(rows[:, 0]))))
+        self.max_beta = max(self.max_beta, float(np.max(np.abs(rows[:, 1]))))
+        self.last = (float(t[-1]), rows[-1])
+
+    def arrays(self) -> tuple[np.ndarray, np.ndarray]:
+        if not self.kept:
+            return np.empty(0), np.empty((0, self.n_cols))
+        t, data = np.concatenate(self.kept_t), np.concatenate(self.kept)
+        if self.last is not None and t[-1] != self.last[0]:
+            t, data = np.append(t, self.last[0]), np.vstack([data, self.last[1]])
+        return t, data
+
+    def stats(self) -> SampleStats:
+        has = self.n > 0
+        return SampleStats(self.n, self.max_alpha if has else None, self.max_beta if has else None)
+
+
+class _StopRequest:
+    """Set by a signal handler, by ``stop`` or by a ``KeyboardInterrupt`` of a callback."""
+
+    def __init__(self, external: threading.Event | None) -> None:
+        self.external = external
+        self.signum: int | None = None
+        self.flag = False
+
+    def __bool__(self) -> bool:
+        return self.flag or (self.external is not None and self.external.is_set())
+
+    def handler(self, signum: int, frame: FrameType | None) -> None:
+        self.flag, self.signum = True, signum
+
+
+@contextmanager
+def _signals_request_stop(request: _StopRequest, signums: Sequence[int]) -> Iterator[None]:
+    """While integrating, the given signals set ``request`` instead of acting at once
+    (Python runs signal handlers in the main thread only: elsewhere, nothing changes)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = {s: signal.signal(s, request.handler) for s in signums}
+    try:
+        yield
+    finally:
+        for s, old in previous.items():
+            signal.signal(s, old)
+
+
 def simulate(
     scenario: Scenario,
     *,
@@ -36,6 +155,10 @@ def simulate(
     solver: str | None = None,
     tolerance: float | None = None,
     progress: Progress | None = None,
+    sink: Sink | None = None,
+    keep: int | None = None,
+    stop: threading.Event | None = None,
+    stop_signals: Sequence[int] = (),
 ) -> Trajectory:
     """Integrate the full nonlinear equations of motion over the scenario's voyage.
 
@@ -47,20 +170,42 @@ def simulate(
         Override the scenario's :class:`~gyrocompass.model.SimulationSettings`.
         ``solver`` is ``"taylor"`` (heyoka, default), ``"dop853"`` or ``"radau"`` (SciPy).
     progress
-        Called as ``progress(t, t_end)`` between chunks of output samples.
+        Called as ``progress(t, t_end)`` after every chunk of output samples and at most
+        every 0.2 s of wall-clock time within one.
+    sink
+        Called as ``sink(t, states)`` with every chunk of samples (see :data:`Sink`) as
+        soon as it is computed, e.g. to stream them to a file.
+    keep
+        At most about this many samples are kept in the returned trajectory (every
+        ``stride``-th and the last; default: all); meant for use with ``sink``.
+    stop
+        An event that, once set (from another thread, or by ``sink``), stops the run
+        after the current integrator step.
+    stop_signals
+        Signals (e.g. ``signal.SIGINT`` for Ctrl-C, ``signal.SIGTERM``) that, while the
+        integration runs in the main thread, stop it after the current step: every
+        sample up to there and the state at the stop are kept.  Signals not listed act
+        as usual; a ``KeyboardInterrupt`` that reaches the integration (Ctrl-C by
+        default) also ends the run as ``"interrupted"``, but loses the samples of the
+        chunk under way.
 
     Returns
     -------
     Trajectory
         Samples every ``output_step`` from 0 to the duration.  If the solver fails or the
-        run is interrupted (Ctrl-C), the samples computed so far are returned with
-        ``status`` saying so and ``t_reached`` the time reached.
+        run is interrupted (a stop signal, ``stop``, or a ``KeyboardInterrupt`` raised by
+        a callback), the samples computed so far are returned with ``status`` saying so
+        and ``t_reached`` the time reached; an interruption by a stop signal, ``stop``
+        or the progress callback also keeps the state at the step where the integrator
+        stopped as the last sample.
 
     Notes
     -----
     The equations are :math:`M(q)\\ddot q = F(q,\\dot q,t)` as derived in
     :mod:`gyrocompass.equations.derivation` from eqs. (2), (3) and (5), with
-    :math:`\\boldsymbol\\omega_0(t)` of eq. (1) following the voyage.
+    :math:`\\boldsymbol\\omega_0(t)` of eq. (1) following the voyage.  A stop request
+    is checked after every integrator step (heyoka's step callback, or SciPy's
+    ``OdeSolver.step``), so it takes effect within one step whatever the output step.
     """
     base_settings = scenario.simulation
     settings = SimulationSettings(  # validates the overrides before any work
@@ -69,53 +214,67 @@ def simulate(
         solver=base_settings.solver if solver is None else solver,
         tolerance=base_settings.tolerance if tolerance is None else tolerance,
     )
-
     t_end = settings.duration
-    step = settings.step()
-    n = int(np.floor(t_end / step + 1e-9)) + 1
-    # Clamp: n*step can round above the duration, and the last sample must be kept.
-    grid = np.minimum(np.arange(n) * step, t_end)
-    if grid[-1] < t_end - 1e-12 * t_end:
-        grid = np.append(grid, t_end)
-    segments = scenario.base.segments(t_end)
+    grid = _Grid(t_end, settings.step())
+    stride = 1 if keep is None else max(1, math.ceil(grid.n / max(keep, 1)))
 
     system = System.of(scenario)
     stepper = _stepper(scenario, system, settings.solver, settings.tolerance)
     stepper.reset(0.0, system.initial_state(scenario), system.parameters(scenario))
-    # Each segment's parameter vector, ready before the clock starts.
-    plan = [(seg, system.parameters(scenario, seg.speed_rate, seg.course_rate)) for seg in segments]
-    chunks: list[np.ndarray] = []
+    # Each segment's end and parameter vector, ready before the clock starts.
+    plan = [
+        (seg.end, system.parameters(scenario, seg.speed_rate, seg.course_rate))
+        for seg in scenario.base.segments(t_end)
+    ]
+    ship = np.array([scenario.base.latitude, scenario.base.speed, scenario.base.course])
+    radius = scenario.earth.radius
+
+    def columns(rows: np.ndarray) -> np.ndarray:
+        """Integrator states as the 7 output columns (SI)."""
+        if system.steady:  # the ship's state is constant: add it as columns
+            return np.hstack([rows, np.broadcast_to(ship, (len(rows), 3))])
+        out = rows.copy()
+        out[:, 5] *= radius  # the integrated sixth state is v/R
+        return out
+
+    recorder = _Recorder(7, stride, sink)
+    request = _StopRequest(stop)
+    run = _Run(stepper, grid, plan, recorder, columns, request, progress)
     status: Status = "completed"
     message = "completed"
     start = time.perf_counter()
-    try:
-        _run(stepper, plan, grid, chunks, t_end, progress)
-    except KeyboardInterrupt:
-        status, message = "interrupted", "interrupted by the user"
-    except _SolverError as exc:
-        status, message = "failed", str(exc)
+    raised = False
+    with _signals_request_stop(request, stop_signals):
+        try:
+            run.all_segments()
+        except KeyboardInterrupt:  # raised inside a chunk: its samples are lost
+            status, raised = "interrupted", True
+        except _SolverError as exc:
+            status, message = "failed", str(exc)
+        else:
+            if request:
+                status = "interrupted"
+                run.record_stop()
     wall = time.perf_counter() - start
     t_reached = stepper.time
     if isinstance(stepper, TaylorStepper):
         stepper.close()
 
-    n_states = len(system.states)
-    data = np.concatenate(chunks) if chunks else np.empty((0, n_states))
-    data = data[np.all(np.isfinite(data), axis=1)] if status != "completed" else data
-    if system.steady:  # the ship's state is constant: add it as columns
-        ship = np.array([scenario.base.latitude, scenario.base.speed, scenario.base.course])
-        data = np.hstack([data, np.broadcast_to(ship, (len(data), 3))])
-    t = np.asarray(grid[: len(data)], dtype=np.float64)
-    # A SciPy solver that fails inside a chunk leaves its own time at the chunk's start.
-    if len(t) and not t_reached >= t[-1]:
+    t, data = recorder.arrays()
+    # A SciPy solver that fails inside a chunk leaves its own time at the chunk's start;
+    # a KeyboardInterrupt inside a chunk leaves the integrator past the last sample kept.
+    if len(t) and (raised or not t_reached >= t[-1]):
         t_reached = float(t[-1])
+    elif raised:
+        t_reached = 0.0
+    if status == "interrupted":
+        by = signal.Signals(request.signum).name if request.signum else "the user"
+        message = f"interrupted by {by}"
     if status != "completed":
         message = f"{message}; stopped at t = {t_reached:.9g} s of {t_end:g} s"
     cols = [np.ascontiguousarray(data[:, i]) for i in range(7)]
-    if not system.steady:  # the integrated sixth state is v/R
-        cols[5] = cols[5] * scenario.earth.radius
     return Trajectory(
-        t=t,
+        t=np.asarray(t, dtype=np.float64),
         alpha=cols[0],
         beta=cols[1],
         alpha_rate=cols[2],
@@ -132,57 +291,97 @@ def simulate(
         status=status,
         message=message,
         t_reached=t_reached,
+        import_time=stepper.import_time,
+        setup=stepper.setup,
+        stop_signal=request.signum if status == "interrupted" else None,
+        stride=stride,
+        stats=recorder.stats(),
     )
 
 
-def _run(
-    stepper: TaylorStepper | ScipyStepper,
-    plan: list[tuple[Segment, list[float]]],
-    grid: np.ndarray,
-    chunks: list[np.ndarray],
-    t_end: float,
-    progress: Progress | None,
-) -> None:
-    """Integrate segment by segment, appending the samples to ``chunks``.
+class _Run:
+    """The integration loop: segment by segment, chunk by chunk, step by step."""
 
-    Floating-point overflow or an invalid operation in the right-hand side (a state
-    run off to infinity) is a failure of the solution, reported as such rather than
-    as an exception from deep inside SciPy.
-    """
-    try:
-        with np.errstate(over="raise", invalid="raise", divide="raise"):
-            _segments(stepper, plan, grid, chunks, t_end, progress)
-    except (ArithmeticError, ValueError) as exc:
-        if isinstance(exc, ValueError) and "math domain error" not in str(exc):
-            raise
-        raise _SolverError(f"non-finite values in the equations of motion ({exc})") from exc
+    def __init__(
+        self,
+        stepper: TaylorStepper | ScipyStepper,
+        grid: _Grid,
+        plan: list[tuple[float, list[float]]],
+        recorder: _Recorder,
+        columns: Callable[[np.ndarray], np.ndarray],
+        request: _StopRequest,
+        progress: Progress | None,
+    ) -> None:
+        self.stepper, self.grid, self.plan = stepper, grid, plan
+        self.recorder, self.columns = recorder, columns
+        self.request, self.progress = request, progress
+        self._last_report = time.perf_counter()
 
+    def keep_going(self, t: float) -> bool:
+        """Called after every integrator step: stop when asked; report progress now
+        and then (a ``KeyboardInterrupt`` raised by the callback is a stop request)."""
+        if self.request:
+            return False
+        if self.progress is not None:
+            now = time.perf_counter()
+            if now - self._last_report >= PROGRESS_INTERVAL:
+                self._last_report = now
+                try:
+                    self.progress(t, self.grid.t_end)
+                except KeyboardInterrupt:
+                    self.request.flag = True
+                    return False
+        return True
 
-def _segments(
-    stepper: TaylorStepper | ScipyStepper,
-    plan: list[tuple[Segment, list[float]]],
-    grid: np.ndarray,
-    chunks: list[np.ndarray],
-    t_end: float,
-    progress: Progress | None,
-) -> None:
-    for k, (seg, pars) in enumerate(plan):
-        stepper.set_pars(pars)
-        last = k == len(plan) - 1
-        mask = (grid >= stepper.time) & ((grid <= seg.end) if last else (grid < seg.end))
-        pts = grid[mask]
-        for i in range(0, len(pts), CHUNK):
-            out, err = stepper.sample(pts[i : i + CHUNK])
-            if len(out):
-                chunks.append(out[: len(pts[i : i + CHUNK])])
-            if err:
-                raise _SolverError(err)
-            if progress is not None:
-                progress(stepper.time, t_end)
-        if not last:
-            err = stepper.advance(seg.end)
-            if err:
-                raise _SolverError(err)
+    def all_segments(self) -> None:
+        """Floating-point overflow or an invalid operation in the right-hand side (a
+        state run off to infinity) is a failure of the solution, reported as such
+        rather than as an exception from deep inside SciPy."""
+        try:
+            with np.errstate(over="raise", invalid="raise", divide="raise"):
+                self._segments()
+        except (ArithmeticError, ValueError) as exc:
+            if isinstance(exc, ValueError) and "math domain error" not in str(exc):
+                raise
+            raise _SolverError(f"non-finite values in the equations of motion ({exc})") from exc
+
+    def _segments(self) -> None:
+        stepper, grid = self.stepper, self.grid
+        for k, (seg_end, pars) in enumerate(self.plan):
+            last = k == len(self.plan) - 1
+            stepper.set_pars(pars, seg_end)
+            lo = grid.first(stepper.time, inclusive=True)
+            hi = grid.n if last else grid.first(seg_end, inclusive=True)
+            for i in range(lo, hi, CHUNK):
+                pts = grid.times(i, min(i + CHUNK, hi))
+                out, err = stepper.sample(pts, self.keep_going)
+                rows = out[: len(pts)]
+                if err:  # keep the finite rows before the failure
+                    finite = np.all(np.isfinite(rows), axis=1)
+                    rows = rows[: len(rows) if finite.all() else int(np.argmin(finite))]
+                self.recorder.add(pts[: len(rows)], self.columns(rows))
+                if err:
+                    raise _SolverError(err)
+                if self.request:
+                    return
+                if self.progress is not None:
+                    self.progress(stepper.time, grid.t_end)
+                    self._last_report = time.perf_counter()
+                if self.request:
+                    return
+            if not last:
+                err = stepper.advance(seg_end, self.keep_going)
+                if err:
+                    raise _SolverError(err)
+                if self.request:
+                    return
+
+    def record_stop(self) -> None:
+        """The state where an interrupted integrator stopped, as the last sample."""
+        t, y = self.stepper.time, self.stepper.state
+        last = self.recorder.last
+        if math.isfinite(t) and np.all(np.isfinite(y)) and (last is None or t > last[0]):
+            self.recorder.add(np.array([t]), self.columns(y[None, :]))
 
 
 class _SolverError(RuntimeError):

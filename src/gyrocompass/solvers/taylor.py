@@ -3,34 +3,64 @@
 from __future__ import annotations
 
 import copy
+import sys
 import threading
 import time
-from functools import cache
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 
 from gyrocompass.equations import System
 
+#: Called after every integrator step; returning False stops the propagation there.
+KeepGoing = Callable[[float], bool]
 
-@cache
-def _compiled(system: System, tolerance: float, n_pars: int) -> Any:
-    """Build the symbolic system in heyoka and JIT-compile it (cached per process)."""
-    # heyoka imports SymPy: load it on first use, not with the package.
+
+def import_heyoka() -> tuple[Any, float]:
+    """The heyoka module and the seconds its import took in this call (0 once loaded).
+
+    heyoka imports SymPy: loading both takes about a second in a fresh process, which
+    is reported apart from the compilation."""
+    start = time.perf_counter()
+    loaded = "heyoka" in sys.modules
     import heyoka as hy
 
+    return hy, 0.0 if loaded else time.perf_counter() - start
+
+
+def _build(system: System, tolerance: float, n_pars: int) -> Any:
+    """Build the symbolic system in heyoka and JIT-compile it."""
+    hy, _ = import_heyoka()
     y = hy.make_vars(*system.states)
     p = [hy.par[i] for i in range(n_pars)]
     f = system.rhs(hy, hy.time, y, p)
-    sys = list(zip(y, f, strict=True))
-    return hy.taylor_adaptive(sys, [0.0] * len(y), pars=[0.0] * n_pars, tol=tolerance)
+    sys_ = list(zip(y, f, strict=True))
+    return hy.taylor_adaptive(sys_, [0.0] * len(y), pars=[0.0] * n_pars, tol=tolerance)
+
+
+# Compiled integrators of this process, per (system, tolerance, n_pars).
+_COMPILED: dict[tuple[System, float, int], Any] = {}
+
+
+def _compiled(system: System, tolerance: float, n_pars: int) -> Any:
+    """The compiled integrator for this shape and tolerance (compiled on first use)."""
+    key = (system, tolerance, n_pars)
+    if key not in _COMPILED:
+        _COMPILED[key] = _build(*key)
+    return _COMPILED[key]
 
 
 def _time_limit() -> Any:
     """heyoka's outcome for a propagation that reached its end time."""
-    import heyoka as hy
-
+    hy, _ = import_heyoka()
     return hy.taylor_outcome.time_limit
+
+
+def _cb_stop() -> Any:
+    """heyoka's outcome for a propagation stopped by its step callback."""
+    hy, _ = import_heyoka()
+    return hy.taylor_outcome.cb_stop
 
 
 def integrator(system: System, tolerance: float, n_pars: int) -> tuple[Any, float]:
@@ -49,14 +79,17 @@ _POOL: dict[tuple[System, float, int], list[Any]] = {}
 _POOL_LOCK = threading.Lock()
 
 
-def _checkout(key: tuple[System, float, int]) -> tuple[Any, float]:
+def _checkout(key: tuple[System, float, int]) -> tuple[Any, float, str]:
+    """An integrator for ``key``, the seconds it took, and ``"compiled"`` (JIT
+    compilation in this call) or ``"cached"`` (a copy of one compiled earlier)."""
     start = time.perf_counter()
     with _POOL_LOCK:
         free = _POOL.get(key)
         ta = free.pop() if free else None
+    source = "cached" if ta is not None or key in _COMPILED else "compiled"
     if ta is None:
         ta, _ = integrator(*key)
-    return ta, time.perf_counter() - start
+    return ta, time.perf_counter() - start, source
 
 
 def _checkin(key: tuple[System, float, int], ta: Any) -> None:
@@ -69,14 +102,16 @@ class TaylorStepper:
 
     After a failed propagation heyoka may leave its time as NaN; :attr:`time` then
     reports the last time at which the solution was still known (the last finite
-    sample, or where the failed call began).
+    sample, or where the failed call began).  A propagation stopped by ``keep_going``
+    ends at the end of the step just taken: :attr:`time` and :attr:`state` are there.
     """
 
     name = "taylor"
 
     def __init__(self, system: System, tolerance: float, n_pars: int) -> None:
+        _, self.import_time = import_heyoka()
         self._key = (system, tolerance, n_pars)
-        self._ta, self.setup_time = _checkout(self._key)
+        self._ta, self.setup_time, self.setup = _checkout(self._key)
         self._n = len(system.states)
         self.steps = 0
         self._stopped_at: float | None = None
@@ -97,7 +132,9 @@ class TaylorStepper:
         self._ta.pars[:] = pars
         self._stopped_at = None
 
-    def set_pars(self, pars: list[float]) -> None:
+    def set_pars(self, pars: list[float], t_end: float | None = None) -> None:
+        """New parameters from the current time (``t_end``, the segment's end, is not
+        needed: heyoka's steps do not depend on it)."""
         self._ta.pars[:] = pars
 
     @property
@@ -114,28 +151,38 @@ class TaylorStepper:
         self._stopped_at = reached
         return f"heyoka stopped with outcome {outcome}"
 
-    def sample(self, grid: np.ndarray) -> tuple[np.ndarray, str | None]:
-        """States on ``grid`` (which starts at or after the current time)."""
+    @staticmethod
+    def _callback(keep_going: KeepGoing | None) -> dict[str, Any]:
+        if keep_going is None:
+            return {}
+        return {"callback": lambda ta: keep_going(ta.time)}
+
+    def sample(
+        self, grid: np.ndarray, keep_going: KeepGoing | None = None
+    ) -> tuple[np.ndarray, str | None]:
+        """States on ``grid`` (which starts at or after the current time); fewer rows if
+        ``keep_going`` stopped the propagation."""
         if grid[0] > self._ta.time:
-            err = self.advance(float(grid[0]))
-            if err:
+            err = self.advance(float(grid[0]), keep_going)
+            if err or float(self._ta.time) < grid[0]:
                 return np.empty((0, self._n)), err
         start = float(self._ta.time)
-        res = self._ta.propagate_grid(grid)
+        res = self._ta.propagate_grid(grid, **self._callback(keep_going))
         outcome, steps, out = res[0], res[3], np.asarray(res[-1])
         self.steps += int(steps)
-        if outcome != _time_limit():
+        if outcome not in (_time_limit(), _cb_stop()):
             finite = np.all(np.isfinite(out), axis=1) if len(out) else np.ones(0, dtype=bool)
             good = len(finite) if finite.all() else int(np.argmin(finite))
             reached = float(grid[good - 1]) if good else start
             return out[:good], self._failed(outcome, reached)
         return out, None
 
-    def advance(self, t: float) -> str | None:
+    def advance(self, t: float, keep_going: KeepGoing | None = None) -> str | None:
+        """Propagate to ``t`` (or until ``keep_going`` stops it)."""
         start = float(self._ta.time)
-        res = self._ta.propagate_until(t)
+        res = self._ta.propagate_until(t, **self._callback(keep_going))
         self.steps += int(res[3])
-        if res[0] != _time_limit():
+        if res[0] not in (_time_limit(), _cb_stop()):
             now = float(self._ta.time)
             finite = np.isfinite(now) and bool(np.all(np.isfinite(self._ta.state)))
             return self._failed(res[0], now if finite else start)

@@ -13,6 +13,23 @@ from gyrocompass.model import Scenario
 Status = Literal["completed", "interrupted", "failed"]
 
 
+@dataclass(frozen=True)
+class SampleStats:
+    """Figures over every sample of a run, including those not kept in memory.
+
+    Attributes
+    ----------
+    n_samples
+        Number of samples (rows) the run produced.
+    max_abs_alpha, max_abs_beta
+        Largest :math:`|\\alpha|` and :math:`|\\beta|` over them, rad (None without samples).
+    """
+
+    n_samples: int
+    max_abs_alpha: float | None
+    max_abs_beta: float | None
+
+
 @dataclass(frozen=True, eq=False)
 class Trajectory:
     """Sampled solution of the full nonlinear equations.
@@ -34,14 +51,30 @@ class Trajectory:
     steps
         Number of integrator steps taken.
     wall_time
-        Wall-clock time of the integration, s (compilation excluded; see ``setup_time``).
+        Wall-clock time of the integration, s (import and compilation excluded).
     setup_time
-        Wall-clock time to build or fetch the integrator, s.
+        Wall-clock time to build or fetch the integrator, s: JIT compilation, or a copy of
+        an integrator compiled earlier in the process (see ``setup``).
     status, message
         ``"completed"``; or ``"interrupted"`` / ``"failed"`` with the samples computed up to
-        ``t_reached`` kept and ``message`` saying why it stopped.
+        ``t_reached`` kept and ``message`` saying why it stopped.  An interrupted run's
+        last sample is the state where the integrator stopped, at ``t_reached``, which
+        lies between two points of the output grid.
     t_reached
         The last time the integrator reached, s.
+    import_time
+        Wall-clock time to import the integrator's library in this run, s (0 when it
+        was loaded already).
+    setup
+        ``"compiled"`` (the integrator was JIT-compiled by this run), ``"cached"`` (a copy
+        of one compiled earlier in the process) or ``"none"`` (nothing to compile).
+    stop_signal
+        The signal number that stopped an interrupted run (None otherwise, and for a
+        ``KeyboardInterrupt`` raised by a callback).
+    stride, stats
+        With ``stride`` > 1 the arrays hold every ``stride``-th sample of the run (and
+        its last one); the others went to a sink only.  ``stats`` covers every sample;
+        without it (a trajectory built by hand) the arrays are all the samples.
     """
 
     t: NDArray[np.float64]
@@ -61,6 +94,11 @@ class Trajectory:
     status: Status
     message: str
     t_reached: float
+    import_time: float = 0.0
+    setup: str = "none"
+    stop_signal: int | None = None
+    stride: int = 1
+    stats: SampleStats | None = None
 
     @property
     def final_state(self) -> tuple[float, float, float, float]:
@@ -71,6 +109,25 @@ class Trajectory:
             float(self.alpha_rate[-1]),
             float(self.beta_rate[-1]),
         )
+
+    @property
+    def n_samples(self) -> int:
+        """Samples the run produced (more than ``len(t)`` when only some were kept)."""
+        return self.stats.n_samples if self.stats is not None else len(self.t)
+
+    @property
+    def max_abs_alpha(self) -> float | None:
+        """Largest :math:`|\\alpha|` over every sample, rad (None without samples)."""
+        if self.stats is not None:
+            return self.stats.max_abs_alpha
+        return float(np.max(np.abs(self.alpha))) if len(self.alpha) else None
+
+    @property
+    def max_abs_beta(self) -> float | None:
+        """Largest :math:`|\\beta|` over every sample, rad (None without samples)."""
+        if self.stats is not None:
+            return self.stats.max_abs_beta
+        return float(np.max(np.abs(self.beta))) if len(self.beta) else None
 
     @property
     def completed(self) -> bool:

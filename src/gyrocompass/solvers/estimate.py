@@ -1,0 +1,204 @@
+"""What a run will cost, known before it starts: samples, integrator steps, seconds."""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from gyrocompass.equations import System
+from gyrocompass.model import Scenario, SimulationSettings
+from gyrocompass.solvers.simulate import _stepper, count_samples
+from gyrocompass.solvers.taylor import TaylorStepper
+
+# Calibration: at most this many integrator steps or wall-clock seconds.
+CALIBRATION_STEPS = 400
+CALIBRATION_SECONDS = 0.3
+# Without a measurement (the calibration failed at once): integrator steps per period of
+# the fastest motion and seconds per step, as measured on the paper's example.
+STEPS_PER_PERIOD = {"taylor": 3.0, "dop853": 35.0, "radau": 35.0}
+STEP_SECONDS = {"taylor": 3e-6, "dop853": 4e-4, "radau": 4e-3}
+# JIT compilation of the Taylor integrator, s, against the number of base harmonics n:
+# about 0.7 + 0.004 n² (measured with 0, 10, 40 and 100 harmonics: 0.7, 2.7, 6.6, 38 s).
+COMPILE_BASE_S, COMPILE_PER_HARMONIC2_S = 0.7, 0.004
+
+
+@dataclass(frozen=True)
+class RateSource:
+    """One rate the integrator has to follow, rad/s, and the scenario key setting it."""
+
+    rate: float
+    key: str
+    what: str
+
+
+@dataclass(frozen=True)
+class RunEstimate:
+    """The expected cost of a :func:`~gyrocompass.solvers.simulate` run.
+
+    Attributes
+    ----------
+    n_samples
+        Output samples (exact).
+    fastest
+        The fastest motion the integrator has to follow (nutation, pendulum, a
+        harmonic of the base, an initial rate), with the key that sets it.
+    steps
+        Expected integrator steps: ``duration`` times the steps per simulated second
+        measured over the first steps of the run itself.
+    compile_seconds
+        Expected JIT compilation time (0 if nothing to compile or already compiled).
+    integration_seconds
+        Expected wall-clock time of the integration: ``steps`` times the measured time
+        per step.
+    import_time, setup_time, setup
+        What setting up the integrator for the calibration cost: the import of its
+        library, s, then compilation or a cached copy, s (``setup`` as in
+        :class:`~gyrocompass.solvers.Trajectory`); the run that follows reuses both.
+    measured
+        False if the calibration was not run or failed (non-finite values at once):
+        ``steps`` and ``integration_seconds`` then come from the fastest rate and
+        :data:`STEPS_PER_PERIOD`, :data:`STEP_SECONDS`.
+    """
+
+    n_samples: int
+    fastest: RateSource
+    steps: float
+    compile_seconds: float
+    integration_seconds: float
+    measured: bool
+    import_time: float = 0.0
+    setup_time: float = 0.0
+    setup: str = "none"
+
+
+def rates(scenario: Scenario) -> list[RateSource]:
+    """The rates of motion that set the integrator's steps, each with its key.
+
+    The free motion of a pendulous gyroscope has the two frequencies of
+    :math:`J_e\\omega^2 - H\\omega - m l g' = 0` (``g'`` = gravity plus the base's
+    accelerations); the fast one, :math:`H/2J_e + \\sqrt{(H/2J_e)^2 + m l g'/J_e}`, is
+    the nutation (set by the spin) or the pendulum (set by the offset, gravity or an
+    acceleration), whichever term dominates.  The base's harmonics and the initial rates
+    add theirs.
+    """
+    inst, base, earth = scenario.instrument, scenario.base, scenario.earth
+    je, h, ml = inst.equatorial_inertia, abs(inst.angular_momentum), abs(inst.pendulosity)
+    accel = [("earth.gravity", abs(earth.gravity))]
+    accel += [(f"base.acceleration[{i}]", abs(a)) for i, a in enumerate(base.acceleration)]
+    accel += [
+        (f"base.harmonics[{i}].amplitude", abs(hm.amplitude)) for i, hm in enumerate(base.harmonics)
+    ]
+    g_key, g_max = max(accel, key=lambda ka: ka[1])
+    g_eff = sum(a for _, a in accel)
+    half_nut = h / (2.0 * je)
+    pend2 = ml * g_eff / je
+    fast = half_nut + math.sqrt(half_nut**2 + pend2)
+    if half_nut**2 >= pend2:
+        nature = RateSource(fast, "rotor.spin", "nutation")
+    else:
+        # The pendulum's rate grows with m l and with g': blame the larger excess.
+        key = "pendulum.offset" if g_max <= 10.0 * abs(earth.gravity) + 1.0 else g_key
+        nature = RateSource(fast, key, "pendulum")
+    out = [nature]
+    out += [
+        RateSource(hm.angular_frequency, f"base.harmonics[{i}].period", "harmonic")
+        for i, hm in enumerate(base.harmonics)
+    ]
+    out += [
+        RateSource(abs(scenario.initial.alpha_rate), "initial.alpha_rate", "initial rate"),
+        RateSource(abs(scenario.initial.beta_rate), "initial.beta_rate", "initial rate"),
+    ]
+    return out
+
+
+def compile_seconds(scenario: Scenario, solver: str) -> float:
+    """Expected JIT compilation time of the integrator, s (see the module constants)."""
+    if solver != "taylor":
+        return 0.0
+    n = len(scenario.base.harmonics)
+    return COMPILE_BASE_S + COMPILE_PER_HARMONIC2_S * n * n
+
+
+def estimate_run(
+    scenario: Scenario,
+    *,
+    duration: float | None = None,
+    output_step: float | None = None,
+    solver: str | None = None,
+    tolerance: float | None = None,
+    calibrate: bool = True,
+) -> RunEstimate:
+    """Estimate the cost of ``simulate(scenario, ...)`` with the same overrides.
+
+    The integrator is set up (for heyoka: compiled, then reused by the run itself) and
+    run from the initial state for at most :data:`CALIBRATION_STEPS` steps or
+    :data:`CALIBRATION_SECONDS`; the steps per simulated second and the time per step
+    measured there give the estimate for the whole duration.  With
+    ``calibrate=False`` nothing is run (nothing compiled): the estimate is the
+    analytic one.
+    """
+    s = scenario.simulation
+    settings = SimulationSettings(
+        duration=s.duration if duration is None else duration,
+        output_step=s.output_step if output_step is None else output_step,
+        solver=s.solver if solver is None else solver,
+        tolerance=s.tolerance if tolerance is None else tolerance,
+    )
+    n = count_samples(settings.duration, settings.step())
+    fastest = max(rates(scenario), key=lambda r: r.rate)
+    compile_s = compile_seconds(scenario, settings.solver)
+    periods = settings.duration * fastest.rate / (2.0 * math.pi)
+    analytic_steps = periods * STEPS_PER_PERIOD[settings.solver]
+    analytic = RunEstimate(
+        n,
+        fastest,
+        analytic_steps,
+        compile_s,
+        analytic_steps * STEP_SECONDS[settings.solver],
+        False,
+    )
+    if not calibrate:
+        return analytic
+    system = System.of(scenario)
+    stepper = _stepper(scenario, system, settings.solver, settings.tolerance)
+    if stepper.setup != "compiled":
+        compile_s = 0.0
+    analytic = replace(
+        analytic,
+        import_time=stepper.import_time,
+        setup_time=stepper.setup_time,
+        setup=stepper.setup,
+    )
+    try:
+        stepper.reset(0.0, system.initial_state(scenario), system.parameters(scenario))
+        seg = scenario.base.segments(settings.duration)[0]
+        stepper.set_pars(system.parameters(scenario, seg.speed_rate, seg.course_rate), seg.end)
+        start, steps = time.perf_counter(), 0
+
+        def keep_going(t: float) -> bool:
+            nonlocal steps
+            steps += 1
+            return steps < CALIBRATION_STEPS and time.perf_counter() - start < CALIBRATION_SECONDS
+
+        try:
+            with np.errstate(over="raise", invalid="raise", divide="raise"):
+                err = stepper.advance(min(seg.end, settings.duration), keep_going)
+        except (ArithmeticError, ValueError):
+            err = "non-finite values"
+        wall, reached = time.perf_counter() - start, stepper.time
+    finally:
+        if isinstance(stepper, TaylorStepper):
+            stepper.close()
+    if err or not (reached > 0.0 and math.isfinite(reached)) or steps == 0:
+        return replace(analytic, compile_seconds=compile_s)
+    per_second = settings.duration / reached
+    return replace(
+        analytic,
+        steps=steps * per_second,
+        compile_seconds=compile_s,
+        integration_seconds=wall * per_second,
+        measured=True,
+    )

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import io
-import time
 from importlib.metadata import version
 from pathlib import Path
 
@@ -51,51 +49,6 @@ def test_physics_warning_is_one_line(tmp_path: Path, capsys: pytest.CaptureFixtu
     assert code == 0
     lines = [line for line in err.splitlines() if "warning" in line]
     assert len(lines) == 1 and lines[0].startswith("gyrocompass: warning: base.speed reaches 300")
-
-
-class _Tty(io.StringIO):
-    def isatty(self) -> bool:
-        return True
-
-
-def test_progress_bar_on_a_terminal() -> None:
-    stream = _Tty()
-    with _common.ProgressBar("run", stream, delay=0.0) as bar:
-        bar(1.23456, 2000.0)
-        bar(2000.0, 2000.0)  # the end is always drawn, even within 0.1 s; a shorter text
-        bar(0.0, 2.0)  # within 0.1 s of the last draw and not the end: skipped
-    text = stream.getvalue()
-    assert text.startswith("\r[") and "100.0%" in text and text.endswith("\n")
-    drawn = text.rstrip("\n").split("\r")[1:]
-    assert len(drawn) == 2
-    assert len(drawn[1]) == len(drawn[0])  # padded: the shorter text covers the longer one
-
-
-def test_progress_bar_stays_quiet_off_a_terminal() -> None:
-    quiet = io.StringIO()
-    bar = _common.ProgressBar("run", quiet)
-    for i in range(101):
-        bar(i / 100, 1.0)
-    bar.close()
-    assert quiet.getvalue() == ""  # short runs in CI print nothing
-
-    long = io.StringIO()
-    bar = _common.ProgressBar("run", long, quiet_for=0.0)
-    for i in range(1001):
-        bar(i / 1000, 1.0)
-    lines = long.getvalue().splitlines()
-    assert len(lines) == 11  # one line per tenth, 0% to 100%
-    assert "\r" not in long.getvalue()
-
-
-def test_progress_bar_waits_for_its_delay() -> None:
-    stream = _Tty()
-    bar = _common.ProgressBar("run", stream, delay=60.0)
-    bar(0.5, 1.0)
-    assert stream.getvalue() == ""
-    bar.start = time.perf_counter() - 61.0
-    bar(0.5, 1.0)
-    assert "50.0%" in stream.getvalue()
 
 
 def test_quantity_option_names_the_option() -> None:

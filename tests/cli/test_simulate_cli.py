@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import csv
+import importlib
 import json
 import math
-from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -82,7 +82,12 @@ def test_human_summary_and_options(tmp_path: Path, capsys: pytest.CaptureFixture
     assert code == 0
     assert stdout.startswith("paper: completed, t = 0.005 s of 0.005 s (dop853, tolerance 1e-12")
     assert "arcsec" in stdout and "wrote" in stdout
-    assert sorted(p.name for p in out.iterdir()) == ["summary.json", "trajectory.csv"]
+    # The outputs, and the hidden lock file of the directory.
+    assert sorted(p.name for p in out.iterdir()) == [
+        ".gyrocompass.lock",
+        "summary.json",
+        "trajectory.csv",
+    ]
     summary = json.loads((out / "summary.json").read_text())
     assert summary["n_samples"] == 11 and summary["output_step_s"] == 5e-4
 
@@ -186,19 +191,26 @@ def test_interrupt_writes_partial_results_and_exits_130(
 def test_solver_failure_exits_1(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    real = gyrocompass.simulate
+    simulate_module = importlib.import_module("gyrocompass.solvers.simulate")
+    real = simulate_module._stepper
 
-    def failing(scenario: Any, **kwargs: Any) -> gyrocompass.Trajectory:
-        # A solver failure as simulate reports it: status, message, samples kept.
-        tr = real(scenario, **kwargs)
-        keep = len(tr.t) // 2
-        cut = {k: getattr(tr, k)[:keep] for k in ("t", "alpha", "beta", "alpha_rate")}
-        cut |= {k: getattr(tr, k)[:keep] for k in ("beta_rate", "latitude", "speed", "course")}
-        return replace(
-            tr, **cut, status="failed", message="heyoka stopped", t_reached=float(tr.t[keep])
-        )
+    class Failing:
+        """The real stepper, failing on its second chunk as heyoka does (no samples)."""
 
-    monkeypatch.setattr(gyrocompass, "simulate", failing)
+        def __init__(self, inner: Any) -> None:
+            self._inner, self.calls = inner, 0
+
+        def __getattr__(self, name: str) -> Any:
+            return getattr(self._inner, name)
+
+        def sample(self, grid: np.ndarray, keep_going: Any = None) -> Any:
+            self.calls += 1
+            if self.calls == 1:
+                return self._inner.sample(grid, keep_going)
+            return np.empty((0, 4)), "heyoka stopped"
+
+    monkeypatch.setattr(simulate_module, "CHUNK", 50)
+    monkeypatch.setattr(simulate_module, "_stepper", lambda *a: Failing(real(*a)))
     code, stdout, stderr = run(
         capsys, "simulate", PAPER, "--duration", "0.01 s", "--out", str(tmp_path), "--no-plots"
     )

@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import importlib
 import math
+import signal
+import threading
+import tracemalloc
 from dataclasses import replace
 from typing import Any
 
@@ -68,35 +71,140 @@ class _Stop:
             raise KeyboardInterrupt
 
 
+class _StopAfter:
+    """A sink that asks the run to stop after its n-th chunk (as the command line does
+    when the CSV cannot be written), recording what it received."""
+
+    def __init__(self, n: int) -> None:
+        self.n, self.event, self.t, self.rows = n, threading.Event(), [], []
+
+    def __call__(self, t: np.ndarray, rows: np.ndarray) -> None:
+        self.t.append(t.copy())
+        self.rows.append(rows.copy())
+        if len(self.t) == self.n:
+            self.event.set()
+
+
 @pytest.mark.parametrize("solver", ["taylor", "dop853"])
-def test_interrupt_keeps_the_samples_so_far(paper_scenario: Scenario, solver: str) -> None:
+def test_stop_keeps_every_sample_so_far(paper_scenario: Scenario, solver: str) -> None:
     chunk = simulate_module.CHUNK
     step = 1e-5
     duration = 3 * chunk * step  # 3 chunks
     full = simulate(paper_scenario, duration=duration, output_step=step, solver=solver)
-    stop = _Stop(2)
-    tr = simulate(paper_scenario, duration=duration, output_step=step, solver=solver, progress=stop)
+    sink = _StopAfter(2)
+    tr = simulate(
+        paper_scenario, duration=duration, output_step=step, solver=solver, sink=sink,
+        stop=sink.event,
+    )  # fmt: skip
     assert tr.status == "interrupted" and not tr.completed
-    assert "interrupted" in tr.message and "stopped at t = " in tr.message
-    assert len(tr.t) == 2 * chunk
-    # The integrator stopped at the last sample of the second chunk.
-    assert tr.t_reached == pytest.approx(tr.t[-1], rel=1e-15)
-    assert stop.calls[-1] == (tr.t_reached, pytest.approx(duration))
-    # Same integrator, same grid: the kept samples are those of the full run.
-    np.testing.assert_array_equal(tr.states(), full.states()[: 2 * chunk])
+    assert tr.message.startswith("interrupted by the user; stopped at t = ")
+    # The stop is seen at the end of the second chunk: its samples are all kept.  Same
+    # integrator, same steps (one solver through the segment, whatever the chunks): the
+    # kept samples are those of the full run, bit for bit.
+    assert len(tr.t) >= 2 * chunk
+    np.testing.assert_array_equal(tr.states()[: 2 * chunk], full.states()[: 2 * chunk])
+    assert tr.t_reached == tr.t[-1] and tr.n_samples == len(tr.t)
+    # What the sink received is what the trajectory holds.
+    np.testing.assert_array_equal(np.concatenate(sink.t), tr.t)
+    np.testing.assert_array_equal(np.concatenate(sink.rows)[:, :4], tr.states())
 
 
-def test_progress_is_reported_per_chunk(paper_scenario: Scenario) -> None:
-    calls: list[tuple[float, float]] = []
-    simulate(
-        paper_scenario,
-        duration=0.05,
-        output_step=1e-5,
-        progress=lambda t, t_end: calls.append((t, t_end)),
-    )
-    times = [c[0] for c in calls]
-    assert len(calls) == math.ceil(5001 / simulate_module.CHUNK)
-    assert times == sorted(times) and times[-1] == pytest.approx(0.05)
+def test_a_progress_callback_can_interrupt(paper_scenario: Scenario) -> None:
+    """A KeyboardInterrupt from the progress callback (between chunks) keeps the chunks."""
+    chunk = simulate_module.CHUNK
+    duration, step = 3 * chunk * 1e-5, 1e-5
+    full = simulate(paper_scenario, duration=duration, output_step=step)
+    stop = _Stop(1)
+    tr = simulate(paper_scenario, duration=duration, output_step=step, progress=stop)
+    assert tr.status == "interrupted" and len(tr.t) >= 1
+    n = len(tr.t) - 1  # the last sample may be the state where the integrator stopped
+    np.testing.assert_array_equal(tr.states()[:n], full.states()[:n])
+    assert tr.t_reached == tr.t[-1] < duration
+
+
+@pytest.mark.parametrize("solver", ["taylor", "dop853"])
+def test_a_signal_stops_within_one_output_step(
+    paper_scenario: Scenario, monkeypatch: pytest.MonkeyPatch, solver: str
+) -> None:
+    """With one output step of 1000 s, a stop signal still ends the run at once (after
+    the integrator step under way), and the state there is kept as the last sample: it
+    is the state a run to that time ends in."""
+    monkeypatch.setattr(simulate_module, "PROGRESS_INTERVAL", 0.0)
+    sent = []
+
+    def progress(t: float, t_end: float) -> None:
+        if t > 0.01 and not sent:  # mid-way through the first output step
+            sent.append(t)
+            signal.raise_signal(signal.SIGUSR1)
+
+    tr = simulate(
+        paper_scenario, duration=1000.0, output_step=1000.0, solver=solver, tolerance=1e-12,
+        progress=progress, stop_signals=(signal.SIGUSR1,),
+    )  # fmt: skip
+    assert tr.status == "interrupted" and tr.stop_signal == signal.SIGUSR1
+    assert tr.message.startswith("interrupted by SIGUSR1; stopped at t = ")
+    assert len(tr.t) == 2 and tr.t[0] == 0.0
+    # Stopped right after the signal: within the few steps it takes the handler to run
+    # (a step is ~1/4 nutation period, 0.4 ms, for heyoka; much less for DOP853).
+    assert sent[0] <= tr.t[1] == tr.t_reached < sent[0] + 0.05
+    # The stop state is where a run to that time ends (tolerance 1e-12 per step over a
+    # few hundred steps: 1e-8 of the state's scale is far above the difference).
+    again = simulate(
+        paper_scenario, duration=float(tr.t[1]), solver=solver, tolerance=1e-12,
+        output_step=float(tr.t[1]),
+    )  # fmt: skip
+    scale = np.max(np.abs(again.states()), axis=0)
+    assert np.all(np.abs(tr.states()[-1] - again.states()[-1]) <= 1e-8 * scale)
+    # The handler was put back.
+    assert signal.getsignal(signal.SIGUSR1) == signal.SIG_DFL
+
+
+def test_progress_is_reported_within_long_chunks(
+    paper_scenario: Scenario, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setattr(simulate_module, "PROGRESS_INTERVAL", 0.0)
+    calls: list[float] = []
+    simulate(paper_scenario, duration=1.0, output_step=1.0, progress=lambda t, _: calls.append(t))
+    assert len(calls) > 10 and calls == sorted(calls) and calls[-1] == 1.0
+
+
+def test_kept_samples_and_statistics_with_a_sink(paper_scenario: Scenario) -> None:
+    """With ``keep``, the trajectory holds every k-th sample and the last; the counts and
+    extremes cover every sample, which the sink received."""
+    full = simulate(paper_scenario, duration=0.1, output_step=1e-5)
+    got: list[np.ndarray] = []
+    tr = simulate(
+        paper_scenario, duration=0.1, output_step=1e-5, keep=1000,
+        sink=lambda t, rows: got.append(np.column_stack([t, rows])),
+    )  # fmt: skip
+    assert tr.stride == 11 and tr.n_samples == 10_001 == len(full.t)
+    np.testing.assert_array_equal(tr.t[:-1], full.t[::11])
+    assert tr.t[-1] == full.t[-1]
+    assert tr.max_abs_alpha == full.max_abs_alpha == np.max(np.abs(full.alpha))
+    assert tr.max_abs_beta == full.max_abs_beta
+    streamed = np.concatenate(got)
+    np.testing.assert_array_equal(streamed[:, 0], full.t)
+    np.testing.assert_array_equal(streamed[:, 1:5], full.states())
+
+
+def test_memory_stays_bounded_with_a_sink(paper_scenario: Scenario) -> None:
+    """One million samples through a sink: the peak of the traced allocations stays a
+    small fraction of the 56 MB the samples take (7 float64 columns), since they are
+    handed on a chunk at a time and never gathered."""
+    count = [0]
+
+    def sink(t: np.ndarray, rows: np.ndarray) -> None:
+        count[0] += len(t)
+
+    simulate(paper_scenario, duration=0.001, output_step=1e-5)  # compile outside the trace
+    tracemalloc.start()
+    try:
+        tr = simulate(paper_scenario, duration=10.0, output_step=1e-5, keep=1000, sink=sink)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert tr.completed and count[0] == tr.n_samples == 1_000_001
+    assert peak < 5e6, peak  # a chunk is 2000 x 7 x 8 B = 112 kB
 
 
 class _Failing:
@@ -117,13 +225,13 @@ class _Failing:
             return self._chunk_start
         return float(self._inner.time)
 
-    def sample(self, grid: np.ndarray) -> tuple[np.ndarray, str | None]:
+    def sample(self, grid: np.ndarray, keep_going: Any = None) -> tuple[np.ndarray, str | None]:
         self.calls += 1
         if self.calls < 2:
-            return self._inner.sample(grid)
+            return self._inner.sample(grid, keep_going)
         if self.stuck:
             self._chunk_start = float(self._inner.time)
-        out, _ = self._inner.sample(grid[: len(grid) // 2])
+        out, _ = self._inner.sample(grid[: len(grid) // 2], keep_going)
         bad = np.full((1, out.shape[1]), np.nan)
         return np.vstack([out, bad]), "heyoka stopped with outcome err_nf_state"
 

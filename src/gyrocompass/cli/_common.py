@@ -231,6 +231,8 @@ class ProgressBar:
                     leave=True,
                 )
             self._bar.update(t - self._bar.n)
+            if t >= t_end:
+                self._bar.refresh()  # the end is always drawn
             return
         tenth = int(10 * t / t_end) if t_end > 0 else 10
         if tenth != self._last_tenth:

@@ -1,0 +1,91 @@
+"""estimate_run(): the cost of a run, known before it, against the run itself."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import pytest
+
+from gyrocompass.model import Harmonic, Scenario
+from gyrocompass.solvers import simulate
+from gyrocompass.solvers.estimate import compile_seconds, estimate_run, rates
+
+
+def test_sample_count_is_that_of_the_run(paper_scenario: Scenario) -> None:
+    for duration, step in ((0.0105, 1e-3), (0.01, 1e-3), (0.002, None)):
+        est = estimate_run(paper_scenario, duration=duration, output_step=step, calibrate=False)
+        assert est.n_samples == len(simulate(paper_scenario, duration=duration, output_step=step).t)
+    # Counted, not made: 1e12 samples cost nothing to estimate.
+    assert estimate_run(paper_scenario, output_step=1e-12, calibrate=False).n_samples == 10**12 + 1
+
+
+@pytest.mark.parametrize("solver", ["taylor", "dop853"])
+def test_measured_estimate_against_the_run(paper_scenario: Scenario, solver: str) -> None:
+    """The steps measured over the first few hundred steps, scaled to the duration,
+    predict the run's steps: the paper's example is steady, so to a few per cent; 25%
+    allows for the step-size controller's start-up.  (SciPy's ``steps`` counts
+    right-hand-side evaluations, 12 per DOP853 step.)"""
+    duration = 2.0 if solver == "taylor" else 0.05
+    est = estimate_run(paper_scenario, duration=duration, solver=solver)
+    tr = simulate(paper_scenario, duration=duration, solver=solver)
+    assert est.measured
+    per_step = 1 if solver == "taylor" else 12
+    assert est.steps * per_step == pytest.approx(tr.steps, rel=0.25)
+    assert est.integration_seconds > 0
+
+
+def test_the_fastest_motion_and_its_key(paper_scenario: Scenario) -> None:
+    """The paper's rotor nutates at J0 Ω / Je (H/Je, the fast root of
+    Je ω² − H ω − m l g = 0, to 1e-6 since m l g Je / H² is tiny)."""
+    inst = paper_scenario.instrument
+    nut = rates(paper_scenario)[0]
+    assert nut.key == "rotor.spin" and nut.what == "nutation"
+    assert nut.rate == pytest.approx(inst.angular_momentum / inst.equatorial_inertia, rel=1e-6)
+
+
+def _spin(sc: Scenario, rate: float) -> Scenario:
+    inst = sc.instrument
+    return replace(sc, instrument=replace(inst, rotor=replace(inst.rotor, spin_rate=rate)))
+
+
+@pytest.mark.parametrize(
+    ("change", "key"),
+    [
+        (lambda sc: _spin(sc, 1e30 * math.pi / 30), "rotor.spin"),
+        (
+            lambda sc: replace(sc, instrument=replace(sc.instrument, offset=1e300)),
+            "pendulum.offset",
+        ),
+        (
+            lambda sc: replace(
+                sc, base=replace(sc.base, harmonics=(Harmonic("heave", 1e30, 1.0),))
+            ),
+            "base.harmonics[0].amplitude",
+        ),
+        (
+            lambda sc: replace(
+                sc, base=replace(sc.base, harmonics=(Harmonic("sway", 0.1, 1e-12),))
+            ),
+            "base.harmonics[0].period",
+        ),
+    ],
+    ids=["spin", "offset", "amplitude", "period"],
+)
+def test_absurd_values_give_absurd_estimates(paper_scenario: Scenario, change, key: str) -> None:
+    """Finite but absurd inputs: the estimate (measured or, when the integrator fails at
+    once, from the rate) is over ten days for a 10 s run (the command line refuses
+    above 24 h by default), and blames the key."""
+    est = estimate_run(change(paper_scenario), duration=10.0)
+    assert est.fastest.key == key
+    assert est.integration_seconds > 864_000
+
+
+def test_compilation_estimate_grows_with_the_harmonics(paper_scenario: Scenario) -> None:
+    many = replace(
+        paper_scenario,
+        base=replace(paper_scenario.base, harmonics=(Harmonic("heave", 0.1, 1.0),) * 1000),
+    )
+    assert compile_seconds(many, "taylor") > 3600  # measured: 38 s for 100
+    assert compile_seconds(many, "dop853") == 0.0
+    assert compile_seconds(paper_scenario, "taylor") < 2.0

@@ -12,7 +12,6 @@ from typing import Any
 import numpy as np
 import pytest
 
-import gyrocompass
 from gyrocompass.cli import _common
 from gyrocompass.cli.main import main
 

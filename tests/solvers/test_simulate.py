@@ -207,6 +207,22 @@ def test_memory_stays_bounded_with_a_sink(paper_scenario: Scenario) -> None:
     assert peak < 5e6, peak  # a chunk is 2000 x 7 x 8 B = 112 kB
 
 
+def test_progress_is_reported_per_chunk(
+    paper_scenario: Scenario, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setattr(simulate_module, "PROGRESS_INTERVAL", math.inf)  # chunk ends only
+    calls: list[tuple[float, float]] = []
+    simulate(
+        paper_scenario,
+        duration=0.05,
+        output_step=1e-5,
+        progress=lambda t, t_end: calls.append((t, t_end)),
+    )
+    times = [c[0] for c in calls]
+    assert len(calls) == math.ceil(5001 / simulate_module.CHUNK)
+    assert times == sorted(times) and times[-1] == pytest.approx(0.05)
+
+
 class _Failing:
     """Wraps a real stepper; its second ``sample`` fails half-way through the chunk, the
     way heyoka does on a non-finite state (finite rows, then the error).  ``stuck``: its

@@ -119,7 +119,7 @@ def run(args: argparse.Namespace) -> int:
             rep = reproduce_paper()
             if lock is not None:
                 code = _write(rep, Path(args.report))
-    except _common.Aborted as exc:
+    except (KeyboardInterrupt, _common.Aborted) as exc:
         if lock is not None:
             done = "after the report was written" in str(exc)
             _common.note(

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from gyrocompass import (
+    Earth,
     InitialState,
     InputError,
     Leg,
@@ -18,7 +19,7 @@ from gyrocompass import (
     base_kinematics,
     simulate,
 )
-from gyrocompass.analysis import equilibrium
+from gyrocompass.analysis import equilibrium, modes
 from gyrocompass.model import Harmonic
 from paper_variants import scenario
 
@@ -216,3 +217,14 @@ def test_bad_input_is_reported() -> None:
     # that is beyond the suspension's 80 deg.
     with pytest.raises(InputError, match=r"no equilibrium with \|beta\| < 80 deg"):
         equilibrium(scenario(latitude=85.0, speed=0.0, offset=0.0))
+
+
+def test_lab_base_has_no_steady_position() -> None:
+    # No Earth rate and no speed: nothing points north.  Simulation accepts the base
+    # (tests/equations/test_deck_motion.py); the steady position and the modes refuse it
+    # with one line that says why.
+    lab = scenario(speed=0.0, earth=Earth(rate=0.0, radius=6.3e6, gravity=9.81))
+    for analysis in (equilibrium, modes):
+        with pytest.raises(InputError, match="no horizontal rotation to point north") as err:
+            analysis(lab)
+        assert "\n" not in str(err.value)

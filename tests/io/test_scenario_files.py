@@ -95,6 +95,7 @@ def inertia_scenario() -> Scenario:
     mass = "0.5 kg"
     [base]
     latitude = "-35 deg"
+    lever_arm = ["0.5 m", "-2 m", "8 m"]
     [[base.legs]]
     kind = "turn"
     course = "-90 deg"
@@ -104,6 +105,15 @@ def inertia_scenario() -> Scenario:
     amplitude = "0.2 m/s^2"
     period = "6 s"
     phase = "30 deg"
+    [[base.oscillations]]
+    axis = "roll"
+    amplitude = "5 deg"
+    period = "9 s"
+    [[base.oscillations]]
+    axis = "yaw"
+    amplitude = "1 deg"
+    period = "20 s"
+    phase = "90 deg"
     [initial]
     beta = "1 arcmin"
     [simulation]
@@ -125,6 +135,10 @@ def test_inertia_form_and_overrides() -> None:
     assert close(s.initial.beta, math.radians(1.0 / 60.0))
     assert s.simulation.output_step == 1e-3
     assert s.name == "bare rotor"
+    assert s.base.lever_arm == (0.5, -2.0, 8.0)
+    roll, yaw = s.base.oscillations
+    assert (roll.axis, yaw.axis, yaw.period) == ("roll", "yaw", 20.0)
+    assert close(roll.amplitude, math.radians(5.0)) and close(yaw.phase, math.pi / 2)
 
 
 @pytest.mark.parametrize(
@@ -193,6 +207,7 @@ _LEGS = [
     {"kind": "turn", "course": "90 deg", "rate": "3 deg/s"},
 ]
 _HARMONIC = [{"axis": "heave", "amplitude": "0.5 m/s^2", "period": "8 s"}]
+_ROLL = [{"axis": "roll", "amplitude": "5 deg", "period": "8 s"}]
 
 # (changes to the paper's table, key path named, fragment of the message)
 ERRORS: list[tuple[dict[str, Any], str, str]] = [
@@ -242,13 +257,29 @@ ERRORS: list[tuple[dict[str, Any], str, str]] = [
         "base.harmonics[0].period",
         "must be positive",
     ),
+    (
+        {"base.oscillations": _ROLL, "base.oscillations[0].axis": "heave"},
+        "base.oscillations[0].axis",
+        "roll, pitch, yaw",
+    ),
+    (
+        {"base.oscillations": _ROLL, "base.oscillations[0].amplitude": "95 deg"},
+        "base.oscillations[0].amplitude",
+        "< 90 deg",
+    ),
+    (
+        {"base.oscillations": _ROLL, "base.oscillations[0].amplitude": 0.1},
+        "base.oscillations[0].amplitude",
+        "unit",
+    ),
+    ({"base.lever_arm": ["1 m", "2 m"]}, "base.lever_arm", "list of 3 lengths"),
     ({"initial.beta": "85 deg"}, "initial.beta", "< 80 deg"),
     ({"simulation.output_step": "2 s"}, "simulation.output_step", "must not exceed"),
     ({"simulation.solver": "euler"}, "simulation.solver", "taylor, dop853, radau"),
     ({"simulation.tolerance": "1e-14"}, "simulation.tolerance", "plain number"),
     ({"simulation.tolerance": 1.0}, "simulation.tolerance", "[1e-16, 1e-3]"),
     ({"earth.preset": "mars"}, "earth.preset", "paper, wgs84"),
-    ({"earth.rate": "-1 deg/h"}, "earth.rate", "must be positive"),
+    ({"earth.rate": "1 m"}, "earth.rate", "angular rate"),
     ({"base.latitude": _DELETE}, "base.latitude", "required key is missing"),
     ({"rotor": _DELETE}, "rotor", "required key is missing"),
     ({"base": 5}, "base", "expected a table"),

@@ -96,10 +96,10 @@ CASES: list[tuple[Callable[[], Any], str, str, str]] = [
     ),
     # Earth
     (
-        lambda: Earth(rate=0.0, radius=6.4e6, gravity=9.8),
+        lambda: Earth(rate=math.nan, radius=6.4e6, gravity=9.8),
         "earth.rate",
-        "must be positive",
-        "0 rad/s",
+        "must be a finite number",
+        "nan",
     ),
     (
         lambda: Earth(rate=7e-5, radius=-1.0, gravity=9.8),

@@ -137,6 +137,9 @@ def equilibrium(scenario: Scenario) -> Equilibrium:
     Raises
     ------
     InputError
+        On a base with no horizontal rotation (a laboratory base at rest): nothing
+        points north, so the steady azimuth is undefined.
+    InputError
         If ``scenario`` is not a :class:`~gyrocompass.model.Scenario`, or no equilibrium
         with :math:`|\\beta| < 80^\\circ` is found near the classical guess (for instance
         when the horizontal base rate :math:`\\omega_h` vanishes).
@@ -197,6 +200,12 @@ def equilibrium(scenario: Scenario) -> Equilibrium:
     :math:`H_e = H`, then polished by Newton steps.
     """
     cond = Conditions.of(scenario)
+    if math.hypot(cond.rates[0], cond.rates[1]) == 0.0:
+        raise InputError(
+            "the steady position (and the speed error) is undefined: the base has no "
+            "horizontal rotation to point north (earth.rate = 0 with the ship at rest, "
+            f"rates {cond.rates} rad/s); simulate it or analyse its stability instead"
+        )
     delta = classical_speed_error(cond.rates)
     alpha0 = delta if cond.h > 0.0 else _wrap(delta + math.pi)
     beta0 = tilt_balance(cond, alpha0, cond.h)

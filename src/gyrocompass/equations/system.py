@@ -17,11 +17,11 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from gyrocompass.equations import _generated as gen
-from gyrocompass.model import Harmonic, Scenario
+from gyrocompass.model import BaseMotion, Harmonic, Oscillation, Scenario
 
 STATE = ("alpha", "beta", "alpha_rate", "beta_rate", "latitude", "speed_over_radius", "course")
 PARAMETERS = (
@@ -53,15 +53,72 @@ DERIVED_PARAMETERS = (
 
 @dataclass(frozen=True)
 class HarmonicLayout:
-    """How many harmonics act along each ship axis (fixes the compiled system's shape)."""
+    """How many harmonics act along each ship axis, how many angular oscillations about
+    each deck axis, and whether the suspension point sits off the roll centre (together
+    they fix the compiled system's shape)."""
 
     surge: int = 0
     sway: int = 0
     heave: int = 0
+    roll: int = 0
+    pitch: int = 0
+    yaw: int = 0
+    lever: bool = False
 
     @classmethod
-    def of(cls, harmonics: Sequence[Harmonic]) -> HarmonicLayout:
-        return cls(*(sum(h.axis == axis for h in harmonics) for axis in ("surge", "sway", "heave")))
+    def of(
+        cls,
+        harmonics: Sequence[Harmonic],
+        oscillations: Sequence[Oscillation] = (),
+        lever: bool = False,
+    ) -> HarmonicLayout:
+        n = {axis: 0 for axis in ("surge", "sway", "heave", "roll", "pitch", "yaw")}
+        for axis in [h.axis for h in harmonics] + [o.axis for o in oscillations]:
+            n[axis] += 1
+        return cls(**n, lever=lever)
+
+    @classmethod
+    def of_base(cls, base: BaseMotion) -> HarmonicLayout:
+        """The layout of a base motion (the lever arm counts only when it is not zero)."""
+        return cls.of(base.harmonics, base.oscillations, any(x != 0.0 for x in base.lever_arm))
+
+    @property
+    def n_harmonics(self) -> int:
+        return self.surge + self.sway + self.heave
+
+    @property
+    def n_oscillations(self) -> int:
+        return self.roll + self.pitch + self.yaw
+
+    @property
+    def deck(self) -> bool:
+        """True when the deck turns or the suspension is off the roll centre."""
+        return self.n_oscillations > 0 or self.lever
+
+    @property
+    def n_parameters(self) -> int:
+        """Parameters taken by the harmonics, oscillations and lever arm."""
+        return 3 * self.n_harmonics + OSCILLATION_PARAMETERS * self.n_oscillations + 3 * self.lever
+
+
+# Per oscillation: amplitude A, angular frequency nu, phase psi, and the products A*nu,
+# A*nu**2 (precomputed: a product of parameters would be one more Taylor series).
+OSCILLATION_PARAMETERS = 5
+
+
+def _harmonic_parameters(base: BaseMotion) -> list[float]:
+    """Harmonics (surge, sway, heave), oscillations (roll, pitch, yaw) as parameters."""
+    p: list[float] = []
+    for axis in ("surge", "sway", "heave"):
+        for h in base.harmonics:
+            if h.axis == axis:
+                p += [h.amplitude, h.angular_frequency, h.phase]
+    for axis in ("roll", "pitch", "yaw"):
+        for o in base.oscillations:
+            if o.axis == axis:
+                a, nu = o.amplitude, o.angular_frequency
+                p += [a, nu, o.phase, a * nu, a * nu * nu]
+    return p
 
 
 def parameters(
@@ -81,11 +138,10 @@ def parameters(
         1.0 if base.follow_latitude else 0.0,
         1.0 if base.coriolis else 0.0,
         *base.acceleration,
+        *_harmonic_parameters(base),
     ]
-    for axis in ("surge", "sway", "heave"):
-        for h in base.harmonics:
-            if h.axis == axis:
-                p += [h.amplitude, h.angular_frequency, h.phase]
+    if HarmonicLayout.of_base(base).lever:
+        p += base.lever_arm
     return p + derived_parameters(p)
 
 
@@ -113,7 +169,7 @@ def initial_state(scenario: Scenario) -> list[float]:
 def base_acceleration(
     m: Any, t: Any, phi: Any, v: Any, K: Any, phi_dot: Any, p: Sequence[Any], layout: HarmonicLayout
 ) -> tuple[Any, Any, Any]:
-    """Acceleration of the suspension point, geographic axes (E, N, Up)."""
+    """Acceleration of the roll centre, geographic axes (E, N, Up)."""
     track = gen.track_acceleration(m, phi, v, K, phi_dot, p[_P["speed_rate"]], p[_P["course_rate"]])
     cor = gen.coriolis_acceleration(m, phi, v, K, p[_P["earth_rate"]], p[_P["earth_radius"]])
     flag = p[_P["coriolis"]]
@@ -125,15 +181,21 @@ def _add_given_acceleration(
     m: Any, t: Any, K: Any, acc: list[Any], p: Sequence[Any], layout: HarmonicLayout
 ) -> tuple[Any, Any, Any]:
     """``acc`` plus the constant acceleration and the harmonics of the parameters."""
-    sin_k, cos_k = m.sin(K), m.cos(K)
     acc = [acc[i] + p[_P[name]] for i, name in enumerate(("accel_east", "accel_north", "accel_up"))]
+    return _add_harmonics(m, t, m.sin(K), m.cos(K), acc, p[len(PARAMETERS) :], layout)
+
+
+def _add_harmonics(
+    m: Any, t: Any, sin_k: Any, cos_k: Any, acc: list[Any], p: Sequence[Any], layout: HarmonicLayout
+) -> tuple[Any, Any, Any]:
+    """``acc`` plus the surge, sway and heave harmonics whose parameters start ``p``."""
     # Ship axes as (geographic index, component): surge along the track, sway to starboard.
     axes = {
         "surge": ((0, sin_k), (1, cos_k)),
         "sway": ((0, cos_k), (1, -sin_k)),
         "heave": ((2, 1.0),),
     }
-    k = len(PARAMETERS)
+    k = 0
     for axis, count in (("surge", layout.surge), ("sway", layout.sway), ("heave", layout.heave)):
         for _ in range(count):
             value = p[k] * m.sin(p[k + 1] * t + p[k + 2])
@@ -141,6 +203,187 @@ def _add_given_acceleration(
             for i, component in axes[axis]:
                 acc[i] = acc[i] + value * component
     return acc[0], acc[1], acc[2]
+
+
+Vector = list[Any]
+
+
+def _cross(a: Sequence[Any], b: Sequence[Any]) -> Vector:
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+# Turns of a vector's components into a frame turned by an angle (cosine c, sine s)
+# about z, x, y: the rows of derivation.rot_z, rot_x, rot_y applied to v.
+def _turn_z(c: Any, s: Any, v: Sequence[Any]) -> Vector:
+    return [c * v[0] + s * v[1], c * v[1] - s * v[0], v[2]]
+
+
+def _turn_x(c: Any, s: Any, v: Sequence[Any]) -> Vector:
+    return [v[0], c * v[1] + s * v[2], c * v[2] - s * v[1]]
+
+
+def _turn_y(c: Any, s: Any, v: Sequence[Any]) -> Vector:
+    return [c * v[0] - s * v[2], v[1], s * v[0] + c * v[2]]
+
+
+@dataclass(frozen=True)
+class _Angle:
+    """An oscillation angle and its first two derivatives, with its sine and cosine."""
+
+    angle: Any
+    rate: Any
+    acceleration: Any
+    sin: Any
+    cos: Any
+
+
+def _angles(m: Any, t: Any, p: Sequence[Any], layout: HarmonicLayout) -> dict[str, _Angle | None]:
+    """Roll, pitch and yaw :math:`\\theta = \\sum A\\sin(\\nu t + \\psi)` and their rates from
+    the oscillation parameters that start ``p``; ``None`` for an axis without any."""
+    out: dict[str, _Angle | None] = {}
+    k = 0
+    for axis, count in (("roll", layout.roll), ("pitch", layout.pitch), ("yaw", layout.yaw)):
+        if count == 0:
+            out[axis] = None
+            continue
+        angle: Any = 0.0
+        rate: Any = 0.0
+        acc: Any = 0.0
+        for _ in range(count):
+            arg = p[k + 1] * t + p[k + 2]
+            sin_arg, cos_arg = m.sin(arg), m.cos(arg)
+            angle = angle + p[k] * sin_arg
+            rate = rate + p[k + 3] * cos_arg
+            acc = acc - p[k + 4] * sin_arg
+            k += OSCILLATION_PARAMETERS
+        out[axis] = _Angle(angle, rate, acc, m.sin(angle), m.cos(angle))
+    return out
+
+
+def deck_motion(
+    m: Any,
+    t: Any,
+    sin_k: Any,
+    cos_k: Any,
+    k_dot: Any,
+    rates: Sequence[Any],
+    rate_derivatives: Sequence[Any] | None,
+    acceleration: Sequence[Any],
+    g: Any,
+    p: Sequence[Any],
+    lever: Sequence[Any] | None,
+    layout: HarmonicLayout,
+) -> tuple[Vector, Vector, Vector]:
+    r"""Base rates, their derivatives and the effective acceleration in the deck frame.
+
+    The outer gimbal axis is fixed to the deck, so the frame of :math:`\alpha` is the deck
+    frame :math:`D`, the geographic frame carried by the ship's roll, pitch and yaw:
+
+    .. math::
+
+        D = R_z(K)\,R_y(\rho)\,R_x(\theta)\,R_z(-K-\psi),
+
+    (rows are the turned axes; heading :math:`K+\psi`, then pitch :math:`\theta` about the
+    athwartships axis, then roll :math:`\rho` about the fore-and-aft axis; the last turn
+    :math:`R_z(K)` makes :math:`D` the geographic frame when the deck is level, so
+    :math:`\alpha` is still the azimuth from north on a level deck).  With the turns'
+    axes :math:`\mathbf u_k` and rates :math:`\dot\theta_k` (heading
+    :math:`-(\dot K + \dot\psi)`, pitch, roll, then :math:`\dot K`) in deck axes, the
+    deck's rate relative to the geographic frame and its derivative are
+
+    .. math::
+
+        \boldsymbol\omega_r = \sum_k \dot\theta_k\mathbf u_k, \qquad
+        \dot{\boldsymbol\omega}_r = \sum_k \ddot\theta_k\mathbf u_k
+            + \sum_{j>k}\dot\theta_k\dot\theta_j\,\mathbf u_k\times\mathbf u_j,
+
+    and the quantities of the equations of motion (derived for an arbitrary frame) are
+
+    .. math::
+
+        \boldsymbol\omega_0^D = D\boldsymbol\omega_0 + \boldsymbol\omega_r,\quad
+        \dot{\boldsymbol\omega}_0^D = D\dot{\boldsymbol\omega}_0
+            - \boldsymbol\omega_r\times D\boldsymbol\omega_0 + \dot{\boldsymbol\omega}_r,
+        \quad
+        \mathbf a^D = D\mathbf a + \boldsymbol\varepsilon\times\boldsymbol\ell
+            + \boldsymbol\omega_s\times(\boldsymbol\omega_s\times\boldsymbol\ell)
+            + g\,(D\mathbf e_z - \mathbf e_z).
+
+    The last term carries gravity's tilt in deck axes: the generalised force is
+    :math:`m(\mathbf g - \mathbf a)` with :math:`\mathbf g = -gD\mathbf e_z` in deck axes,
+    which is :math:`m(-g\mathbf e_z - \mathbf a^D)`.  :math:`\boldsymbol\ell` is the lever
+    arm from the roll centre to the suspension point (deck axes),
+    :math:`\boldsymbol\omega_s = \boldsymbol\omega_r - \dot K\mathbf e_z` the ship's
+    rate and :math:`\boldsymbol\varepsilon = \dot{\boldsymbol\omega}_r - \dot K\,
+    \boldsymbol\omega_r\times\mathbf e_z` its angular acceleration, both relative to
+    the geographic frame: the transport rate :math:`v/R` and the Earth's rate (below
+    :math:`10^{-4}` rad/s) are left out of the lever-arm terms.
+
+    ``k_dot`` and ``rate_derivatives`` may be ``None`` (zero: a constant course and
+    constant base rates); ``lever`` is ``None`` when the arm is zero.
+    """
+    ang = _angles(m, t, p, layout)
+    roll, pitch, yaw = ang["roll"], ang["pitch"], ang["yaw"]
+    e_z: Vector = [0.0, 0.0, 1.0]
+
+    def to_deck(v: Sequence[Any]) -> Vector:
+        w = _turn_z(cos_k, -sin_k, v)
+        if yaw is not None:
+            w = _turn_z(yaw.cos, -yaw.sin, w)
+        if pitch is not None:
+            w = _turn_x(pitch.cos, pitch.sin, w)
+        if roll is not None:
+            w = _turn_y(roll.cos, roll.sin, w)
+        return _turn_z(cos_k, sin_k, w)
+
+    # Turn axes in deck components, with their rates and angular accelerations.
+    turns: list[tuple[Vector, Any, Any]] = []
+    up = [0.0, 0.0, 1.0]  # heading axis, carried through the pitch and roll turns
+    if pitch is not None:
+        up = _turn_x(pitch.cos, pitch.sin, up)
+    if roll is not None:
+        up = _turn_y(roll.cos, roll.sin, up)
+    up = _turn_z(cos_k, sin_k, up)
+    heading_rate: Any = 0.0 if k_dot is None else -k_dot
+    heading_acc: Any = 0.0
+    if yaw is not None:
+        heading_rate, heading_acc = heading_rate - yaw.rate, -yaw.acceleration
+    if yaw is not None or k_dot is not None:
+        turns.append((up, heading_rate, heading_acc))
+    if pitch is not None:
+        ex = [1.0, 0.0, 0.0] if roll is None else [roll.cos, 0.0, roll.sin]
+        turns.append((_turn_z(cos_k, sin_k, ex), pitch.rate, pitch.acceleration))
+    if roll is not None:
+        turns.append(([sin_k, cos_k, 0.0], roll.rate, roll.acceleration))
+    if k_dot is not None:
+        turns.append((e_z, k_dot, 0.0))
+
+    w_r: Vector = [0.0, 0.0, 0.0]
+    dw_r: Vector = [0.0, 0.0, 0.0]
+    for k, (u, rate, acc) in enumerate(turns):
+        w_r = [w_r[i] + rate * u[i] for i in range(3)]
+        dw_r = [dw_r[i] + acc * u[i] for i in range(3)]
+        for u_j, rate_j, _ in turns[k + 1 :]:
+            c = _cross(u, u_j)
+            dw_r = [dw_r[i] + (rate * rate_j) * c[i] for i in range(3)]
+
+    w0 = to_deck(rates)
+    cross = _cross(w_r, w0)
+    dw0 = [dw_r[i] - cross[i] for i in range(3)]
+    if rate_derivatives is not None:
+        d = to_deck(rate_derivatives)
+        dw0 = [dw0[i] + d[i] for i in range(3)]
+    acc = to_deck(acceleration)
+    acc = [acc[0] + g * up[0], acc[1] + g * up[1], acc[2] + g * up[2] - g]
+    if lever is not None:
+        w_s, eps = list(w_r), list(dw_r)
+        if k_dot is not None:
+            w_s[2] = w_s[2] - k_dot
+            eps = [eps[0] - k_dot * w_r[1], eps[1] + k_dot * w_r[0], eps[2]]
+        tangential = _cross(eps, lever)
+        centripetal = _cross(w_s, _cross(w_s, lever))
+        acc = [acc[i] + tangential[i] + centripetal[i] for i in range(3)]
+    return [w0[i] + w_r[i] for i in range(3)], dw0, acc
 
 
 def rhs(m: Any, t: Any, y: Sequence[Any], p: Sequence[Any], layout: HarmonicLayout) -> list[Any]:
@@ -154,28 +397,42 @@ def rhs(m: Any, t: Any, y: Sequence[Any], p: Sequence[Any], layout: HarmonicLayo
     (:data:`DERIVED_PARAMETERS`).
     """
     al, be, ald, bed, phi, v_over_r, K = y
-    n = len(PARAMETERS) + 3 * (layout.surge + layout.sway + layout.heave)
+    n = len(PARAMETERS) + layout.n_parameters
     derived = p[n : n + len(DERIVED_PARAMETERS)]
     v_dot, K_dot = p[_P["speed_rate"]], p[_P["course_rate"]]
     kin = gen.voyage_kinematics(
         m, phi, v_over_r, K, p[_P["earth_rate"]], v_dot, K_dot, p[_P["follow_latitude"]], *derived
     )
-    a = _add_given_acceleration(m, t, K, list(kin[6:9]), p, layout)
+    a: Sequence[Any] = _add_given_acceleration(m, t, K, list(kin[6:9]), p, layout)
+    w: Sequence[Any] = kin[:3]
+    dw: Sequence[Any] = kin[3:6]
+    if layout.deck:
+        k = len(PARAMETERS) + 3 * layout.n_harmonics
+        lever = _turn_z(m.cos(K), m.sin(K), p[n - 3 : n]) if layout.lever else None
+        w, dw, a = deck_motion(
+            m, t, m.sin(K), m.cos(K), K_dot, w, dw, a, p[_P["g"]], p[k:], lever, layout
+        )
     acc = gen.accelerations(
-        m, al, be, ald, bed, *kin[:6], *a, p[_P["Je"]], p[_P["H"]], p[_P["ml"]], p[_P["g"]]
+        m, al, be, ald, bed, *w, *dw, *a, p[_P["Je"]], p[_P["H"]], p[_P["ml"]], p[_P["g"]]
     )
     return [ald, bed, acc[0], acc[1], kin[9], derived[1], K_dot]
 
 
-STEADY_STATE = STATE[:4]
+STEADY_STATE = STEADY_STATE = STATE[:4]
 STEADY_PARAMETERS = ("Je", "H", "ml", "g", "w0x", "w0y", "w0z", "a0x", "a0y", "a0z")
 
 
 def is_steady(scenario: Scenario) -> bool:
-    """True when the base rates and acceleration stay constant (no legs, no harmonics,
-    latitude held): the gyro equations are then autonomous and integrated alone."""
+    """True when the base rates and acceleration stay constant (no legs, no harmonics, no
+    deck oscillation, latitude held): the gyro equations are then autonomous and
+    integrated alone."""
+    return _ship_steady(scenario) and not HarmonicLayout.of_base(scenario.base).n_parameters
+
+
+def _ship_steady(scenario: Scenario) -> bool:
+    """True when the ship's latitude, speed and course stay constant."""
     b = scenario.base
-    return not b.legs and not b.harmonics and not b.follow_latitude
+    return not b.legs and not b.follow_latitude
 
 
 def steady_parameters(scenario: Scenario) -> list[float]:
@@ -194,30 +451,70 @@ def steady_parameters(scenario: Scenario) -> list[float]:
 
 def rhs_steady(m: Any, t: Any, y: Sequence[Any], p: Sequence[Any]) -> list[Any]:
     """Right-hand side for a steadily moving base: constant
-    :math:`\boldsymbol\\omega_0` and :math:`\\mathbf a` as parameters, 4 states."""
+    :math:`\\boldsymbol\\omega_0` and :math:`\\mathbf a` as parameters, 4 states."""
     al, be, ald, bed = y
     acc = gen.accelerations(m, al, be, ald, bed, *p[4:7], 0.0, 0.0, 0.0, *p[7:10], *p[:4])
     return [ald, bed, acc[0], acc[1]]
 
 
+# The periodic system's parameters: the steady ones, the course's sine and cosine, then
+# the harmonics, the oscillations and the lever arm (deck axes) as in the voyage system.
+PERIODIC_PARAMETERS = (*STEADY_PARAMETERS, "sin_course", "cos_course")
+
+
+def periodic_parameters(scenario: Scenario) -> list[float]:
+    """Parameter vector of :func:`rhs_periodic`."""
+    base = scenario.base
+    p = steady_parameters(replace(scenario, base=replace(base, harmonics=())))
+    sin_k, cos_k = math.sin(base.course), math.cos(base.course)
+    p += [sin_k, cos_k, *_harmonic_parameters(base)]
+    if HarmonicLayout.of_base(base).lever:
+        p += _turn_z(cos_k, sin_k, base.lever_arm)
+    return p
+
+
+def rhs_periodic(
+    m: Any, t: Any, y: Sequence[Any], p: Sequence[Any], layout: HarmonicLayout
+) -> list[Any]:
+    """Right-hand side for a ship on a steady course and speed whose deck oscillates or
+    whose suspension point is shaken: the base rates and the roll centre's acceleration
+    are constant parameters, the harmonics and oscillations explicit functions of time
+    (4 states, periodic in time when every excitation shares one period)."""
+    al, be, ald, bed = y
+    n0 = len(PERIODIC_PARAMETERS)
+    sin_k, cos_k = p[n0 - 2], p[n0 - 1]
+    w: Sequence[Any] = p[4:7]
+    dw: Sequence[Any] = (0.0, 0.0, 0.0)
+    a: Sequence[Any] = _add_harmonics(m, t, sin_k, cos_k, list(p[7:10]), p[n0:], layout)
+    if layout.deck:
+        k = n0 + 3 * layout.n_harmonics
+        lever = p[k + OSCILLATION_PARAMETERS * layout.n_oscillations :] if layout.lever else None
+        w, dw, a = deck_motion(m, t, sin_k, cos_k, None, w, None, a, p[3], p[k:], lever, layout)
+    acc = gen.accelerations(m, al, be, ald, bed, *w, *dw, *a, *p[:4])
+    return [ald, bed, acc[0], acc[1]]
+
+
 @dataclass(frozen=True)
 class System:
-    """Which first-order system a scenario needs: the 4-state steady one or the 7-state
-    voyage one with a given harmonic layout.  Hashable, so compiled integrators are
-    cached per system shape."""
+    """Which first-order system a scenario needs: the 4-state steady one, the 4-state
+    periodic one (steady ship, harmonics or deck oscillations) or the 7-state voyage one,
+    with a given harmonic layout.  Hashable, so compiled integrators are cached per
+    system shape."""
 
     steady: bool
     layout: HarmonicLayout = HarmonicLayout()
+    periodic: bool = False
 
     @classmethod
     def of(cls, scenario: Scenario) -> System:
         if is_steady(scenario):
             return cls(True)
-        return cls(False, HarmonicLayout.of(scenario.base.harmonics))
+        layout = HarmonicLayout.of_base(scenario.base)
+        return cls(False, layout, periodic=_ship_steady(scenario))
 
     @property
     def states(self) -> tuple[str, ...]:
-        return STEADY_STATE if self.steady else STATE
+        return STEADY_STATE if self.steady or self.periodic else STATE
 
     def n_parameters(self, scenario: Scenario) -> int:
         return len(self.parameters(scenario))
@@ -225,17 +522,20 @@ class System:
     def rhs(self, m: Any, t: Any, y: Sequence[Any], p: Sequence[Any]) -> list[Any]:
         if self.steady:
             return rhs_steady(m, t, y, p)
+        if self.periodic:
+            return rhs_periodic(m, t, y, p, self.layout)
         return rhs(m, t, y, p, self.layout)
 
     def initial_state(self, scenario: Scenario) -> list[float]:
-        y = initial_state(scenario)
-        return y[:4] if self.steady else y
+        return initial_state(scenario)[: len(self.states)]
 
     def parameters(
         self, scenario: Scenario, speed_rate: float = 0.0, course_rate: float = 0.0
     ) -> list[float]:
         if self.steady:
             return steady_parameters(scenario)
+        if self.periodic:
+            return periodic_parameters(scenario)
         return parameters(scenario, speed_rate, course_rate)
 
 
@@ -260,7 +560,7 @@ def base_kinematics(
         b = scenario.base
         state = (b.latitude, b.speed, b.course)
     phi, v, K = state
-    layout = HarmonicLayout.of(scenario.base.harmonics)
+    layout = HarmonicLayout.of_base(scenario.base)
     phi_dot = p[_P["follow_latitude"]] * v * math.cos(K) / p[_P["earth_radius"]]
     Omega, R = p[_P["earth_rate"]], p[_P["earth_radius"]]
     w = gen.base_rates(math, phi, v, K, Omega, R)

@@ -27,6 +27,7 @@ from gyrocompass.model import (
     InitialState,
     InputError,
     Leg,
+    Oscillation,
     Rotor,
     Scenario,
     SimulationSettings,
@@ -220,21 +221,42 @@ def _harmonic(t: _Table) -> Harmonic:
         return Harmonic(axis, amplitude, period, phase)
 
 
-def _acceleration(t: _Table) -> tuple[float, float, float]:
-    value = t.raw("acceleration", None)
+def _oscillation(t: _Table) -> Oscillation:
+    axis = t.string("axis")
+    amplitude = t.quantity("amplitude", "angle")
+    period = t.quantity("period", "time")
+    phase = t.quantity("phase", "angle", 0.0)
+    t.done()
+    with _model(t.path, "oscillation"):
+        return Oscillation(axis, amplitude, period, phase)
+
+
+def _vector(t: _Table, name: str, kind: Kind, axes: str, example: str) -> tuple[float, ...]:
+    value = t.raw(name, None)
     if value is None:
         return (0.0, 0.0, 0.0)
-    key = t.key("acceleration")
+    key = t.key(name)
     if not isinstance(value, list) or len(value) != 3:
-        raise ScenarioError(
-            "expected a list of 3 accelerations [east, north, up], "
-            f"e.g. ['1 m/s^2', '1 m/s^2', '0 m/s^2']; got {value!r}",
-            key=key,
-        )
-    east, north, up = (
-        parse_quantity(v, "acceleration", key=f"{key}[{i}]") for i, v in enumerate(value)
+        raise ScenarioError(f"expected a list of 3 {axes}, e.g. {example}; got {value!r}", key=key)
+    return tuple(parse_quantity(v, kind, key=f"{key}[{i}]") for i, v in enumerate(value))
+
+
+def _acceleration(t: _Table) -> tuple[float, float, float]:
+    east, north, up = _vector(
+        t,
+        "acceleration",
+        "acceleration",
+        "accelerations [east, north, up]",
+        "['1 m/s^2', '1 m/s^2', '0 m/s^2']",
     )
     return (east, north, up)
+
+
+def _lever_arm(t: _Table) -> tuple[float, float, float]:
+    x, y, z = _vector(
+        t, "lever_arm", "length", "lengths [starboard, forward, up]", "['0 m', '0 m', '8 m']"
+    )
+    return (x, y, z)
 
 
 def _base(t: _Table) -> BaseMotion:
@@ -246,6 +268,8 @@ def _base(t: _Table) -> BaseMotion:
     coriolis = t.boolean("coriolis", True)
     legs = tuple(_leg(leg) for leg in t.tables("legs"))
     harmonics = tuple(_harmonic(h) for h in t.tables("harmonics"))
+    oscillations = tuple(_oscillation(o) for o in t.tables("oscillations"))
+    lever_arm = _lever_arm(t)
     t.done()
     with _model(t.path):
         return BaseMotion(
@@ -257,6 +281,8 @@ def _base(t: _Table) -> BaseMotion:
             harmonics=harmonics,
             follow_latitude=follow,
             coriolis=coriolis,
+            oscillations=oscillations,
+            lever_arm=lever_arm,
         )
 
 
@@ -451,6 +477,16 @@ def _inputs(s: Scenario) -> dict[str, Any]:
                 }
                 for h in base.harmonics
             ],
+            "oscillations": [
+                {
+                    "axis": o.axis,
+                    "amplitude": _Q("angle", o.amplitude),
+                    "period": _Q("time", o.period),
+                    "phase": _Q("angle", o.phase),
+                }
+                for o in base.oscillations
+            ],
+            "lever_arm": [_Q("length", x) for x in base.lever_arm],
         },
         "initial": {
             "alpha": _Q("angle", s.initial.alpha),
@@ -530,7 +566,7 @@ def scenario_to_toml(scenario: Scenario) -> str:
     lines = [f"name = {_toml_value(tree['name'])}", ""]
     for section in ("earth", "rotor", "pendulum", "base"):
         lines += [*_toml_table(f"[{section}]", tree[section]), ""]
-    for array in ("legs", "harmonics"):
+    for array in ("legs", "harmonics", "oscillations"):
         for item in tree["base"][array]:
             lines += [*_toml_table(f"[[base.{array}]]", item), ""]
     for section in ("initial", "simulation"):

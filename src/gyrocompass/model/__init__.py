@@ -1,7 +1,7 @@
 """Instrument, Earth and base motion: frozen, validated dataclasses in SI units."""
 
 from gyrocompass.model._checks import InputError
-from gyrocompass.model.base import BaseMotion, Harmonic, Leg, Segment
+from gyrocompass.model.base import BaseMotion, Harmonic, Leg, Oscillation, Segment
 from gyrocompass.model.earth import Earth
 from gyrocompass.model.rotor import Gyrocompass, Rotor
 from gyrocompass.model.scenario import InitialState, Scenario, SimulationSettings
@@ -14,6 +14,7 @@ __all__ = [
     "InitialState",
     "InputError",
     "Leg",
+    "Oscillation",
     "Rotor",
     "Scenario",
     "Segment",

@@ -10,6 +10,7 @@ from gyrocompass.model._checks import InputError, finite, non_negative, physics_
 
 MAX_LATITUDE = math.radians(89.0)
 AXES = ("surge", "sway", "heave")
+ANGULAR_AXES = ("roll", "pitch", "yaw")
 
 
 @dataclass(frozen=True)
@@ -40,6 +41,54 @@ class Harmonic:
         object.__setattr__(self, "amplitude", finite("harmonic.amplitude", self.amplitude))
         object.__setattr__(self, "period", positive("harmonic.period", self.period, "s"))
         object.__setattr__(self, "phase", finite("harmonic.phase", self.phase))
+
+    @property
+    def angular_frequency(self) -> float:
+        return 2.0 * math.pi / self.period
+
+
+@dataclass(frozen=True)
+class Oscillation:
+    """A harmonic angular oscillation of the deck, :math:`\\theta(t) = A\\sin(2\\pi t/T + \\psi)`.
+
+    Parameters
+    ----------
+    axis
+        ``"roll"`` (about the fore-and-aft axis, positive starboard side down),
+        ``"pitch"`` (about the athwartships axis, positive bow up) or ``"yaw"`` (about the
+        deck normal, positive bow to starboard, like the course).
+    amplitude
+        :math:`A`, rad.
+    period
+        :math:`T`, s.
+    phase
+        :math:`\\psi`, rad.
+
+    Notes
+    -----
+    The deck's attitude is heading, then pitch, then roll (see
+    ``docs/ARCHITECTURE.md``, conventions); the outer gimbal axis is the deck normal.
+    """
+
+    axis: Literal["roll", "pitch", "yaw"]
+    amplitude: float
+    period: float
+    phase: float = 0.0
+
+    def __post_init__(self) -> None:
+        if self.axis not in ANGULAR_AXES:
+            raise InputError(
+                f"oscillation.axis must be one of {', '.join(ANGULAR_AXES)}; got {self.axis!r}"
+            )
+        amplitude = finite("oscillation.amplitude", self.amplitude)
+        if abs(amplitude) >= math.pi / 2:
+            raise InputError(
+                "oscillation.amplitude must satisfy |amplitude| < 90 deg; "
+                f"got {math.degrees(amplitude):.6g} deg"
+            )
+        object.__setattr__(self, "amplitude", amplitude)
+        object.__setattr__(self, "period", positive("oscillation.period", self.period, "s"))
+        object.__setattr__(self, "phase", finite("oscillation.phase", self.phase))
 
     @property
     def angular_frequency(self) -> float:
@@ -126,7 +175,14 @@ class BaseMotion:
     legs
         The voyage after the start; after the last leg the ship goes on steadily.
     harmonics
-        Harmonic surge, sway and heave accelerations.
+        Harmonic surge, sway and heave accelerations (of the roll centre, in the level
+        ship axes).
+    oscillations
+        Harmonic roll, pitch and yaw of the deck.
+    lever_arm
+        Position of the suspension point relative to the roll centre in the ship's axes
+        (starboard, forward, up along the deck normal), m: the deck's rotation moves the
+        suspension point, adding tangential and centripetal accelerations.
     follow_latitude
         Let the latitude follow the northward motion, :math:`\\dot\\varphi = v\\cos K/R`.
     coriolis
@@ -143,6 +199,8 @@ class BaseMotion:
     harmonics: tuple[Harmonic, ...] = ()
     follow_latitude: bool = False
     coriolis: bool = True
+    oscillations: tuple[Oscillation, ...] = ()
+    lever_arm: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
     def __post_init__(self) -> None:
         lat = finite("base.latitude", self.latitude)
@@ -166,6 +224,15 @@ class BaseMotion:
         )
         object.__setattr__(self, "legs", tuple(self.legs))
         object.__setattr__(self, "harmonics", tuple(self.harmonics))
+        object.__setattr__(self, "oscillations", tuple(self.oscillations))
+        arm = tuple(self.lever_arm)
+        if len(arm) != 3:
+            raise InputError(
+                f"base.lever_arm must have 3 components (starboard, forward, up); got {len(arm)}"
+            )
+        object.__setattr__(
+            self, "lever_arm", tuple(finite(f"base.lever_arm[{i}]", a) for i, a in enumerate(arm))
+        )
 
     def check_speed(self, surface_speed: float) -> None:
         """Warn if a speed reached on the voyage is not below the Earth's surface speed

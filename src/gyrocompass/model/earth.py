@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import ClassVar
 
-from gyrocompass.model._checks import InputError, positive
+from gyrocompass.model._checks import InputError, finite, positive
 
 
 @dataclass(frozen=True)
@@ -15,7 +15,10 @@ class Earth:
     Parameters
     ----------
     rate
-        :math:`\\omega`, sidereal rotation rate, rad/s.
+        :math:`\\omega`, sidereal rotation rate, rad/s.  Zero is a laboratory base (a
+        vibration or Scorsby table) and a negative rate an Earth turning the other way:
+        both are simulated and analysed for stability; only what needs north (the speed
+        error, the north-seeking modes) is undefined without a positive rate.
     radius
         :math:`R`, radius used for the transport rate :math:`v/R` of eq. (1), m.
     gravity
@@ -29,7 +32,7 @@ class Earth:
     PRESETS: ClassVar[tuple[str, ...]] = ("paper", "wgs84")
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "rate", positive("earth.rate", self.rate, "rad/s"))
+        object.__setattr__(self, "rate", finite("earth.rate", self.rate))
         object.__setattr__(self, "radius", positive("earth.radius", self.radius, "m"))
         object.__setattr__(self, "gravity", positive("earth.gravity", self.gravity, "m/s^2"))
 

@@ -92,5 +92,6 @@ class Scenario:
     name: str = "scenario"
 
     def __post_init__(self) -> None:
-        surface = self.earth.rate * self.earth.radius * math.cos(self.base.latitude)
-        self.base.check_speed(surface)
+        surface = abs(self.earth.rate) * self.earth.radius * math.cos(self.base.latitude)
+        if surface > 0.0:  # a laboratory base has no north-seeking moment to lose
+            self.base.check_speed(surface)

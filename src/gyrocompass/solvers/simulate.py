@@ -102,7 +102,7 @@ def simulate(
     n_states = len(system.states)
     data = np.concatenate(chunks) if chunks else np.empty((0, n_states))
     data = data[np.all(np.isfinite(data), axis=1)] if status != "completed" else data
-    if system.steady:  # the ship's state is constant: add it as columns
+    if len(system.states) == 4:  # the ship's state is constant: add it as columns
         ship = np.array([scenario.base.latitude, scenario.base.speed, scenario.base.course])
         data = np.hstack([data, np.broadcast_to(ship, (len(data), 3))])
     t = np.asarray(grid[: len(data)], dtype=np.float64)
@@ -112,7 +112,7 @@ def simulate(
     if status != "completed":
         message = f"{message}; stopped at t = {t_reached:.9g} s of {t_end:g} s"
     cols = [np.ascontiguousarray(data[:, i]) for i in range(7)]
-    if not system.steady:  # the integrated sixth state is v/R
+    if len(system.states) == 7:  # the integrated sixth state is v/R
         cols[5] = cols[5] * scenario.earth.radius
     return Trajectory(
         t=t,

@@ -1,0 +1,315 @@
+r"""The gyrocompass on a periodically moving base, as a periodic system.
+
+An :class:`Excitation` is one harmonic of the base: an acceleration of the roll centre
+(surge, sway, heave) or an angular oscillation of the deck (roll, pitch, yaw) at the
+angular frequency :math:`\nu`.  Added to a ship on a steady course and speed, it makes
+the equations of motion of :func:`~gyrocompass.simulate` periodic with
+:math:`T = 2\pi/\nu` (the 4-state periodic system of
+:mod:`gyrocompass.equations.system`).  This module builds that system, its rest point
+(the steady position of the quiet base), the linear periodic system about it
+(:func:`linear_periodic_system`) and the Floquet analysis of the exact equations
+(:func:`floquet`).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+from typing import Literal
+
+import numpy as np
+from numpy.typing import NDArray
+
+from gyrocompass.analysis._linearise import Conditions, Dual, DualMath
+from gyrocompass.analysis.equilibrium import equilibrium, tilt_balance
+from gyrocompass.analysis.stability.floquet import FloquetResult, VariationalFlow, periodic_floquet
+from gyrocompass.equations import System
+from gyrocompass.model import Harmonic, InputError, Oscillation, Scenario
+
+ExcitationAxis = Literal["surge", "sway", "heave", "roll", "pitch", "yaw"]
+EXCITATION_AXES: tuple[str, ...] = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+LINEAR_AXES = ("surge", "sway", "heave")
+
+# The Floquet integrations' tolerance: the multipliers' error is a few hundred times it
+# over one period (see FloquetResult.margin), far below the growth the chart resolves.
+TOLERANCE = 1e-15
+
+
+@dataclass(frozen=True)
+class Excitation:
+    r"""One harmonic of the base motion, :math:`A\sin(\nu t + \psi)`.
+
+    Parameters
+    ----------
+    axis
+        ``"surge"``, ``"sway"``, ``"heave"`` (an acceleration, amplitude in m/s²) or
+        ``"roll"``, ``"pitch"``, ``"yaw"`` (an angle, amplitude in rad).
+    amplitude
+        :math:`A`.
+    angular_frequency
+        :math:`\nu`, rad/s.
+    phase
+        :math:`\psi`, rad.
+    """
+
+    axis: ExcitationAxis
+    amplitude: float
+    angular_frequency: float
+    phase: float = 0.0
+
+    def __post_init__(self) -> None:
+        if self.axis not in EXCITATION_AXES:
+            raise InputError(
+                f"excitation.axis must be one of {', '.join(EXCITATION_AXES)}; got {self.axis!r}"
+            )
+        nu = float(self.angular_frequency)
+        if not (math.isfinite(nu) and nu > 0.0):
+            raise InputError(
+                f"excitation.angular_frequency must be positive; got {self.angular_frequency!r}"
+            )
+        self.base_term()  # validates the amplitude and phase with the model's rules
+
+    @property
+    def period(self) -> float:
+        return 2.0 * math.pi / self.angular_frequency
+
+    @property
+    def angular(self) -> bool:
+        """True for a deck oscillation (the amplitude is an angle)."""
+        return self.axis not in LINEAR_AXES
+
+    def base_term(self) -> Harmonic | Oscillation:
+        """The model's harmonic or oscillation for this excitation."""
+        if self.axis in LINEAR_AXES:
+            return Harmonic(self.axis, self.amplitude, self.period, self.phase)  # type: ignore[arg-type]
+        return Oscillation(self.axis, self.amplitude, self.period, self.phase)  # type: ignore[arg-type]
+
+
+def excited(scenario: Scenario, excitation: Excitation) -> Scenario:
+    """``scenario`` with its own harmonics and oscillations replaced by ``excitation``.
+
+    Raises
+    ------
+    InputError
+        If the ship does not keep a steady course and speed (legs, or a latitude that
+        follows the voyage): the base motion is then not periodic.
+    """
+    base = scenario.base
+    if base.legs or base.follow_latitude:
+        raise InputError(
+            "stability needs a periodic base: a ship on a steady course and speed "
+            f"(no legs, follow_latitude = false); got {len(base.legs)} legs, "
+            f"follow_latitude = {str(base.follow_latitude).lower()}"
+        )
+    term = excitation.base_term()
+    harmonics = (term,) if isinstance(term, Harmonic) else ()
+    oscillations = (term,) if isinstance(term, Oscillation) else ()
+    return replace(scenario, base=replace(base, harmonics=harmonics, oscillations=oscillations))
+
+
+def quiet(scenario: Scenario) -> Scenario:
+    """``scenario`` without harmonics or oscillations (its lever arm kept)."""
+    return replace(scenario, base=replace(scenario.base, harmonics=(), oscillations=()))
+
+
+def rest_point(scenario: Scenario) -> NDArray[np.float64]:
+    r"""The steady state :math:`(\alpha^*, \beta^*, 0, 0)` of the quiet base.
+
+    With a horizontal base rate it is :func:`~gyrocompass.analysis.equilibrium`; on a
+    laboratory base (no rate to point north) the azimuth is free, and the rest point is
+    the initial azimuth with the tilt that balances the acceleration there.
+    """
+    cond = Conditions.of(quiet(scenario))
+    if math.hypot(cond.rates[0], cond.rates[1]) > 0.0:
+        eq = equilibrium(quiet(scenario))
+        return np.array([eq.alpha, eq.beta, 0.0, 0.0])
+    alpha = scenario.initial.alpha
+    return np.array([alpha, tilt_balance(cond, alpha, cond.h), 0.0, 0.0])
+
+
+@dataclass(frozen=True)
+class PeriodicSystem:
+    """The exact equations of motion of an excited scenario, ready to integrate.
+
+    Attributes
+    ----------
+    scenario
+        The excited scenario.
+    excitation
+        The excitation.
+    system
+        The 4-state periodic system (:class:`~gyrocompass.equations.System`).
+    parameters
+        Its parameter vector.
+    rest
+        The quiet base's rest point (the start of the search for the periodic motion).
+    """
+
+    scenario: Scenario
+    excitation: Excitation
+    system: System
+    parameters: tuple[float, ...]
+    rest: tuple[float, float, float, float]
+
+    @classmethod
+    def of(cls, scenario: Scenario, excitation: Excitation) -> PeriodicSystem:
+        sc = excited(scenario, excitation)
+        system = System.of(sc)
+        assert system.periodic  # excited() leaves a steady ship with one harmonic
+        rest = rest_point(sc)
+        r = (float(rest[0]), float(rest[1]), 0.0, 0.0)
+        return cls(sc, excitation, system, tuple(system.parameters(sc)), r)
+
+    def with_excitation(self, excitation: Excitation) -> PeriodicSystem:
+        """The same scenario shaken by another excitation along the same axis (the rest
+        point, which does not depend on it, is kept)."""
+        if excitation.axis != self.excitation.axis:
+            raise InputError(
+                f"excitation.axis must stay {self.excitation.axis!r}; got {excitation.axis!r}"
+            )
+        sc = excited(self.scenario, excitation)
+        return replace(
+            self, scenario=sc, excitation=excitation, parameters=tuple(self.system.parameters(sc))
+        )
+
+    def floquet(self, flow: VariationalFlow) -> FloquetResult:
+        """Floquet analysis about the periodic motion (see :func:`floquet`)."""
+        return periodic_floquet(flow, self.parameters, self.excitation.period, self.rest)
+
+    def flow(self, tolerance: float = TOLERANCE) -> VariationalFlow:
+        """The compiled variational flow (one per system shape, tolerance and process)."""
+        return VariationalFlow(
+            self.system.rhs, 4, len(self.parameters), tolerance, ("gyrocompass", self.system)
+        )
+
+    def jacobian(
+        self, t: float, y: Sequence[float] | NDArray[np.float64]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """:math:`f(t, y)` and :math:`\\partial f/\\partial y` (exact, forward-mode AD)."""
+        eye = np.eye(4)
+        yd = [Dual(y[i], eye[i].copy()) for i in range(4)]
+        out = self.system.rhs(DualMath, t, yd, list(self.parameters))
+        f = np.array([o.value if isinstance(o, Dual) else float(o) for o in out])
+        jac = np.array([o.grad if isinstance(o, Dual) else np.zeros(4) for o in out])
+        return f, jac
+
+
+@dataclass(frozen=True)
+class LinearPeriodicSystem:
+    r"""The equations of motion linearised about the quiet base's rest point :math:`y^*`:
+
+    .. math::
+
+        \dot{\delta y} = \big(A_0 + A_1(t)\big)\,\delta y + b(t), \qquad
+        A_1(t) = \sum_{k \ge 1} C_k\cos k\nu t + S_k\sin k\nu t,\quad
+        b(t) = \sum_{k \ge 1} c_k\cos k\nu t + s_k\sin k\nu t,
+
+    with :math:`A_0` the state matrix of the quiet base (that of
+    :func:`~gyrocompass.analysis.modes`), :math:`A_1` the parametric excitation and
+    :math:`b = f(t, y^*)` the direct forcing.  Coefficients are the exact Fourier
+    coefficients of the Jacobian sampled over one period (``harmonics`` of them; the
+    excitation of amplitude :math:`A` enters :math:`A_1` at order :math:`A^k` in the
+    :math:`k`-th harmonic, so a few suffice).
+
+    Attributes
+    ----------
+    state_matrix
+        :math:`A_0` (4×4), state :math:`(\alpha, \beta, \dot\alpha, \dot\beta)`.
+    cos, sin
+        :math:`C_k, S_k`, shape (harmonics, 4, 4), :math:`k = 1, 2, \dots`.
+    forcing_cos, forcing_sin
+        :math:`c_k, s_k`, shape (harmonics, 4).
+    mean_matrix, mean_forcing
+        The period-mean of :math:`A(t) - A_0` and of :math:`b(t)` (second order in the
+        amplitude: a deck oscillation's :math:`\sin^2`, for instance).
+    rest
+        :math:`y^*`.
+    angular_frequency, period
+        :math:`\nu` (rad/s) and :math:`T`.
+    excitation
+        What shakes the base.
+    """
+
+    state_matrix: NDArray[np.float64]
+    cos: NDArray[np.float64]
+    sin: NDArray[np.float64]
+    forcing_cos: NDArray[np.float64]
+    forcing_sin: NDArray[np.float64]
+    mean_matrix: NDArray[np.float64]
+    mean_forcing: NDArray[np.float64]
+    rest: NDArray[np.float64]
+    angular_frequency: float
+    period: float
+    excitation: Excitation
+
+    def matrix(self, t: float) -> NDArray[np.float64]:
+        """:math:`A_0 + \\bar A_1 + A_1(t)` from the stored harmonics."""
+        k = np.arange(1, len(self.cos) + 1)[:, None, None]
+        phase = k * self.angular_frequency * t
+        return (
+            self.state_matrix
+            + self.mean_matrix
+            + np.sum(self.cos * np.cos(phase) + self.sin * np.sin(phase), axis=0)
+        )
+
+
+def linear_periodic_system(
+    scenario: Scenario, excitation: Excitation, *, harmonics: int = 4, samples: int = 64
+) -> LinearPeriodicSystem:
+    """The linear periodic system about the quiet base's rest point (see
+    :class:`LinearPeriodicSystem`), from the same equations as :func:`~gyrocompass.simulate`.
+
+    ``samples`` points per period feed the discrete Fourier transform: exact for the
+    harmonics below ``samples/2`` of a band-limited :math:`A(t)`, and the higher ones
+    (powers of the amplitude) alias at order :math:`A^{samples/2}`.
+    """
+    if harmonics < 1 or samples < 2 * harmonics + 2:
+        raise InputError(
+            f"harmonics must be >= 1 and samples >= 2*harmonics + 2; got {harmonics}, {samples}"
+        )
+    ps = PeriodicSystem.of(scenario, excitation)
+    quiet_ps = PeriodicSystem.of(scenario, replace(excitation, amplitude=0.0))
+    rest = np.array(ps.rest)
+    f0, a0 = quiet_ps.jacobian(0.0, rest)
+    t = np.arange(samples) * excitation.period / samples
+    jac = np.empty((samples, 4, 4))
+    force = np.empty((samples, 4))
+    for i, ti in enumerate(t):
+        f, a = ps.jacobian(float(ti), rest)
+        jac[i], force[i] = a - a0, f - f0
+    cj, cf = np.fft.rfft(jac, axis=0) / samples, np.fft.rfft(force, axis=0) / samples
+    return LinearPeriodicSystem(
+        state_matrix=a0,
+        cos=2.0 * cj[1 : harmonics + 1].real,
+        sin=-2.0 * cj[1 : harmonics + 1].imag,
+        forcing_cos=2.0 * cf[1 : harmonics + 1].real,
+        forcing_sin=-2.0 * cf[1 : harmonics + 1].imag,
+        mean_matrix=cj[0].real,
+        mean_forcing=cf[0].real + f0,
+        rest=rest,
+        angular_frequency=excitation.angular_frequency,
+        period=excitation.period,
+        excitation=excitation,
+    )
+
+
+def floquet(
+    scenario: Scenario, excitation: Excitation, *, tolerance: float = TOLERANCE
+) -> FloquetResult:
+    r"""Floquet multipliers of the exact equations of motion about the periodic motion.
+
+    The base is ``scenario``'s ship on its steady course and speed, shaken by
+    ``excitation`` alone.  The periodic motion :math:`y_p(t)` is found by Newton
+    shooting from the quiet base's rest point; the monodromy matrix is the solution of
+    heyoka's variational equations of the same right-hand side as
+    :func:`~gyrocompass.simulate` over one period :math:`T = 2\pi/\nu`.
+
+    Returns
+    -------
+    FloquetResult
+        Multipliers, exponents, the verdict with its margin, and the periodic motion's
+        start :math:`y_p(0)`.
+    """
+    ps = PeriodicSystem.of(scenario, excitation)
+    return ps.floquet(ps.flow(tolerance))

@@ -54,6 +54,7 @@ VERDICTS = {
 }
 # Points per task handed to a worker, and the least time between checkpoint writes.
 CHUNK = 16
+LOCAL_CHUNK = 4  # in this process: progress (and Ctrl-C) seen every few points
 CHECKPOINT_EVERY = 2.0
 MAX_ORDER = 3
 
@@ -502,8 +503,8 @@ def stability_chart(
     try:
         if workers == 1 or len(todo) <= CHUNK:
             _worker_init(template, tolerance)
-            for k in range(0, len(todo), CHUNK):
-                store(_work(todo[k : k + CHUNK]))
+            for k in range(0, len(todo), LOCAL_CHUNK):
+                store(_work(todo[k : k + LOCAL_CHUNK]))
         else:
             pool = ProcessPoolExecutor(
                 max_workers=workers,

@@ -1,0 +1,244 @@
+"""Floquet analysis and stability charts.
+
+Oracles: the Mathieu equation's transition curves (SciPy's characteristic values), the
+structure a conservative system imposes on its multipliers, and the exact nonlinear
+simulation, whose disturbances must grow at the largest Floquet exponent inside a
+tongue and stay bounded outside it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+from typing import Any
+
+import numpy as np
+import pytest
+from scipy.special import mathieu_a, mathieu_b
+
+from gyrocompass import InitialState, InputError, Rotor, Scenario, SimulationSettings, simulate
+from gyrocompass.analysis import modes
+from gyrocompass.analysis.stability import (
+    Excitation,
+    VariationalFlow,
+    floquet,
+    linear_periodic_system,
+    periodic_floquet,
+)
+from gyrocompass.analysis.stability.chart import (
+    NOT_COMPUTED,
+    STABLE,
+    UNSTABLE,
+    chart_grid,
+    stability_chart,
+)
+from gyrocompass.paper import example
+
+
+def mathieu(m: Any, t: Any, y: Any, p: Any) -> list[Any]:
+    """y'' + (a - 2 q cos 2t) y = 0, p = (a, q): period pi."""
+    return [y[1], -(p[0] - 2.0 * p[1] * m.cos(2.0 * t)) * y[0]]
+
+
+def _mathieu_stable(flow: VariationalFlow, a: float, q: float) -> bool:
+    return periodic_floquet(flow, [a, q], math.pi, [0.0, 0.0], find_orbit=False).stable
+
+
+def _edge(flow: VariationalFlow, q: float, stable_a: float, unstable_a: float) -> float:
+    while abs(unstable_a - stable_a) > 1e-11:
+        mid = 0.5 * (stable_a + unstable_a)
+        if _mathieu_stable(flow, mid, q):
+            stable_a = mid
+        else:
+            unstable_a = mid
+    return 0.5 * (stable_a + unstable_a)
+
+
+@pytest.mark.parametrize("q", [0.5, 2.0])
+def test_mathieu_transition_curves(q: float) -> None:
+    # The tongues of y'' + (a - 2q cos 2t) y = 0 lie between b_m(q) and a_m(q) (m >= 1),
+    # and below a_0(q).  The engine, given the equation as a generic periodic system,
+    # must find those edges by its own verdict.  SciPy's characteristic values are
+    # accurate to about 1e-12 here; the bisection stops at 1e-11 and the verdict's
+    # margin (1e-13 in the multiplier) moves an edge by (margin/pi)^2 / slope, far
+    # less: 1e-8 is a safe bound that still resolves the curves' q-dependence.
+    flow = VariationalFlow(mathieu, 2, 2, 1e-15, "mathieu")
+    a0, b1, a1, b2, a2 = (
+        float(mathieu_a(0, q)),
+        float(mathieu_b(1, q)),
+        float(mathieu_a(1, q)),
+        float(mathieu_b(2, q)),
+        float(mathieu_a(2, q)),
+    )
+    found = [
+        _edge(flow, q, a0 + 0.3 * (b1 - a0), a0 - 0.3),
+        _edge(flow, q, a0 + 0.5 * (b1 - a0), b1 + 0.5 * (a1 - b1)),
+        _edge(flow, q, a1 + 0.5 * (b2 - a1), b1 + 0.5 * (a1 - b1)),
+        _edge(flow, q, a1 + 0.5 * (b2 - a1), b2 + 0.5 * (a2 - b2)),
+        _edge(flow, q, a2 + 0.5, b2 + 0.5 * (a2 - b2)),
+    ]
+    np.testing.assert_allclose(found, [a0, b1, a1, b2, a2], rtol=0, atol=1e-8)
+
+
+def test_mathieu_multipliers_structure() -> None:
+    # tr A = 0, so det M = 1 exactly (Liouville); inside a tongue the multipliers are
+    # real, mu and 1/mu; outside, a conjugate pair on the unit circle.
+    flow = VariationalFlow(mathieu, 2, 2, 1e-15, "mathieu")
+    inside = periodic_floquet(flow, [1.0, 0.3], math.pi, [0.0, 0.0], find_orbit=False)
+    outside = periodic_floquet(flow, [2.5, 0.3], math.pi, [0.0, 0.0], find_orbit=False)
+    assert not inside.stable and outside.stable
+    assert inside.determinant_error < 1e-13 and outside.determinant_error < 1e-13
+    mu = inside.multipliers
+    assert abs(mu[0].imag) < 1e-12 and abs(mu[0].real * mu[1].real - 1.0) < 1e-13
+    np.testing.assert_allclose(np.abs(outside.multipliers), 1.0, rtol=0, atol=1e-13)
+    # The exponent is ln(rho)/T: for q -> 0 at a = 1 it tends to q/2 (first-order
+    # averaging of the Mathieu equation); at q = 0.3 the next term is O(q^3).
+    assert abs(inside.largest_exponent - 0.15) < 0.01
+
+
+def _fast_top() -> Scenario:
+    """The paper's instrument at 3000 rpm (nutation 547 rad/s; stable at rest): the
+    heave's parametric excitation m l A / J_e is then large enough, relative to the
+    nutation, for a tongue that grows within minutes of simulated time."""
+    sc = example.paper_scenario()
+    rotor = Rotor.cylinder(example.RADIUS, example.HEIGHT, 3000 * example.RPM, mass=example.MASS)
+    return replace(sc, instrument=replace(sc.instrument, rotor=rotor))
+
+
+def test_gyro_multipliers_are_reciprocal_and_det_one() -> None:
+    sc = example.paper_scenario()
+    wn = modes(sc).nutation_angular_frequency
+    far = floquet(sc, Excitation("heave", 5.0, 1.37 * wn))
+    tongue = floquet(sc, Excitation("heave", 5.0, 2.0 * wn))
+    for res in (far, tongue):
+        # Liouville for the Lagrangian system on its periodic orbit, and reciprocal pairs.
+        assert res.determinant_error < 1e-12 and res.pairing_error < 1e-12
+        assert res.orbit_residual < 1e-12
+    assert far.stable and far.spectral_radius - 1.0 < far.margin
+    assert not tongue.stable
+    # The principal nutation tongue of a heave excitation: the parametric stiffness
+    # m l A / J_e on beta gives, by first-order averaging of the two-degree-of-freedom
+    # gyroscopic system, a growth rate m l A / (4 J_e omega_n) (to a few per cent: the
+    # alpha-beta coupling of the nutation is not exactly circular).
+    inst = sc.instrument
+    predicted = inst.pendulosity * 5.0 / (4.0 * inst.equatorial_inertia * wn)
+    assert abs(tongue.largest_exponent / predicted - 1.0) < 0.05
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("detuning", [0.0, 0.01])
+def test_nonlinear_growth_inside_bounded_outside(detuning: float) -> None:
+    sc = _fast_top()
+    wn = modes(sc).nutation_angular_frequency
+    ex = Excitation("heave", 50.0, 2.0 * wn * (1.0 + detuning))
+    res = floquet(sc, ex)
+    w, v = np.linalg.eig(res.monodromy)
+    vec = np.real(v[:, int(np.argmax(np.abs(w)))])
+    vec /= np.max(np.abs(vec))
+    periods = int(400.0 / ex.period)
+    runs = []
+    for eps in (0.0, 1e-9):  # on the periodic motion, and disturbed along its worst mode
+        y = res.orbit_start + eps * vec
+        shaken = replace(
+            sc,
+            base=replace(sc.base, harmonics=(ex.base_term(),)),
+            initial=InitialState(*y),
+            simulation=SimulationSettings(
+                duration=periods * ex.period, output_step=ex.period, tolerance=1e-15
+            ),
+        )
+        runs.append(simulate(shaken))
+    # Stroboscopic samples, one per period: the disturbance is rho^k times its start.
+    dev = np.hypot(runs[1].alpha - runs[0].alpha, runs[1].beta - runs[0].beta)
+    if detuning == 0.0:
+        assert not res.stable
+        grown = dev[-1] / dev[0]
+        assert grown > 20.0
+        sel = dev > 10.0 * dev[0]
+        measured = np.polyfit(runs[0].t[sel], np.log(dev[sel]), 1)[0]
+        # Linear regime (the disturbance stays below 1e-6 rad): the slope of ln|d| is the
+        # exponent, to the fit's error over the sampled periods.
+        assert abs(measured / res.largest_exponent - 1.0) < 1e-3
+    else:
+        assert res.stable
+        assert np.max(dev) < 20.0 * dev[0]
+
+
+def test_linear_periodic_system_of_heave() -> None:
+    # Heave A sin(nu t) adds -m l A cos(beta*) sin(nu t)/J_e to d(beta_ddot)/d(beta) at
+    # the rest point (the generalised force m(g - a) with a vertical a): the first sine
+    # harmonic, and nothing else in A_1.
+    sc = example.paper_scenario()
+    wn = modes(sc).nutation_angular_frequency
+    lps = linear_periodic_system(sc, Excitation("heave", 2.0, 2.0 * wn))
+    np.testing.assert_allclose(lps.state_matrix, modes(sc).state_matrix, rtol=1e-12, atol=1e-12)
+    inst = sc.instrument
+    expected = -inst.pendulosity * 2.0 * math.cos(lps.rest[1]) / inst.equatorial_inertia
+    assert lps.sin[0][3, 1] == pytest.approx(expected, rel=1e-12)
+    others = np.abs(lps.sin[0]).copy()
+    others[3, 1] = 0.0
+    assert np.max(others) < 1e-12 and np.max(np.abs(lps.cos)) < 1e-12
+    assert np.max(np.abs(lps.sin[1:])) < 1e-12
+
+
+def _small_chart(**kw: Any) -> Any:
+    sc = example.paper_scenario()
+    wn = modes(sc).nutation_angular_frequency
+    freqs = 2.0 * wn + np.linspace(-6e-4, 6e-4, 5)
+    return stability_chart(sc, "heave", freqs, [0.0, 5.0, 10.0], workers=1, **kw)
+
+
+def test_chart_tongue_is_labelled_principal() -> None:
+    chart = _small_chart()
+    assert chart.complete and chart.computed == 15
+    assert np.all(chart.verdicts[0] == STABLE)  # no excitation: the quiet base is stable
+    assert chart.verdicts[2, 2] == UNSTABLE
+    (region,) = chart.region_info
+    assert region.resonance is not None and region.resonance.label == "2wn/1"
+
+
+def test_interrupted_chart_resumes_to_the_same_result(tmp_path: Any) -> None:
+    path = tmp_path / "chart.npz"
+    seen = []
+
+    def stop(done: int, total: int) -> None:
+        seen.append(done)
+        if len(seen) == 1:
+            raise KeyboardInterrupt
+
+    partial = _small_chart(checkpoint=path, progress=stop)
+    assert not partial.complete and path.exists()
+    assert 0 < partial.computed < 15 and np.any(partial.verdicts == NOT_COMPUTED)
+    resumed = _small_chart(checkpoint=path)
+    straight = _small_chart()
+    assert resumed.complete and resumed.resumed == partial.computed
+    np.testing.assert_array_equal(resumed.verdicts, straight.verdicts)
+    np.testing.assert_array_equal(resumed.multipliers, straight.multipliers)
+
+
+@pytest.mark.parametrize(
+    ("call", "fragment"),
+    [
+        (lambda: chart_grid(2.0, 1.0, 5, "frequency"), "must increase"),
+        (lambda: chart_grid(1.0, 2.0, 0, "frequency"), "positive integer; got 0"),
+        (lambda: chart_grid(1.0, 2.0, -3, "amplitude"), "positive integer; got -3"),
+        (
+            lambda: stability_chart(example.paper_scenario(), "heave", [2.0, 1.0], [1.0]),
+            "frequencies must increase",
+        ),
+        (
+            lambda: stability_chart(example.paper_scenario(), "twist", [1.0], [1.0]),
+            "axis must be one of",
+        ),
+        (
+            lambda: stability_chart(example.paper_scenario(), "heave", [1.0], [-1.0]),
+            "must not be negative",
+        ),
+        (lambda: Excitation("roll", 2.0, 10.0), "< 90 deg"),
+        (lambda: Excitation("heave", 1.0, -10.0), "angular_frequency must be positive"),
+    ],
+)
+def test_bad_inputs_one_line(call: Any, fragment: str) -> None:
+    with pytest.raises(InputError, match=fragment) as err:
+        call()
+    assert "\n" not in str(err.value)

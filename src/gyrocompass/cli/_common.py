@@ -67,6 +67,8 @@ class ProgressBar:
         Where to draw (default ``sys.stderr``).
     delay, quiet_for
         Wall-clock seconds before anything is drawn (terminal, other stream).
+    counting
+        If given, progress counts these (``"points"``) instead of simulated seconds.
     """
 
     WIDTH = 30
@@ -78,8 +80,10 @@ class ProgressBar:
         *,
         delay: float = 1.0,
         quiet_for: float = 10.0,
+        counting: str = "",
     ) -> None:
         self.label = label
+        self.counting = counting
         self.stream = sys.stderr if stream is None else stream
         self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
         self.delay = delay if self.tty else quiet_for
@@ -94,7 +98,10 @@ class ProgressBar:
         if now - self.start < self.delay:
             return
         fraction = min(max(t / t_end, 0.0), 1.0) if t_end > 0 else 1.0
-        text = f"{self.label} {100 * fraction:5.1f}%  t = {t:.4g} s of {t_end:g} s"
+        if self.counting:
+            text = f"{self.label} {100 * fraction:5.1f}%  {t:.0f} of {t_end:.0f} {self.counting}"
+        else:
+            text = f"{self.label} {100 * fraction:5.1f}%  t = {t:.4g} s of {t_end:g} s"
         if self.tty:
             if now - self._last_draw < 0.1 and fraction < 1.0:
                 return

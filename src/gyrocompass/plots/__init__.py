@@ -1,6 +1,7 @@
 """Figures (matplotlib, Agg canvas, PNG). Plots only draw results; they compute no physics."""
 
 from gyrocompass.plots.comparison import Curve, DriftCase, plot_approximations, plot_drifts
+from gyrocompass.plots.stability import BoundaryCurve, plot_stability_chart, stability_figure
 from gyrocompass.plots.trajectory import (
     SAMPLES_PER_PERIOD,
     AngleScale,
@@ -16,6 +17,7 @@ from gyrocompass.plots.trajectory import (
 __all__ = [
     "SAMPLES_PER_PERIOD",
     "AngleScale",
+    "BoundaryCurve",
     "Curve",
     "DriftCase",
     "ZoomWindow",
@@ -23,8 +25,10 @@ __all__ = [
     "nutation_period",
     "plot_approximations",
     "plot_drifts",
+    "plot_stability_chart",
     "plot_trajectory",
     "save_png",
+    "stability_figure",
     "trajectory_figure",
     "zoom_window",
 ]

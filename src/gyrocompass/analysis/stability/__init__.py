@@ -1,5 +1,14 @@
 """Stability on a periodically moving base: Floquet analysis and stability charts."""
 
+from gyrocompass.analysis.stability.chart import (
+    Boundary,
+    Region,
+    Resonance,
+    StabilityChart,
+    chart_grid,
+    resonances,
+    stability_chart,
+)
 from gyrocompass.analysis.stability.floquet import (
     FloquetError,
     FloquetResult,
@@ -20,16 +29,23 @@ from gyrocompass.analysis.stability.periodic import (
 
 __all__ = [
     "EXCITATION_AXES",
+    "Boundary",
     "Excitation",
     "FloquetError",
     "FloquetResult",
     "LinearPeriodicSystem",
     "PeriodicSystem",
+    "Region",
+    "Resonance",
+    "StabilityChart",
     "VariationalFlow",
+    "chart_grid",
     "classify",
     "excited",
     "floquet",
     "linear_periodic_system",
     "periodic_floquet",
+    "resonances",
     "rest_point",
+    "stability_chart",
 ]

@@ -364,7 +364,8 @@ def _key(inputs: dict[str, Any]) -> str:
 
 def _save(path: Path, key: str, arrays: dict[str, NDArray[Any]]) -> None:
     buf = io.BytesIO()
-    np.savez(buf, **{"key": np.array(key), **arrays})
+    payload: dict[str, Any] = {"key": np.array(key), **arrays}
+    np.savez(buf, **payload)
     atomic_write_bytes(path, buf.getvalue())
 
 

@@ -1,0 +1,213 @@
+"""``gyrocompass stability``: a Floquet stability chart (or one point) of a scenario on a
+periodically shaken base."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import re
+from pathlib import Path
+from typing import Any
+
+from gyrocompass.cli import _common
+
+CSV_NAME, NPZ_NAME, JSON_NAME, PLOT_NAME = (
+    "stability.csv",
+    "stability.npz",
+    "stability.json",
+    "stability.png",
+)
+CHECKPOINT_NAME = "stability.checkpoint.npz"
+AXES = ("heave", "sway", "surge", "roll", "pitch", "yaw")
+
+
+def register(subparsers: Any) -> None:
+    """Add the ``stability`` command."""
+    parser = subparsers.add_parser(
+        "stability",
+        help="Floquet stability chart of a scenario on a vibrating base",
+        description=(
+            "Floquet analysis of the exact equations of motion of SCENARIO, its ship on a "
+            "steady course and speed, shaken by one harmonic along --axis.  With ranges "
+            "(--frequency A..B --amplitude C..D --grid NxM) it writes stability.csv, "
+            "stability.npz, stability.json and stability.png into the output directory; "
+            "with single values (--frequency F --amplitude A) it prints the multipliers."
+        ),
+    )
+    parser.add_argument("scenario", metavar="SCENARIO.toml", help="scenario file")
+    parser.add_argument(
+        "--frequency",
+        required=True,
+        metavar="RANGE",
+        help='angular frequency or range, e.g. "7296.6 rad/s" or "7296.6..7296.61 rad/s"',
+    )
+    parser.add_argument(
+        "--amplitude",
+        required=True,
+        metavar="RANGE",
+        help='amplitude or range: an acceleration ("0..10 m/s^2") or, for roll, pitch, yaw, '
+        'an angle ("0..1 arcsec")',
+    )
+    parser.add_argument("--grid", metavar="NxM", help="N frequencies by M amplitudes, e.g. 40x20")
+    parser.add_argument("--axis", choices=AXES, default="heave", help="excitation axis")
+    parser.add_argument(
+        "--refine",
+        metavar="QUANTITY",
+        help='locate each stable/unstable edge by bisection to this tolerance, e.g. "1e-6 rad/s"',
+    )
+    parser.add_argument("--workers", type=int, metavar="N", help="processes (default: all cores)")
+    parser.add_argument("--out", metavar="DIR", help="output directory (default: out/<name>)")
+    parser.add_argument("--json", action="store_true", help="print the JSON summary (only it)")
+    parser.add_argument("--no-plots", action="store_true", help="do not draw stability.png")
+    parser.set_defaults(handler=run)
+
+
+_RANGE = re.compile(r"^\s*(.*?)\s*\.\.\s*(.*?)\s*$")
+_NUMBER = re.compile(r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
+
+
+def parse_range(text: str, kind: Any, option: str) -> tuple[float, float | None]:
+    """``"A..B unit"`` (or ``"A unit..B unit"``) as SI ``(A, B)``; a single value as
+    ``(A, None)``.  A bare lower number takes the upper value's unit."""
+    from gyrocompass import InputError
+
+    match = _RANGE.match(text)
+    if match is None:
+        value = _common.quantity(text, kind, option)
+        assert value is not None
+        return value, None
+    low, high = match.groups()
+    number = _NUMBER.match(high)
+    if number is None or not low:
+        raise InputError(
+            f"{option}: expected a range A..B with a unit, e.g. '0..10 m/s^2'; got {text!r}"
+        )
+    unit = high[number.end() :].strip()
+    if _NUMBER.fullmatch(low) and unit:
+        low = f"{low} {unit}"
+    lo = _common.quantity(low, kind, option)
+    hi = _common.quantity(high, kind, option)
+    assert lo is not None and hi is not None
+    return lo, hi
+
+
+def _grid(text: str | None) -> tuple[int, int]:
+    from gyrocompass import InputError
+
+    if text is None:
+        raise InputError("--grid: ranges need a grid size NxM (frequencies x amplitudes)")
+    match = re.fullmatch(r"\s*([-+]?\d+)\s*[xX×]\s*([-+]?\d+)\s*", text)
+    if match is None:
+        raise InputError(f"--grid: expected NxM with positive integers, e.g. 40x20; got {text!r}")
+    n, m = int(match.group(1)), int(match.group(2))
+    if n < 1 or m < 1:
+        raise InputError(f"--grid: sizes must be positive integers; got {n}x{m}")
+    return n, m
+
+
+def _point(scenario: Any, args: argparse.Namespace, nu: float, amp: float) -> int:
+    from gyrocompass.analysis.stability import Excitation, floquet
+
+    res = floquet(scenario, Excitation(args.axis, amp, nu))
+    data = {"axis": args.axis, "angular_frequency_rad_s": nu, "amplitude": amp, **res.to_dict()}
+    if args.json:
+        _common.print_json(data)
+        return 0
+    print(
+        f"{scenario.name}: {args.axis} {amp:.6g} at nu = {nu:.12g} rad/s "
+        f"(T = {res.period:.6g} s): {res.verdict}"
+    )
+    for k, mu in enumerate(res.multipliers):
+        print(
+            f"  mu{k + 1} = {mu.real:+.15f} {mu.imag:+.15f}i   |mu| - 1 = {abs(mu) - 1.0:+.3e}   "
+            f"exponent = {res.exponents[k]:+.6e} 1/s"
+        )
+    print(
+        f"  largest exponent {res.largest_exponent:.6e} 1/s; margin {res.margin:.2e}; "
+        f"|det M - 1| = {res.determinant_error:.1e}; pairing error {res.pairing_error:.1e}"
+    )
+    return 0
+
+
+def run(args: argparse.Namespace) -> int:
+    """Parse and check every input, then compute, write and report."""
+    from gyrocompass import InputError
+    from gyrocompass.analysis.stability import chart_grid, stability_chart
+    from gyrocompass.io.stability import write_chart_csv, write_chart_json, write_chart_npz
+
+    scenario = _common.load(args.scenario)
+    amp_kind = "angle" if args.axis in ("roll", "pitch", "yaw") else "acceleration"
+    f_lo, f_hi = parse_range(args.frequency, "angular_rate", "--frequency")
+    a_lo, a_hi = parse_range(args.amplitude, amp_kind, "--amplitude")
+    if (f_hi is None) != (a_hi is None):
+        raise InputError("--frequency and --amplitude must both be ranges or both single values")
+    if args.workers is not None and args.workers < 1:
+        raise InputError(f"--workers must be a positive integer; got {args.workers}")
+    refine = _common.quantity(args.refine, "angular_rate", "--refine")
+    if f_hi is None or a_hi is None:
+        return _point(scenario, args, f_lo, a_lo)
+
+    n, m = _grid(args.grid)
+    freqs = chart_grid(f_lo, f_hi, n, "--frequency")
+    amps = chart_grid(a_lo, a_hi, m, "--amplitude")
+    out = Path(args.out) if args.out else _common.output_dir(scenario.name)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(
+            f"--out must be a directory that can be created; got {str(out)!r} ({exc.strerror})"
+        ) from None
+    checkpoint = out / CHECKPOINT_NAME
+    with _common.ProgressBar(f"stability {scenario.name}", counting="points") as bar:
+        chart = stability_chart(
+            scenario,
+            args.axis,
+            freqs,
+            amps,
+            workers=args.workers,
+            checkpoint=checkpoint,
+            refine=refine,
+            progress=lambda done, total: bar(float(done), float(total)),
+        )
+    files = {"csv": out / CSV_NAME, "npz": out / NPZ_NAME, "json": out / JSON_NAME}
+    write_chart_csv(chart, files["csv"])
+    write_chart_npz(chart, files["npz"])
+    write_chart_json(chart, files["json"])
+    if not args.no_plots:
+        from gyrocompass import plots
+
+        files["plot"] = plots.plot_stability_chart(chart, out / PLOT_NAME, title=scenario.name)
+    summary = chart.summary()
+    summary["files"] = {k: str(v) for k, v in files.items()}
+    if args.json:
+        _common.print_json(summary)
+    else:
+        counts = summary["cells"]
+        print(
+            f"{scenario.name}: {args.axis} chart {n}x{m}: {counts['stable']} stable, "
+            f"{counts['unstable']} unstable, {counts['no periodic motion']} without periodic "
+            f"motion, {counts['not computed']} not computed ({chart.wall_time:.3g} s wall, "
+            f"{chart.resumed} resumed)"
+        )
+        for r in summary["regions"]:
+            lam = r["largest_exponent_1_s"]
+            print(
+                f"  region {r['index']}: {r['cells']} cells, tip at nu = "
+                f"{r['tip_frequency_rad_s']:.12g} rad/s, amplitude {r['tip_amplitude']:.6g}; "
+                f"resonance {r['resonance']}; largest exponent "
+                f"{'n/a' if lam is None or not math.isfinite(lam) else f'{lam:.3e} 1/s'}"
+            )
+        for b in chart.boundaries:
+            print(
+                f"  boundary at amplitude {b.amplitude:.6g}: nu = {b.frequency:.12g} rad/s "
+                f"(+- {0.5 * abs(b.unstable_frequency - b.stable_frequency):.2g})"
+            )
+        print("  wrote " + ", ".join(str(v) for v in files.values()))
+    if not chart.complete:
+        _common.note(
+            f"gyrocompass stability: interrupted after {chart.computed} of {n * m} points; "
+            f"they are in {checkpoint} and a rerun resumes from them"
+        )
+        return 130
+    checkpoint.unlink(missing_ok=True)
+    return 0

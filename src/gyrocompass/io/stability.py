@@ -1,0 +1,70 @@
+"""Files of a stability chart: one CSV row per grid cell, the arrays as NPZ, and JSON
+metadata with every input (all written atomically)."""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from gyrocompass._files import atomic_write_bytes, atomic_write_text
+from gyrocompass.analysis.stability.chart import VERDICTS, StabilityChart
+from gyrocompass.io.export import to_json
+
+CHART_COLUMNS = (
+    "frequency_rad_s",
+    "amplitude",
+    "verdict",
+    "spectral_radius",
+    "largest_exponent_1_s",
+    "margin",
+    "region",
+    "resonance",
+)
+
+
+def write_chart_csv(chart: StabilityChart, path: str | Path) -> Path:
+    """One row per cell (:data:`CHART_COLUMNS`); amplitudes in m/s² or rad."""
+    names = {r.index: ("" if r.resonance is None else r.resonance.label) for r in chart.region_info}
+    lines = [",".join(CHART_COLUMNS)]
+    for i, amp in enumerate(chart.amplitudes):
+        for j, nu in enumerate(chart.frequencies):
+            region = int(chart.regions[i, j])
+            lines.append(
+                f"{nu!r},{amp!r},{VERDICTS[int(chart.verdicts[i, j])]},"
+                f"{chart.spectral_radius[i, j]!r},{chart.largest_exponent[i, j]!r},"
+                f"{chart.margin[i, j]!r},{region},{names.get(region, '')}"
+            )
+    return atomic_write_text(path, "\n".join(lines) + "\n")
+
+
+def write_chart_npz(chart: StabilityChart, path: str | Path) -> Path:
+    """The chart's arrays (``frequencies``, ``amplitudes``, ``multipliers``, ...)."""
+    buf = io.BytesIO()
+    arrays: dict[str, Any] = {
+        "frequencies": chart.frequencies,
+        "amplitudes": chart.amplitudes,
+        "multipliers": chart.multipliers,
+        "spectral_radius": chart.spectral_radius,
+        "largest_exponent": chart.largest_exponent,
+        "margin": chart.margin,
+        "verdicts": chart.verdicts,
+        "regions": chart.regions,
+    }
+    np.savez(buf, **arrays)
+    return atomic_write_bytes(path, buf.getvalue())
+
+
+def chart_metadata(chart: StabilityChart) -> dict[str, Any]:
+    """Every input of the chart and its summary, JSON-ready."""
+    return {
+        "inputs": chart.inputs,
+        "verdict_codes": {str(k): v for k, v in VERDICTS.items()},
+        "summary": chart.summary(),
+    }
+
+
+def write_chart_json(chart: StabilityChart, path: str | Path) -> Path:
+    return atomic_write_text(path, to_json(chart_metadata(chart)))

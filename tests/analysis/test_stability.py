@@ -242,3 +242,22 @@ def test_bad_inputs_one_line(call: Any, fragment: str) -> None:
     with pytest.raises(InputError, match=fragment) as err:
         call()
     assert "\n" not in str(err.value)
+
+
+def test_lab_base_stability() -> None:
+    # A vibration table: no Earth rate, no speed.  The azimuth is neutral (a double
+    # multiplier at 1, handled by the least-squares shooting and the margin), the
+    # nutation tongue is there as on the ship.
+    sc = example.paper_scenario()
+    lab = replace(
+        sc,
+        earth=replace(sc.earth, rate=0.0),
+        base=replace(sc.base, speed=0.0, acceleration=(0.0, 0.0, 0.0)),
+    )
+    lps = linear_periodic_system(lab, Excitation("heave", 1.0, 1000.0))
+    wn = float(np.max(np.abs(np.linalg.eigvals(lps.state_matrix).imag)))
+    inst = lab.instrument
+    assert wn == pytest.approx(inst.angular_momentum / inst.equatorial_inertia, rel=1e-3)
+    assert floquet(lab, Excitation("heave", 5.0, 1.37 * wn)).stable
+    tongue = floquet(lab, Excitation("heave", 5.0, 2.0 * wn))
+    assert not tongue.stable and tongue.converged

@@ -507,9 +507,14 @@ def stability_chart(
             for k in range(0, len(todo), LOCAL_CHUNK):
                 store(_work(todo[k : k + LOCAL_CHUNK]))
         else:
+            # Compile here, then fork: the workers inherit the imported modules and the
+            # compiled code (a fresh interpreter would spend seconds importing heyoka
+            # and compiling, per worker).  Without fork, they start afresh.
+            template.flow(tolerance)
+            method = "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
             pool = ProcessPoolExecutor(
                 max_workers=workers,
-                mp_context=multiprocessing.get_context("spawn"),
+                mp_context=multiprocessing.get_context(method),
                 initializer=_worker_init,
                 initargs=(template, tolerance),
             )

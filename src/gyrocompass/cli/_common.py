@@ -186,15 +186,10 @@ class ProgressBar:
         Where to draw (default ``sys.stderr``).
     delay, quiet_for
         Wall-clock seconds before anything is drawn (terminal, other stream).
+    counting
+        If given, progress counts these (``"points"``) instead of simulated seconds.
     """
 
-    FORMAT = (
-        "{desc} {percentage:5.1f}%|{bar:30}| t = {n:.4g} s of {total:g} s [{elapsed}<{remaining}]"
-    )
-    LINE = (
-        "{desc} {percentage:5.1f}%  t = {n:.4g} s of {total:g} s  "
-        "[{elapsed} elapsed, {remaining} to go]"
-    )
 
     def __init__(
         self,
@@ -203,8 +198,12 @@ class ProgressBar:
         *,
         delay: float = 1.0,
         quiet_for: float = 10.0,
+        counting: str = "",
     ) -> None:
         self.label = label
+        what = f"{{n:.0f}} of {{total:.0f}} {counting}" if counting else "t = {n:.4g} s of {total:g} s"
+        self.format = "{desc} {percentage:5.1f}%|{bar:30}| " + what + " [{elapsed}<{remaining}]"
+        self.line = "{desc} {percentage:5.1f}%  " + what + "  [{elapsed} elapsed, {remaining} to go]"
         self.stream = sys.stderr if stream is None else stream
         self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
         self.delay = delay if self.tty else quiet_for
@@ -226,7 +225,7 @@ class ProgressBar:
                     initial=t,
                     desc=self.label,
                     file=self.stream,
-                    bar_format=self.FORMAT,
+                    bar_format=self.format,
                     mininterval=0.1,
                     leave=True,
                 )
@@ -240,7 +239,7 @@ class ProgressBar:
 
             self._last_tenth = tenth
             line = tqdm.format_meter(
-                n=t, total=t_end, elapsed=now - self.start, prefix=self.label, bar_format=self.LINE
+                n=t, total=t_end, elapsed=now - self.start, prefix=self.label, bar_format=self.line
             )
             self.stream.write(line + "\n")
             self.stream.flush()

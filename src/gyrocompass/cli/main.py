@@ -58,6 +58,9 @@ COMMANDS: dict[str, dict[str, str]] = {
     "gyrocompass.cli.paper": {
         "paper": "reproduce the paper's numerical example row by row",
     },
+    "gyrocompass.cli.stability": {
+        "stability": "Floquet stability chart of a scenario on a vibrating base",
+    },
 }
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130

@@ -231,7 +231,7 @@ def simulate(
 
     def columns(rows: np.ndarray) -> np.ndarray:
         """Integrator states as the 7 output columns (SI)."""
-        if system.steady:  # the ship's state is constant: add it as columns
+        if len(system.states) == 4:  # the ship's state is constant: add it as columns
             return np.hstack([rows, np.broadcast_to(ship, (len(rows), 3))])
         out = rows.copy()
         out[:, 5] *= radius  # the integrated sixth state is v/R

@@ -1,0 +1,51 @@
+"""Stability on a periodically moving base: Floquet analysis and stability charts."""
+
+from gyrocompass.analysis.stability.chart import (
+    Boundary,
+    Region,
+    Resonance,
+    StabilityChart,
+    chart_grid,
+    resonances,
+    stability_chart,
+)
+from gyrocompass.analysis.stability.floquet import (
+    FloquetError,
+    FloquetResult,
+    VariationalFlow,
+    classify,
+    periodic_floquet,
+)
+from gyrocompass.analysis.stability.periodic import (
+    EXCITATION_AXES,
+    Excitation,
+    LinearPeriodicSystem,
+    PeriodicSystem,
+    excited,
+    floquet,
+    linear_periodic_system,
+    rest_point,
+)
+
+__all__ = [
+    "EXCITATION_AXES",
+    "Boundary",
+    "Excitation",
+    "FloquetError",
+    "FloquetResult",
+    "LinearPeriodicSystem",
+    "PeriodicSystem",
+    "Region",
+    "Resonance",
+    "StabilityChart",
+    "VariationalFlow",
+    "chart_grid",
+    "classify",
+    "excited",
+    "floquet",
+    "linear_periodic_system",
+    "periodic_floquet",
+    "resonances",
+    "rest_point",
+    "stability_chart",
+]

@@ -1,0 +1,189 @@
+"""The averaging analysis of the gyrocompass on a vibrating base, checked against an
+independent Floquet computation of the full equations, finite differences of the exact
+Jacobian, and the exact solution."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from floquet_oracle import floquet
+from gyrocompass.analysis import modes
+from gyrocompass.analysis._linearise import Conditions, state_matrix
+from gyrocompass.analysis.drift import fit_drift
+from gyrocompass.analysis.vibration import (
+    compare_with_exact,
+    predicted_boundaries,
+    rectified_error,
+    vibration_analysis,
+)
+from gyrocompass.model import Harmonic, InitialState, InputError
+from gyrocompass.paper.example import paper_scenario
+from gyrocompass.solvers import simulate
+
+PRINCIPAL = "principal 2ω[nutation]"
+
+
+@pytest.fixture(scope="module")
+def heave():  # type: ignore[no-untyped-def]
+    return vibration_analysis(paper_scenario(), "heave")
+
+
+@pytest.fixture(scope="module")
+def sway():  # type: ignore[no-untyped-def]
+    return vibration_analysis(paper_scenario(), "sway")
+
+
+def test_state_matrix_is_the_exact_linearisation(heave) -> None:  # type: ignore[no-untyped-def]
+    # Two derivations of f_y: symbolic differentiation of the generated text here, dual
+    # numbers through it in modes(); they agree to rounding of the largest entry.
+    a = modes(paper_scenario()).state_matrix
+    assert np.max(np.abs(heave.linearisation.a0 - a)) < 1e-12 * np.max(np.abs(a))
+
+
+def test_second_derivatives_against_finite_differences(heave) -> None:  # type: ignore[no-untyped-def]
+    lin = heave.linearisation
+    cond = Conditions.of(heave.scenario)
+    y = np.array([lin.equilibrium.alpha, lin.equilibrium.beta, 0.0, 0.0])
+    # Central differences of the dual-number Jacobian: error ~ h² f''' (h = 1e-6 rad,
+    # rad/s), rounding ~ eps*|A|/h ~ 1e-6 of the largest entry.
+    h = 1e-6
+    for b in range(4):
+        dy = np.eye(4)[b] * h
+        fd = (state_matrix(cond, y + dy) - state_matrix(cond, y - dy)) / (2 * h)
+        scale = np.max(np.abs(lin.f_yy)) + 1.0
+        assert np.max(np.abs(fd - lin.f_yy[:, :, b])) < 1e-5 * scale
+    for k in range(3):  # the base acceleration a0x, a0y, a0z
+        da = np.eye(3)[k] * 1e-3
+        up = replace(cond, acceleration=tuple(np.array(cond.acceleration) + da))
+        down = replace(cond, acceleration=tuple(np.array(cond.acceleration) - da))
+        fd = (state_matrix(up, y) - state_matrix(down, y)) / 2e-3
+        # f_y is linear in the acceleration: the difference is exact to rounding.
+        assert np.max(np.abs(fd - lin.f_yp[:, :, 6 + k])) < 1e-9 * np.max(np.abs(lin.f_yp)) + 1e-12
+
+
+def test_resonance_map_of_the_paper_example(heave) -> None:  # type: ignore[no-untyped-def]
+    m = modes(paper_scenario())
+    w_n, w_s = m.nutation_angular_frequency, m.slow_angular_frequency
+    freq = {r.label: r.frequency for r in heave.first_order()}
+    assert freq[PRINCIPAL] == pytest.approx(2 * w_n, rel=1e-12)
+    assert freq["principal 2ω[slow]"] == pytest.approx(2 * w_s, rel=1e-9)
+    assert freq["combination (ω[nutation] + ω[slow])"] == pytest.approx(w_n + w_s, rel=1e-12)
+    assert freq["combination (ω[nutation] − ω[slow])"] == pytest.approx(w_n - w_s, rel=1e-12)
+    # The difference resonance of the gyroscopic pair stays closed, the sum one opens.
+    assert heave.resonance("combination (ω[nutation] − ω[slow])").tongue(1.0) is None
+    assert heave.resonance("combination (ω[nutation] + ω[slow])").tongue(1.0) is not None
+
+
+def test_principal_nutation_tongue_against_floquet(heave) -> None:  # type: ignore[no-untyped-def]
+    # Inside the predicted tongue (2 % of its width from each edge) the exact monodromy
+    # has a multiplier off the unit circle, outside (2 % beyond) none; the exponent at
+    # the centre agrees to 1e-6 relative (the averaging error is O(eps) relative,
+    # eps ~ growth/omega_n ~ 1e-7 here).
+    sc = paper_scenario()
+    r = heave.resonance(PRINCIPAL)
+    t = r.tongue(100.0)
+    assert t is not None
+    exact = floquet(sc, "heave", t.centre, 100.0)
+    assert exact.exponent == pytest.approx(t.growth_rate, rel=1e-6)
+    # Reciprocal pairs: the multipliers' product is 1 (a conservative system).
+    assert abs(np.prod(exact.multipliers) - 1.0) < 1e-10
+    noise = 1e-6 * t.growth_rate
+    assert floquet(sc, "heave", t.lower + 0.02 * t.width, 100.0).exponent > 100 * noise
+    assert floquet(sc, "heave", t.upper + 0.02 * t.width, 100.0).exponent < noise
+
+
+@pytest.mark.slow
+def test_the_response_term_is_needed_and_the_boundary_converges() -> None:
+    # Without the periodic response in the coefficients the growth at the centre is off
+    # by 1.3e-3 relative at every amplitude; with it the difference falls with the
+    # amplitude (to 1e-8 at 100 m/s², 1e-10 at 30 m/s²).
+    sc = paper_scenario()
+
+    def exact(nu: float, eps: float) -> float:
+        return floquet(sc, "heave", nu, eps).exponent
+
+    diffs = {}
+    for response in (True, False):
+        r = vibration_analysis(sc, "heave", response=response).resonance(PRINCIPAL)
+        for eps in (100.0, 30.0):
+            c = compare_with_exact(r, eps, exact, tolerance=1e-2)
+            diffs[response, eps] = abs(c.growth_difference)
+            # Both edges are found within the bisection tolerance of the predicted ones.
+            assert abs(c.exact_lower - c.predicted.lower) < 0.02 * c.predicted.width
+            assert abs(c.exact_upper - c.predicted.upper) < 0.02 * c.predicted.width
+    assert diffs[True, 30.0] < 0.1 * diffs[True, 100.0] < 1e-7
+    assert diffs[False, 30.0] == pytest.approx(diffs[False, 100.0], rel=0.05)
+    assert diffs[False, 30.0] > 1e-3
+
+
+def test_direct_resonance_amplitude_against_simulation(sway) -> None:  # type: ignore[no-untyped-def]
+    # At nu = omega_n + 5 rad/s the forced amplitude of alpha is eps*|y_hat_alpha| to first
+    # order in eps (the next order is ~ the amplitude, 5e-6, relative), and
+    # c*eps/|nu - omega_n| near the pole (the other poles add ~ 5/omega_n ~ 2e-3).
+    sc = paper_scenario()
+    eps, detune = 1.0, 5.0
+    nu = sway.direct.frequency + detune
+    lin = sway.linearisation
+    start = np.array([lin.equilibrium.alpha, lin.equilibrium.beta, 0, 0])
+    start = start + eps * lin.response(nu, sway.excitation).real
+    run = replace(
+        sc,
+        base=replace(sc.base, harmonics=(Harmonic("sway", eps, 2 * math.pi / nu),)),
+        initial=InitialState(*start),
+    )
+    tr = simulate(run, duration=0.02, output_step=2e-5, tolerance=1e-15)
+    x = tr.alpha - lin.equilibrium.alpha
+    design = np.column_stack([np.ones_like(tr.t), np.cos(nu * tr.t), np.sin(nu * tr.t)])
+    coef, *_ = np.linalg.lstsq(design, x, rcond=None)
+    measured = math.hypot(coef[1], coef[2])
+    assert measured == pytest.approx(eps * abs(lin.response(nu, sway.excitation)[0]), rel=1e-4)
+    assert measured == pytest.approx(sway.direct.alpha_coefficient * eps / detune, rel=5e-3)
+
+
+@pytest.mark.slow
+def test_rectified_drift_against_the_exact_solution(sway) -> None:  # type: ignore[no-untyped-def]
+    # 50 m/s² of sway at 1 Hz; the drift rate at t = 0 from slopes over 10 s and 20 s
+    # (a drift rate that changes linearly in the window extrapolates exactly). The
+    # prediction neglects O(eps^4) and terms of relative order omega_s*T ~ 4e-3.
+    sc = paper_scenario()
+    nu, eps = 2 * math.pi, 50.0
+    pred = rectified_error(sway, nu, eps)
+    lin = sway.linearisation
+    start = np.array([lin.equilibrium.alpha, lin.equilibrium.beta, 0, 0])
+    start = start + eps * lin.response(nu, sway.excitation).real
+    run = replace(
+        sc,
+        base=replace(sc.base, harmonics=(Harmonic("sway", eps, 2 * math.pi / nu),)),
+        initial=InitialState(*start),
+    )
+    step = 2 * math.pi / sway.nutation_frequency  # strobes the nutation out
+    tr = simulate(run, duration=20.0, output_step=step, tolerance=1e-15)
+    half = tr.t <= 10.0
+    for x, expected in ((tr.alpha, pred.drift[0]), (tr.beta, pred.drift[1])):
+        full = fit_drift(tr.t, x, frequency=nu, harmonics=3).slope
+        part = fit_drift(tr.t[half], x[half], frequency=nu, harmonics=3).slope
+        assert 2 * part - full == pytest.approx(expected, rel=0.02)
+
+
+def test_predicted_boundaries_for_a_chart(heave) -> None:  # type: ignore[no-untyped-def]
+    curves = predicted_boundaries(heave, [0.5, 1.0, 2.0], frequency_range=(7000.0, 8000.0))
+    assert [c.label for c in curves] == [PRINCIPAL]
+    (c,) = curves
+    widths = np.array(c.upper) - np.array(c.lower)
+    # First order: the width is proportional to the amplitude.
+    assert widths / np.array(c.amplitudes) == pytest.approx(widths[0] / 0.5, rel=1e-6)
+
+
+def test_bad_inputs(heave) -> None:  # type: ignore[no-untyped-def]
+    with pytest.raises(InputError, match="axis must be one of surge, sway, heave; got 'roll'"):
+        vibration_analysis(paper_scenario(), "roll")
+    with pytest.raises(InputError, match="frequency must be a positive number"):
+        rectified_error(heave, -1.0, 1.0)
+    with pytest.raises(InputError, match="closed"):
+        compare_with_exact(
+            heave.resonance("combination (ω[nutation] − ω[slow])"), 1.0, lambda n, e: 0.0
+        )

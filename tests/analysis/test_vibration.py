@@ -120,6 +120,18 @@ def test_the_response_term_is_needed_and_the_boundary_converges() -> None:
     assert diffs[False, 30.0] > 1e-3
 
 
+@pytest.mark.slow
+@pytest.mark.parametrize(("axis", "bound"), [("sway", 1e-4), ("surge", 3e-4)])
+def test_horizontal_excitation_growth_against_floquet(axis: str, bound: float) -> None:
+    # docs/stability.md: at 100 m/s² the growth at the centre is within 4e-5 (sway) and
+    # 1.2e-4 (surge) of the exact exponent; the bound leaves a factor 2.5.
+    sc = paper_scenario()
+    t = vibration_analysis(sc, axis).resonance(PRINCIPAL).tongue(100.0)
+    assert t is not None
+    exact = floquet(sc, axis, t.centre, 100.0).exponent
+    assert abs(t.growth_rate / exact - 1.0) < bound
+
+
 def test_direct_resonance_amplitude_against_simulation(sway) -> None:  # type: ignore[no-untyped-def]
     # At nu = omega_n + 5 rad/s the forced amplitude of alpha is eps*|y_hat_alpha| to first
     # order in eps (the next order is ~ the amplitude, 5e-6, relative), and
@@ -187,3 +199,8 @@ def test_bad_inputs(heave) -> None:  # type: ignore[no-untyped-def]
         compare_with_exact(
             heave.resonance("combination (ω[nutation] − ω[slow])"), 1.0, lambda n, e: 0.0
         )
+
+
+def test_the_second_approximation_is_refused_where_incomplete(heave) -> None:  # type: ignore[no-untyped-def]
+    with pytest.raises(InputError, match="order 2 needs the coefficients to order ε"):
+        heave.resonance(PRINCIPAL).tongue(1.0, order=2)

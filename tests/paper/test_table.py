@@ -29,3 +29,16 @@ def test_verdicts() -> None:
     row = Row("x", "(1)", "130", 62.8, None, "m/s")
     assert row.relative_difference == pytest.approx(62.8 / 130 - 1)
     assert row.to_dict()["verdict"] == "differs"
+
+
+def test_the_verdict_judges_against_the_exact_value_where_there_is_one() -> None:
+    # The printed C_alpha1 = 0 is what the homogeneous (15) gives, but the exact
+    # solution precesses: the printed number is contradicted, the method reproduces it.
+    row = Row("C_α1", "(21)", "0", 0.0, 3.9e-5, "rad/s")
+    assert row.method_verdict == "agrees"
+    assert row.verdict == "differs"
+    assert row.reference == 3.9e-5
+    # Without an exact value the recomputation is the reference, as before.
+    assert Row("x", "(1)", "7e-5", 6.7e-5, None, "").verdict == "differs within rounding"
+    # An exact value that rounds to the printed digits.
+    assert Row("x", "(1)", "580", 570.0, 580.4, "Hz").verdict == "agrees"

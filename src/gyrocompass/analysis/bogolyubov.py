@@ -242,6 +242,10 @@ class Resonance:
         The modal basis of :math:`A_0`.
     harmonics
         :math:`A_1^{(m)}(\\nu)` per unit :math:`\\varepsilon`.
+    max_order
+        The highest order of averaging the harmonics support: 2 when :math:`A_1` is the
+        whole periodic part, 1 when terms of order :math:`\\varepsilon^2` in the
+        coefficients are not included in it.
     """
 
     kind: ResonanceKind
@@ -252,6 +256,7 @@ class Resonance:
     frequency: float
     basis: ModalBasis
     harmonics: Harmonics
+    max_order: int = 2
 
     @property
     def label(self) -> str:
@@ -267,6 +272,11 @@ class Resonance:
         (``order=1``) or second (``order=2``) order in ε."""
         if order not in (1, 2):
             raise InputError(f"order must be 1 or 2; got {order}")
+        if order > self.max_order:
+            raise InputError(
+                f"order {order} needs the coefficients to order ε^{order}; this periodic "
+                f"system has them to order ε^{self.max_order} only"
+            )
         lam = self.basis.eigenvalues
         b = _modal_harmonics(self.basis, self.harmonics(nu))
         j, l, m = self.j, self.l, self.harmonic
@@ -364,6 +374,7 @@ def resonances(
     *,
     mode_names: Sequence[str] | None = None,
     max_harmonic: int = 2,
+    max_order: int = 2,
 ) -> tuple[Resonance, ...]:
     """Every resonance of :math:`\\dot x = (A_0 + \\varepsilon A_1(t))x` up to the
     harmonic ``max_harmonic``, one per pair of modal coordinates up to complex
@@ -379,6 +390,8 @@ def resonances(
         Names of the modes, highest frequency first.
     max_harmonic
         Largest :math:`m` (the paper's :math:`n`) listed.
+    max_order
+        See :attr:`Resonance.max_order`.
 
     Returns
     -------
@@ -407,7 +420,7 @@ def resonances(
                 out.append(
                     Resonance(
                         kind, (basis.labels[j], basis.labels[l]), j, l, mh,
-                        float(split / mh), basis, harmonics,
+                        float(split / mh), basis, harmonics, max_order,
                     )
                 )  # fmt: skip
     out.sort(key=lambda r: -r.frequency)

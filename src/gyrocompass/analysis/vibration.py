@@ -279,7 +279,8 @@ def vibration_analysis(
     def harmonics(nu: float) -> Mapping[int, NDArray[np.complex128]]:
         return {1: 0.5 * lin.modulation(nu, p_hat, response=response)}
 
-    res = bg.resonances(lin.a0, harmonics, mode_names=MODE_NAMES)
+    # The coefficients are kept to first order in the amplitude: the first approximation.
+    res = bg.resonances(lin.a0, harmonics, mode_names=MODE_NAMES, max_order=1)
     basis = res[0].basis
     w_n, w_s = basis.frequency(0), basis.frequency(2)
     forcing = basis.inverse[0] @ (lin.f_p @ p_hat)
@@ -322,20 +323,19 @@ def predicted_boundaries(
     amplitudes: Sequence[float],
     *,
     frequency_range: tuple[float, float] | None = None,
-    order: int = 1,
 ) -> tuple[PredictedBoundary, ...]:
-    """The averaging boundaries of every resonance at each amplitude, for overlaying on a
-    stability chart; resonances whose frequency lies outside ``frequency_range`` (rad/s)
-    or whose tongue stays closed are left out."""
+    """The first-order averaging boundaries of every resonance at each amplitude, for
+    overlaying on a stability chart; resonances whose frequency lies outside
+    ``frequency_range`` (rad/s) or whose tongue stays closed are left out."""
     out = []
     for r in analysis.resonances:
         if frequency_range is not None and not (
             frequency_range[0] <= r.frequency <= frequency_range[1]
         ):
             continue
-        if order == 1 and r.harmonic != 1:
+        if r.harmonic != 1:
             continue
-        rows = [(e, t) for e in amplitudes if (t := r.tongue(e, order)) is not None]
+        rows = [(e, t) for e in amplitudes if (t := r.tongue(e)) is not None]
         if rows:
             out.append(
                 PredictedBoundary(

@@ -49,18 +49,27 @@ def _table(rows: list[dict[str, object]]) -> str:
     return "\n".join(lines)
 
 
+def _claims(claims: list[dict[str, object]]) -> str:
+    lines = ["", "The paper's claims", "------------------"]
+    for c in claims:
+        lines.append(f"[{c['verdict']}] {c['place']}: {c['claim']}")
+        lines.append(" " * 4 + f"-> {c['note']}")
+    return "\n".join(lines)
+
+
 def run(args: argparse.Namespace) -> int:
     from gyrocompass.cli._common import note
     from gyrocompass.io import to_json
-    from gyrocompass.paper import reproduce_paper, write_report
+    from gyrocompass.paper import conclusions, reproduce_paper, write_report
 
     rep = reproduce_paper()
     rows = rep.to_list()
+    claims = conclusions(rep)
     if args.report:
-        files = write_report(rep, Path(args.report))
+        files = write_report(rep, Path(args.report), claims)
         note(f"report written to {files.markdown}")
     if args.json:
-        sys.stdout.write(to_json(rows))
+        sys.stdout.write(to_json({"rows": rows, "claims": [c.to_dict() for c in claims]}))
     else:
-        sys.stdout.write(_table(rows) + "\n")
+        sys.stdout.write(_table(rows) + "\n" + _claims([c.to_dict() for c in claims]) + "\n")
     return 0

@@ -1,14 +1,18 @@
 """The paper's numerical example: inputs, the row-by-row reproduction, the report."""
 
+from gyrocompass.paper.conclusions import Claim, Evidence, conclusions
 from gyrocompass.paper.example import paper_scenario
 from gyrocompass.paper.report import ReportFiles, write_report
 from gyrocompass.paper.reproduce import Reproduction, reproduce_paper
 from gyrocompass.paper.table import Row
 
 __all__ = [
+    "Claim",
+    "Evidence",
     "ReportFiles",
     "Reproduction",
     "Row",
+    "conclusions",
     "paper_scenario",
     "reproduce_paper",
     "write_report",

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -10,6 +11,7 @@ from gyrocompass.analysis import approximation as ap
 from gyrocompass.analysis import averaging as av
 from gyrocompass.io import atomic_write_text
 from gyrocompass.model import InitialState, Scenario
+from gyrocompass.paper.conclusions import Claim, Evidence
 from gyrocompass.paper.reproduce import NUTATION_RATE, Reproduction
 from gyrocompass.paper.table import Row
 from gyrocompass.plots import Curve, DriftCase, plot_approximations, plot_drifts
@@ -45,7 +47,26 @@ def markdown_table(rows: tuple[Row, ...] | list[Row]) -> str:
     return head + body
 
 
-def markdown(rep: Reproduction, figures: dict[str, str] | None = None) -> str:
+def claims_markdown(claims: Sequence[Claim]) -> str:
+    """The paper's claims with their evidence and verdicts, as Markdown."""
+    lines = ["## The paper's claims", ""]
+    for c in claims:
+        lines += [f"**{c.verdict}** ({c.place}): {c.claim}. {c.note}.", ""]
+        lines.append(markdown_evidence(c.evidence))
+    return "\n".join(lines)
+
+
+def markdown_evidence(evidence: Sequence[Evidence]) -> str:
+    head = "| evidence | approximate | exact | unit |\n|---|---|---|---|\n"
+    return head + "".join(
+        f"| {e.quantity} | {format_value(e.approximate)} | {format_value(e.exact)} | {e.unit} |\n"
+        for e in evidence
+    )
+
+
+def markdown(
+    rep: Reproduction, figures: dict[str, str] | None = None, claims: Sequence[Claim] = ()
+) -> str:
     """The whole report as Markdown; ``figures`` maps captions to relative PNG paths."""
     lines = [
         "# The paper's example, recomputed",
@@ -65,6 +86,8 @@ def markdown(rep: Reproduction, figures: dict[str, str] | None = None) -> str:
     bounds = [*(i for _, i in rep.sections), len(rep.rows)]
     for (title, start), end in zip(rep.sections, bounds[1:], strict=True):
         lines += [f"## {title}", "", markdown_table(rep.rows[start:end])]
+    if claims:
+        lines.append(claims_markdown(claims))
     for caption, path in (figures or {}).items():
         lines += [f"![{caption}]({path})", "", f"*{caption}*", ""]
     return "\n".join(lines) + "\n"
@@ -141,7 +164,7 @@ def _drift_figure(rep: Reproduction, path: Path) -> str:
     return path.name
 
 
-def write_report(rep: Reproduction, directory: Path) -> ReportFiles:
+def write_report(rep: Reproduction, directory: Path, claims: Sequence[Claim] = ()) -> ReportFiles:
     """Write ``report.md`` and its figures into ``directory``."""
     directory.mkdir(parents=True, exist_ok=True)
     figures = {
@@ -155,5 +178,5 @@ def write_report(rep: Reproduction, directory: Path) -> ReportFiles:
         "Measured against predicted mean drift rates": _drift_figure(rep, directory / "drift.png"),
     }
     out = directory / "report.md"
-    atomic_write_text(out, markdown(rep, figures))
+    atomic_write_text(out, markdown(rep, figures, claims))
     return ReportFiles(out, tuple(directory / p for p in figures.values()))

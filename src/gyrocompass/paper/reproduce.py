@@ -21,6 +21,7 @@ from gyrocompass.equations.paper import compare_with_paper
 from gyrocompass.model import InitialState, Scenario
 from gyrocompass.paper import example as ex
 from gyrocompass.paper.table import Row
+from gyrocompass.paper.terms import coefficient_rows_beta0, second_approximation_rows
 from gyrocompass.solvers import Trajectory, simulate
 
 #: Initial rate used to excite the nutation in the exact runs, rad/s.
@@ -560,6 +561,8 @@ def reproduce_paper(scenario: Scenario | None = None) -> Reproduction:
         ("Constants of (19)-(21), per unit initial rate", _constants_rows(sc, runs)),
         ("Averaged drift of the frames (second approximation)", _drift_rows(sc, runs)),
         ("Printed equations (6), (9)-(11) against the derived ones", _equation_rows()),
+        ("Printed (22)-(23) against the derived ones, term by term", second_approximation_rows(sc)),
+        ("Printed coefficients A1-B3 of the example at β0 ≠ 0", coefficient_rows_beta0(sc)),
     ]
     rows: list[Row] = []
     sections: list[tuple[str, int]] = []

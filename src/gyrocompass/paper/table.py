@@ -73,24 +73,27 @@ class Row:
         return None if self.printed is None else float(self.printed)
 
     @property
+    def reference(self) -> float | None:
+        """What the printed number is judged against: the exact value where there is
+        one (the paper claims the true value), otherwise the recomputed one."""
+        return self.exact if self.exact is not None else self.recomputed
+
+    @property
     def relative_difference(self) -> float | None:
         """(recomputed − printed)/|printed|, or ``None`` where either is missing."""
-        if self.paper is None or self.recomputed is None:
-            return None
-        if self.paper == 0.0:
-            return 0.0 if self.recomputed == 0.0 else math.inf
-        return (self.recomputed - self.paper) / abs(self.paper)
+        return _relative(self.recomputed, self.paper)
 
     @property
     def verdict(self) -> Verdict:
-        rel = self.relative_difference
-        if rel is None or self.printed is None or self.recomputed is None:
-            return "not printed"
-        if abs(rel) <= AGREEMENT:
-            return "agrees"
-        if within_rounding(self.recomputed, self.printed):
-            return "differs within rounding"
-        return "differs"
+        """The printed number against :attr:`reference` (the exact value where one
+        exists): a printed number that the paper's own method reproduces but the exact
+        solution contradicts *differs*."""
+        return _verdict(self.reference, self.printed)
+
+    @property
+    def method_verdict(self) -> Verdict:
+        """The printed number against the recomputation by the paper's own method."""
+        return _verdict(self.recomputed, self.printed)
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -103,5 +106,25 @@ class Row:
             "unit": self.unit,
             "relative_difference": self.relative_difference,
             "verdict": self.verdict,
+            "method_verdict": self.method_verdict,
             "note": self.note,
         }
+
+
+def _relative(value: float | None, printed: float | None) -> float | None:
+    if printed is None or value is None:
+        return None
+    if printed == 0.0:
+        return 0.0 if value == 0.0 else math.inf
+    return (value - printed) / abs(printed)
+
+
+def _verdict(value: float | None, printed: str | None) -> Verdict:
+    rel = _relative(value, None if printed is None else float(printed))
+    if rel is None or printed is None or value is None:
+        return "not printed"
+    if abs(rel) <= AGREEMENT:
+        return "agrees"
+    if within_rounding(value, printed):
+        return "differs within rounding"
+    return "differs"

@@ -1,0 +1,126 @@
+"""Rows of the reproduction table for the printed (22)–(23) term by term against the
+derived second approximation, and for the printed numerical :math:`A_1 \\dots B_3` at
+:math:`\\beta_0 \\ne 0`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import replace
+from typing import Any
+
+import sympy as sp
+
+from gyrocompass.analysis import approximation as ap
+from gyrocompass.analysis import averaging as av
+from gyrocompass.analysis import paper_formulas as pf
+from gyrocompass.model import InitialState, Scenario
+from gyrocompass.paper.table import Row
+
+#: The expansion point of the term-by-term rows: both angles non-zero, so that no term
+#: of (22)-(23) vanishes by a sine of zero.
+TERM_POINT = (0.2, 0.3)
+
+
+def _numbers(sc: Scenario) -> dict[sp.Symbol, float]:
+    cond = ap.Conditions.of(sc)
+    return dict(zip(ap.PARAMETERS, cond.values(), strict=True))
+
+
+def _monomials(
+    expr: sp.Expr, vals: dict[sp.Symbol, float], small: Sequence[sp.Symbol]
+) -> dict[Any, float]:
+    poly = sp.Poly(sp.expand(sp.sympify(expr).subs(vals)), *small)
+    return {mon: float(cf) for mon, cf in poly.as_dict().items()}
+
+
+def _monomial_name(mon: tuple[int, ...], names: Sequence[str]) -> str:
+    parts = [n if p == 1 else f"{n}²" for n, p in zip(names, mon, strict=True) if p]
+    return "·".join(parts)
+
+
+def _at_point(sc: Scenario, alpha0: float, beta0: float) -> Scenario:
+    return replace(sc, initial=InitialState(alpha0, beta0, 0.0, 0.0))
+
+
+def second_approximation_rows(sc: Scenario) -> list[Row]:
+    """The printed (22)–(23) against the derived second approximation, term by term, at
+    :data:`TERM_POINT`: the coefficient of each second-order product on the right and of
+    each second-approximation quantity on the left."""
+    point = _at_point(sc, *TERM_POINT)
+    vals = _numbers(point)
+    ex = av.second_approximation_expressions()
+    printed_coeffs = pf.printed_coefficients(point)
+    coeff_vals = {getattr(pf, f"{n}s"): getattr(printed_coeffs, n) for n in ap.COEFFICIENT_NAMES}
+    small_names = ("α1", "β1", "α̇1", "β̇1", "α̈1", "β̈1")
+    second_names = ("α2", "β2", "α̇2", "β̇2", "α̈2", "β̈2")
+    second = (pf.al2, pf.be2, pf.ald2, pf.bed2, pf.aldd2, pf.bedd2)
+    q = sp.Matrix([pf.al2, pf.be2])
+    derived_lhs = (
+        ex.mass * sp.Matrix([pf.aldd2, pf.bedd2])
+        + ex.velocity * sp.Matrix([pf.ald2, pf.bed2])
+        + ex.stiffness * q
+    )
+    rows: list[Row] = []
+    for i, eq in enumerate(("(22)", "(23)")):
+        sides = (
+            ("right side", ex.rhs[i], pf.RHS_22_23[i], ap.SMALL, small_names),
+            ("left side", derived_lhs[i], pf.LHS_22_23[i], second, second_names),
+        )
+        for side, derived, printed, small, names in sides:
+            printed_num = ap.from_paper_notation(sp.sympify(printed).subs(coeff_vals))
+            d = _monomials(derived, vals, small)
+            p = _monomials(printed_num, vals, small)
+            for mon in sorted(set(d) | set(p), reverse=True):
+                dv_, pv = d.get(mon, 0.0), p.get(mon, 0.0)
+                scale = max(abs(x) for x in (*d.values(), *p.values()))
+                if max(abs(dv_), abs(pv)) <= 1e-12 * scale:
+                    continue
+                note = (
+                    "the printed equation has no such term"
+                    if pv == 0.0
+                    else "the derived equation has no such term"
+                    if dv_ == 0.0
+                    else f"derived/printed = {dv_ / pv:.4g}"
+                )
+                rows.append(
+                    Row(
+                        f"{eq} {side}: coefficient of {_monomial_name(mon, names)}",
+                        eq,
+                        f"{pv:.6g}",
+                        dv_,
+                        None,
+                        "SI",
+                        f"at α0 = {TERM_POINT[0]}, β0 = {TERM_POINT[1]} rad: {note}",
+                    )
+                )
+    return rows
+
+
+#: The elevation of the rows of A1...B3 at beta0 != 0, rad (as in the report's figure).
+COEFFICIENT_BETA0 = 0.3
+
+
+def coefficient_rows_beta0(sc: Scenario) -> list[Row]:
+    """The printed numerical :math:`A_1 \\dots B_3` of the example at
+    :math:`\\beta_0 =` :data:`COEFFICIENT_BETA0` against the derived ones."""
+    point = _at_point(sc, 0.0, COEFFICIENT_BETA0)
+    derived = ap.first_approximation(point).coefficients
+    formula = pf.printed_coefficients(point)
+    printed = pf.printed_example_coefficients(0.0, COEFFICIENT_BETA0)
+    rows = []
+    for name in ap.COEFFICIENT_NAMES:
+        value = getattr(derived, name)
+        rows.append(
+            Row(
+                f"{name} at β0 = {COEFFICIENT_BETA0}",
+                "(16), example",
+                f"{getattr(printed, name):.3g}",
+                value,
+                None,
+                "N·m·s" if name in ("A2", "B1") else "N·m",
+                f"printed numerical formula at α0 = 0, β0 = {COEFFICIENT_BETA0} rad; the "
+                f"printed symbolic formula gives {getattr(formula, name):.3g}",
+            )
+        )
+    return rows

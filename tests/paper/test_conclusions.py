@@ -1,0 +1,121 @@
+"""The paper's claims with evidence and verdicts, and the rows for the printed (22)-(23)
+term by term and A1...B3 at beta0 != 0."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from gyrocompass.analysis import modes
+from gyrocompass.analysis._linearise import Conditions
+from gyrocompass.analysis.equilibrium import equilibrium
+from gyrocompass.equations import _generated as gen
+from gyrocompass.io import to_json
+from gyrocompass.paper import conclusions, reproduce_paper
+from gyrocompass.paper.conclusions import NOTICEABLE, Claim
+from gyrocompass.paper.example import paper_scenario
+from gyrocompass.paper.reproduce import Reproduction
+from gyrocompass.paper.terms import TERM_POINT, coefficient_rows_beta0, second_approximation_rows
+
+
+@pytest.fixture(scope="module")
+def reproduction() -> Reproduction:
+    return reproduce_paper()
+
+
+@pytest.fixture(scope="module")
+def claims(reproduction: Reproduction) -> dict[str, Claim]:
+    return {c.claim: c for c in conclusions(reproduction)}
+
+
+def claim(claims: dict[str, Claim], start: str) -> Claim:
+    return next(c for text, c in claims.items() if text.startswith(start))
+
+
+@pytest.mark.slow
+def test_every_claim_has_evidence_and_a_verdict(claims: dict[str, Claim]) -> None:
+    places = {c.place for c in claims.values()}
+    assert {"introduction", "after (21)", "after (23)", "conclusion"} <= places
+    for c in claims.values():
+        assert c.verdict in {"holds", "holds in part", "does not hold"}
+        assert c.evidence and len(c.note) > 20
+    assert '"verdict"' in to_json([c.to_dict() for c in claims.values()])
+
+
+@pytest.mark.slow
+def test_claims_judged_against_the_exact_solution(
+    reproduction: Reproduction, claims: dict[str, Claim]
+) -> None:
+    # C_alpha1 = 0 is what (15) gives, but the exact solution drifts from rest.
+    row = reproduction.row("C_α1, drift of the first approximation")
+    assert (row.method_verdict, row.verdict) == ("agrees", "differs")
+    c = claim(claims, "if the base moves")
+    assert c.verdict == "does not hold"
+    sc = paper_scenario()
+    fixed = equilibrium(replace(sc, base=replace(sc.base, speed=0.0, acceleration=(0, 0, 0))))
+    # The steady elevation moves by more than NOTICEABLE between a fixed and the moving base.
+    shift = next(e for e in c.evidence if e.quantity.startswith("steady elevation"))
+    assert shift.exact == pytest.approx(equilibrium(sc).beta - fixed.beta, rel=1e-9)
+    assert abs(shift.exact) > NOTICEABLE  # type: ignore[arg-type]
+
+
+@pytest.mark.slow
+def test_combination_frequencies_are_those_of_the_modes(claims: dict[str, Claim]) -> None:
+    c = claim(claims, "the example's combination frequencies")
+    m = modes(paper_scenario())
+    slow = next(e for e in c.evidence if e.quantity.startswith("slow root"))
+    assert slow.exact == pytest.approx(m.slow_angular_frequency, rel=1e-12)
+    assert c.verdict == "does not hold"  # 1.9e-4 rad/s, not the printed 677 rad/s
+
+
+@pytest.mark.slow
+def test_drift_claims_follow_from_the_exact_drift(claims: dict[str, Claim]) -> None:
+    c = claim(claims, "the mean drift of the outer frame")
+    exact = [e.exact for e in c.evidence]
+    assert all(x is not None for x in exact)
+    ratios = [abs(exact[0] / exact[1]), abs(exact[2] / exact[3])]  # type: ignore[operator]
+    assert c.verdict == ("holds" if min(ratios) > 10 else "holds in part")
+    c = claim(claims, "the constant part")
+    assert c.verdict == "does not hold"
+    assert c.evidence[0].approximate == 0.0  # (24) has its roots on the imaginary axis
+
+
+def second_derivative(i: int, a: int, b: int, point: tuple[float, float]) -> float:
+    """d²r_i/dy_a dy_b of the generated residuals by central differences (h = 1e-4;
+    error ~ h² r'''' relative, ~1e-8)."""
+    cond = Conditions.of(paper_scenario())
+    y0 = np.array([point[0], point[1], 0.0, 0.0, 0.0, 0.0])
+
+    def r(y: np.ndarray) -> float:
+        args = (*y, *cond.rates, 0.0, 0.0, 0.0, *cond.acceleration, cond.je, cond.h)
+        return float(gen.residuals(math, *args, cond.ml, cond.g)[i])
+
+    h = 1e-4
+    ea, eb = np.eye(6)[a] * h, np.eye(6)[b] * h
+    return (r(y0 + ea + eb) - r(y0 + ea - eb) - r(y0 - ea + eb) + r(y0 - ea - eb)) / (4 * h * h)
+
+
+def test_term_by_term_rows_against_finite_differences() -> None:
+    rows = {r.quantity: r for r in second_approximation_rows(paper_scenario())}
+    # The right side is -N2: the coefficient of y_a*y_b (a != b) is -d²r/dy_a dy_b.
+    row = rows["(22) right side: coefficient of α̇1·β̇1"]
+    expected = -second_derivative(0, 2, 3, TERM_POINT)
+    assert row.recomputed == pytest.approx(expected, rel=1e-6)
+    assert row.verdict == "differs"  # the printed sign is the opposite
+    row = rows["(23) right side: coefficient of α̇1²"]
+    assert row.recomputed == pytest.approx(-0.5 * second_derivative(1, 2, 2, TERM_POINT), rel=1e-6)
+    assert row.verdict == "agrees"
+    # The operator of (22)-(23) is that of (15): its gyroscopic terms agree with print.
+    assert rows["(22) left side: coefficient of β̇2"].verdict == "agrees"
+
+
+def test_coefficients_at_a_tilted_start() -> None:
+    rows = {r.quantity.split()[0]: r for r in coefficient_rows_beta0(paper_scenario())}
+    # A conservative system: the derived stiffness and gyroscopic matrices are symmetric
+    # and skew, A3 = B2 and A2 = B1, at any beta0.
+    assert rows["A3"].recomputed == pytest.approx(rows["B2"].recomputed, rel=1e-12)
+    assert rows["A2"].recomputed == pytest.approx(rows["B1"].recomputed, rel=1e-12)
+    assert rows["B3"].verdict == "differs"

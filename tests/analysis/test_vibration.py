@@ -141,7 +141,7 @@ def test_direct_resonance_amplitude_against_simulation(sway) -> None:  # type: i
     nu = sway.direct.frequency + detune
     lin = sway.linearisation
     start = np.array([lin.equilibrium.alpha, lin.equilibrium.beta, 0, 0])
-    start = start + eps * lin.response(nu, sway.excitation).real
+    start = start + eps * lin.response(nu, sway.excitation(nu)).real
     run = replace(
         sc,
         base=replace(sc.base, harmonics=(Harmonic("sway", eps, 2 * math.pi / nu),)),
@@ -152,7 +152,7 @@ def test_direct_resonance_amplitude_against_simulation(sway) -> None:  # type: i
     design = np.column_stack([np.ones_like(tr.t), np.cos(nu * tr.t), np.sin(nu * tr.t)])
     coef, *_ = np.linalg.lstsq(design, x, rcond=None)
     measured = math.hypot(coef[1], coef[2])
-    assert measured == pytest.approx(eps * abs(lin.response(nu, sway.excitation)[0]), rel=1e-4)
+    assert measured == pytest.approx(eps * abs(lin.response(nu, sway.excitation(nu))[0]), rel=1e-4)
     assert measured == pytest.approx(sway.direct.alpha_coefficient * eps / detune, rel=5e-3)
 
 
@@ -166,7 +166,7 @@ def test_rectified_drift_against_the_exact_solution(sway) -> None:  # type: igno
     pred = rectified_error(sway, nu, eps)
     lin = sway.linearisation
     start = np.array([lin.equilibrium.alpha, lin.equilibrium.beta, 0, 0])
-    start = start + eps * lin.response(nu, sway.excitation).real
+    start = start + eps * lin.response(nu, sway.excitation(nu)).real
     run = replace(
         sc,
         base=replace(sc.base, harmonics=(Harmonic("sway", eps, 2 * math.pi / nu),)),
@@ -191,8 +191,8 @@ def test_predicted_boundaries_for_a_chart(heave) -> None:  # type: ignore[no-unt
 
 
 def test_bad_inputs(heave) -> None:  # type: ignore[no-untyped-def]
-    with pytest.raises(InputError, match="axis must be one of surge, sway, heave; got 'roll'"):
-        vibration_analysis(paper_scenario(), "roll")
+    with pytest.raises(InputError, match="axis must be one of surge, sway, heave, roll"):
+        vibration_analysis(paper_scenario(), "twist")
     with pytest.raises(InputError, match="frequency must be a positive number"):
         rectified_error(heave, -1.0, 1.0)
     with pytest.raises(InputError, match="closed"):
@@ -204,3 +204,25 @@ def test_bad_inputs(heave) -> None:  # type: ignore[no-untyped-def]
 def test_the_second_approximation_is_refused_where_incomplete(heave) -> None:  # type: ignore[no-untyped-def]
     with pytest.raises(InputError, match="order 2 needs the coefficients to order ε"):
         heave.resonance(PRINCIPAL).tongue(1.0, order=2)
+
+
+@pytest.mark.parametrize("axis", ["roll", "pitch"])
+def test_deck_oscillation_excitation(axis: str) -> None:
+    # p_hat(nu) is fitted as a quadratic in nu from nu = 1, 2, 3: at nu = 5 it equals the
+    # first harmonic sampled directly (the quadratic is exact to first order in A; the
+    # central difference leaves ~A² = 1e-12 relative).
+    from gyrocompass.analysis.vibration import _oscillation_first_harmonic, oscillation_excitation
+
+    sc = paper_scenario()
+    p_hat = oscillation_excitation(sc, axis)
+    direct = _oscillation_first_harmonic(sc, axis, 5.0)
+    assert np.max(np.abs(p_hat(5.0) - direct)) < 1e-7 * np.max(np.abs(direct))
+    # A roll or pitch A sin(nu t) turns the deck at A nu cos(nu t) about a horizontal axis
+    # (the Earth rate's share is ~1e-4 smaller) and tilts gravity by g A in deck axes.
+    rates, accel = p_hat(5.0)[:3], p_hat(5.0)[6:]
+    assert np.linalg.norm(rates) == pytest.approx(5.0, rel=1e-3)
+    assert abs(rates[2]) < 1e-3
+    assert np.linalg.norm(accel[:2]) == pytest.approx(sc.earth.gravity, rel=1e-3)
+    # A deck oscillation is a parametric excitation too: the principal nutation tongue.
+    tongue = vibration_analysis(sc, axis).resonance(PRINCIPAL).tongue(1e-3)
+    assert tongue is not None and tongue.width > 0.0

@@ -61,7 +61,8 @@ from gyrocompass.analysis import bogolyubov as bg
 from gyrocompass.analysis._linearise import Conditions, Dual, DualMath
 from gyrocompass.analysis.equilibrium import Equilibrium, equilibrium
 from gyrocompass.equations import _generated as gen
-from gyrocompass.model import Harmonic, InputError, Scenario
+from gyrocompass.equations import system
+from gyrocompass.model import Harmonic, InputError, Oscillation, Scenario
 
 #: The base quantities the excitation moves, in the order of :func:`_derivatives`.
 BASE_QUANTITIES = ("w0x", "w0y", "w0z", "dw0x", "dw0y", "dw0z", "a0x", "a0y", "a0z")
@@ -86,7 +87,10 @@ def _jacobian() -> Callable[..., list[Any]]:
     f = sp.Matrix([y[2], y[3], acc[0], acc[1]])
     jac = f.jacobian(sp.Matrix([*y, *p]))
     namespace = {"sin": DualMath.sin, "cos": DualMath.cos, "tan": DualMath.tan}
-    return sp.lambdify((*y, *p, *const), list(jac), modules=[namespace], cse=True)  # type: ignore[no-any-return]
+    fn: Callable[..., list[Any]] = sp.lambdify(
+        (*y, *p, *const), list(jac), modules=[namespace], cse=True
+    )
+    return fn
 
 
 @dataclass(frozen=True, eq=False)
@@ -142,7 +146,8 @@ class Linearisation:
 
     def response(self, nu: float, excitation: NDArray[np.complex128]) -> NDArray[np.complex128]:
         """:math:`\\hat y = (i\\nu I - A_0)^{-1}f_p\\hat p`, per unit ε."""
-        return np.linalg.solve(1j * nu * np.eye(4) - self.a0, self.f_p @ excitation)
+        out = np.linalg.solve(1j * nu * np.eye(4) - self.a0, self.f_p @ excitation)
+        return np.asarray(out, dtype=complex)
 
     def modulation(
         self, nu: float, excitation: NDArray[np.complex128], *, response: bool = True
@@ -170,10 +175,79 @@ def harmonic_excitation(scenario: Scenario, harmonic: Harmonic) -> NDArray[np.co
     return out
 
 
-def _unit_harmonic(axis: str) -> Harmonic:
-    if axis not in ("surge", "sway", "heave"):
-        raise InputError(f"axis must be one of surge, sway, heave; got {axis!r}")
-    return Harmonic(axis, 1.0, 1.0)  # type: ignore[arg-type]
+#: The excitation :math:`\hat p(\nu)` per unit amplitude at excitation frequency ν.
+Excitation = Callable[[float], NDArray[np.complex128]]
+
+#: Amplitude (rad) of the small oscillations whose response gives :math:`\hat p` of a
+#: rolling, pitching or yawing deck: the map from angle to base quantities is smooth, and
+#: a central difference in ±this amplitude leaves an error of its square, 1e-12.
+_SMALL_ANGLE = 1e-6
+#: Samples per period for the first harmonic of an oscillation's base quantities.
+_SAMPLES = 16
+
+
+def _deck_quantities(scenario: Scenario, t: float) -> NDArray[np.float64]:
+    """The base quantities of :data:`BASE_QUANTITIES` the periodic system feeds the
+    equations at time ``t`` for a deck that only oscillates (as
+    :func:`gyrocompass.equations.system.rhs_periodic`)."""
+    base = scenario.base
+    layout = system.HarmonicLayout.of_base(base)
+    p = system.periodic_parameters(scenario)
+    n0 = len(system.PERIODIC_PARAMETERS)
+    lever = (
+        p[n0 + system.OSCILLATION_PARAMETERS * layout.n_oscillations :] if layout.lever else None
+    )
+    w, dw, a = system.deck_motion(
+        math, t, p[n0 - 2], p[n0 - 1], None, p[4:7], None, p[7:10], p[3], p[n0:], lever, layout
+    )
+    return np.array([*w, *dw, *a], dtype=float)
+
+
+def _oscillation_first_harmonic(scenario: Scenario, axis: str, nu: float) -> NDArray[np.complex128]:
+    """:math:`\\hat p` per radian of a deck oscillation :math:`A\\sin\\nu t` at ν, by the first
+    Fourier coefficient of the base quantities over one period (exact for a trigonometric
+    polynomial of degree below half the samples), differenced in ±A."""
+    period = 2.0 * math.pi / nu
+    times = np.arange(_SAMPLES) * period / _SAMPLES
+    out = np.zeros(len(BASE_QUANTITIES), dtype=complex)
+    for sign in (1.0, -1.0):
+        osc = Oscillation(axis, sign * _SMALL_ANGLE, period)  # type: ignore[arg-type]
+        sc = replace(scenario, base=replace(scenario.base, oscillations=(osc,)))
+        samples = np.array([_deck_quantities(sc, float(t)) for t in times])
+        # p(t) = p* + Re(c e^{i nu t}) + ...: c = (2/N) sum p_k e^{-i nu t_k}.
+        coeff = 2.0 / _SAMPLES * (np.exp(-1j * nu * times) @ samples)
+        out += sign * coeff
+    return np.asarray(out / (2.0 * _SMALL_ANGLE), dtype=complex)
+
+
+def oscillation_excitation(scenario: Scenario, axis: str) -> Excitation:
+    """:math:`\\hat p(\\nu)` per radian of roll, pitch or yaw of the deck,
+    :math:`A\\sin\\nu t`, with the scenario's lever arm.
+
+    To first order in the amplitude the base quantities are a polynomial of degree two in
+    ν (the attitude itself: gravity's tilt, the Earth rate turned; its rate: the deck's
+    rate; its acceleration: the rate derivative, the tangential acceleration of the lever
+    arm), so three frequencies fix it.
+    """
+    samples = [_oscillation_first_harmonic(scenario, axis, nu) for nu in (1.0, 2.0, 3.0)]
+    # Newton's divided differences through nu = 1, 2, 3.
+    c2 = 0.5 * (samples[2] - 2.0 * samples[1] + samples[0])
+    c1 = samples[1] - samples[0] - 3.0 * c2
+    c0 = samples[0] - c1 - c2
+
+    def excitation(nu: float) -> NDArray[np.complex128]:
+        return c0 + c1 * nu + c2 * nu * nu
+
+    return excitation
+
+
+def _unit_excitation(scenario: Scenario, axis: str) -> Excitation:
+    if axis in ("surge", "sway", "heave"):
+        p_hat = harmonic_excitation(scenario, Harmonic(axis, 1.0, 1.0))  # type: ignore[arg-type]
+        return lambda nu: p_hat
+    if axis in ("roll", "pitch", "yaw"):
+        return oscillation_excitation(scenario, axis)
+    raise InputError(f"axis must be one of surge, sway, heave, roll, pitch, yaw; got {axis!r}")
 
 
 @dataclass(frozen=True)
@@ -231,7 +305,7 @@ class VibrationAnalysis:
     scenario: Scenario
     axis: str
     linearisation: Linearisation
-    excitation: NDArray[np.complex128]
+    excitation: Excitation
     response: bool
     resonances: tuple[bg.Resonance, ...]
     direct: DirectResonance
@@ -262,8 +336,10 @@ def vibration_analysis(
         Instrument, Earth and steady base; any harmonics in it are left out (they are
         what is analysed).
     axis
-        ``"surge"``, ``"sway"`` or ``"heave"``: the excitation is a unit harmonic
-        acceleration along that ship axis; amplitudes ε are then in m/s².
+        ``"surge"``, ``"sway"`` or ``"heave"``: a harmonic acceleration along that ship
+        axis, amplitudes ε in m/s²; ``"roll"``, ``"pitch"`` or ``"yaw"``: a harmonic
+        oscillation of the deck about that axis (with the scenario's lever arm),
+        amplitudes in rad.
     response
         Include the periodic response in the modulation of the coefficients.
 
@@ -271,19 +347,18 @@ def vibration_analysis(
     -------
     VibrationAnalysis
     """
-    unit = _unit_harmonic(axis)
-    quiet = replace(scenario, base=replace(scenario.base, harmonics=()))
+    quiet = replace(scenario, base=replace(scenario.base, harmonics=(), oscillations=()))
+    p_hat = _unit_excitation(quiet, axis)
     lin = Linearisation.of(quiet)
-    p_hat = harmonic_excitation(quiet, unit)
 
     def harmonics(nu: float) -> Mapping[int, NDArray[np.complex128]]:
-        return {1: 0.5 * lin.modulation(nu, p_hat, response=response)}
+        return {1: 0.5 * lin.modulation(nu, p_hat(nu), response=response)}
 
     # The coefficients are kept to first order in the amplitude: the first approximation.
     res = bg.resonances(lin.a0, harmonics, mode_names=MODE_NAMES, max_order=1)
     basis = res[0].basis
     w_n, w_s = basis.frequency(0), basis.frequency(2)
-    forcing = basis.inverse[0] @ (lin.f_p @ p_hat)
+    forcing = basis.inverse[0] @ (lin.f_p @ p_hat(w_n))
     coeff = np.abs(basis.vectors[:2, 0] * forcing)
     return VibrationAnalysis(
         scenario=quiet,
@@ -393,7 +468,7 @@ def rectified_error(
         raise InputError(f"frequency must be a positive number of rad/s; got {frequency!r}")
     if not math.isfinite(amplitude):
         raise InputError(f"amplitude must be a finite number; got {amplitude!r}")
-    lin, p_hat = analysis.linearisation, analysis.excitation
+    lin, p_hat = analysis.linearisation, analysis.excitation(frequency)
     y_hat = lin.response(frequency, p_hat)
     c = (
         0.25

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -119,3 +120,12 @@ def test_coefficients_at_a_tilted_start() -> None:
     assert rows["A3"].recomputed == pytest.approx(rows["B2"].recomputed, rel=1e-12)
     assert rows["A2"].recomputed == pytest.approx(rows["B1"].recomputed, rel=1e-12)
     assert rows["B3"].verdict == "differs"
+
+
+@pytest.mark.slow
+def test_docs_table_of_claims_matches_the_verdicts(claims: dict[str, Claim]) -> None:
+    text = (Path(__file__).resolve().parents[2] / "docs" / "stability.md").read_text("utf-8")
+    section = text.split("## What the paper's claims turn out to be")[1]
+    rows = [line.split("|") for line in section.splitlines() if line.startswith("| ")]
+    verdicts = [cells[3].strip() for cells in rows[1:]]  # the header row first
+    assert verdicts == [c.verdict for c in claims.values()]

@@ -23,6 +23,12 @@ _LAZY = {
     "exact_drift": "gyrocompass.analysis.drift",
     "approximate_drift": "gyrocompass.analysis.drift",
     "DriftMeasurement": "gyrocompass.analysis.drift",
+    "resonances": "gyrocompass.analysis.bogolyubov",
+    "vibration_analysis": "gyrocompass.analysis.vibration",
+    "VibrationAnalysis": "gyrocompass.analysis.vibration",
+    "predicted_boundaries": "gyrocompass.analysis.vibration",
+    "rectified_error": "gyrocompass.analysis.vibration",
+    "compare_with_exact": "gyrocompass.analysis.vibration",
 }
 
 
@@ -40,12 +46,18 @@ __all__ = [
     "FirstApproximation",
     "Modes",
     "SecondApproximation",
+    "VibrationAnalysis",
     "approximate_drift",
     "averaged_drift",
     "closed_form",
+    "compare_with_exact",
     "equilibrium",
     "exact_drift",
     "first_approximation",
     "modes",
+    "predicted_boundaries",
+    "rectified_error",
+    "resonances",
     "second_approximation",
+    "vibration_analysis",
 ]

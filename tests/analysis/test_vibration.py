@@ -16,6 +16,7 @@ from gyrocompass.analysis._linearise import Conditions, state_matrix
 from gyrocompass.analysis.drift import fit_drift
 from gyrocompass.analysis.vibration import (
     compare_with_exact,
+    floquet_exponent,
     predicted_boundaries,
     rectified_error,
     vibration_analysis,
@@ -232,3 +233,42 @@ def test_deck_oscillation_excitation(axis: str) -> None:
     # A deck oscillation is a parametric excitation too: the principal nutation tongue.
     tongue = vibration_analysis(sc, axis).resonance(PRINCIPAL).tongue(1e-3)
     assert tongue is not None and tongue.width > 0.0
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("axis", "amplitude", "bound"), [("roll", 1e-3, 1e-4), ("pitch", 1e-3, 2e-3)]
+)
+def test_deck_oscillation_tongue_against_the_floquet_engine(
+    axis: str, amplitude: float, bound: float
+) -> None:
+    # The package's Floquet engine (heyoka variational equations of the deck's periodic
+    # system) against the averaging of the excitation sampled from the same system: the
+    # growth at the centre of the principal nutation tongue, 9.567e-8 1/s for roll and
+    # 8.17e-9 for pitch at 1 mrad (measured differences 3e-5 and 7e-4).
+    sc = paper_scenario()
+    t = vibration_analysis(sc, axis).resonance(PRINCIPAL).tongue(amplitude)
+    assert t is not None
+    exact = floquet_exponent(sc, axis)(t.centre, amplitude)
+    assert abs(t.growth_rate / exact - 1.0) < bound
+
+
+@pytest.mark.slow
+def test_combination_tongue_is_not_confirmed_by_the_floquet_engine(sway) -> None:  # type: ignore[no-untyped-def]
+    # docs/stability.md: at 0.01 m/s² of sway the exact exponent at the predicted centre
+    # of the sum combination tongue is 2.7e-9 1/s against a predicted 4.1e-7.
+    sc = paper_scenario()
+    t = sway.resonance("combination (ω[nutation] + ω[slow])").tongue(0.01)
+    assert t is not None
+    assert floquet_exponent(sc, "sway")(t.centre, 0.01) < 0.1 * t.growth_rate
+
+
+def test_predicted_curves_on_the_chart(heave, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    from gyrocompass.plots.stability import BoundaryCurve
+
+    (c,) = predicted_boundaries(heave, [1.0, 2.0], frequency_range=(7000.0, 8000.0))
+    freq, amp = c.outline()
+    assert list(amp) == [1.0, 2.0, 2.0, 1.0]
+    assert freq[1] < freq[0] < freq[3] < freq[2]  # the tongue widens with the amplitude
+    curve = BoundaryCurve(c.label, freq, amp)
+    assert curve.frequencies.shape == curve.amplitudes.shape

@@ -392,6 +392,13 @@ class PredictedBoundary:
     lower: tuple[float, ...]
     upper: tuple[float, ...]
 
+    def outline(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """(frequencies, amplitudes) along the lower edge up and the upper edge down: the
+        tongue as one curve, e.g. for ``gyrocompass.plots.BoundaryCurve``."""
+        freq = np.array([*self.lower, *reversed(self.upper)])
+        amp = np.array([*self.amplitudes, *reversed(self.amplitudes)])
+        return freq, amp
+
 
 def predicted_boundaries(
     analysis: VibrationAnalysis,
@@ -590,3 +597,14 @@ def compare_with_exact(
         exact_upper=edges[1],
         exact_growth=exact(tongue.centre, amplitude),
     )
+
+
+def floquet_exponent(scenario: Scenario, axis: str) -> ExactExponent:
+    """The exact engine for :func:`compare_with_exact`: the largest Floquet exponent of
+    :func:`gyrocompass.analysis.stability.floquet` for ``axis`` at (ν, ε)."""
+    from gyrocompass.analysis.stability import Excitation, floquet
+
+    def exact(nu: float, amplitude: float) -> float:
+        return floquet(scenario, Excitation(axis, amplitude, nu)).largest_exponent  # type: ignore[arg-type]
+
+    return exact

@@ -23,7 +23,7 @@ from gyrocompass.analysis import averaging as av
 from gyrocompass.analysis.drift import exact_drift
 from gyrocompass.analysis.equilibrium import equilibrium
 from gyrocompass.analysis.modes import modes
-from gyrocompass.analysis.vibration import ExactExponent, vibration_analysis
+from gyrocompass.analysis.vibration import floquet_exponent, vibration_analysis
 from gyrocompass.model import InitialState, Scenario
 from gyrocompass.paper.reproduce import DRIFT_RUN, NUTATION_RATE, Reproduction
 
@@ -37,6 +37,8 @@ MUCH_LARGER = 10.0
 #: Amplitude of the base vibration for the stability claims, m/s² (the paper's example
 #: acceleration).
 VIBRATION = 1.0
+#: Amplitude at which the combination tongue is checked, m/s².
+COMBINATION_CHECK = 0.01
 
 
 @dataclass(frozen=True)
@@ -344,7 +346,7 @@ def _inner_frame(sc: Scenario, rep: Reproduction) -> Claim:
     )
 
 
-def _stability(sc: Scenario, exact: ExactExponent | None) -> Claim:
+def _stability(sc: Scenario, exact: bool) -> Claim:
     evidence: list[Evidence] = []
     unstable_pred, unstable_exact = [], []
     opened: set[str] = set()
@@ -358,8 +360,8 @@ def _stability(sc: Scenario, exact: ExactExponent | None) -> Claim:
                 continue
             opened.add(r.label)
             ex = None
-            if exact is not None and r.label == "principal 2ω[nutation]":
-                ex = exact(t.centre, VIBRATION)
+            if exact and r.label == "principal 2ω[nutation]":
+                ex = floquet_exponent(sc, axis)(t.centre, VIBRATION)
                 unstable_exact.append(ex > 0.5 * t.growth_rate)
             unstable_pred.append(t.growth_rate > 0.0)
             evidence.append(
@@ -373,11 +375,39 @@ def _stability(sc: Scenario, exact: ExactExponent | None) -> Claim:
             evidence.append(
                 Evidence(f"{axis} {VIBRATION:g} m/s²: width of {r.label}", t.width, None, "rad/s")
             )
-    verdict: ClaimVerdict = (
-        "holds"
-        if (unstable_exact and all(unstable_exact)) or (not unstable_exact and any(unstable_pred))
-        else "does not hold"
-    )
+    combination_ok = None
+    if exact:
+        # The combination tongue lies next to the direct resonance, where the forced
+        # response is large: it is checked at a hundredth of the amplitude.
+        r = vibration_analysis(sc, "sway").resonance("combination (ω[nutation] + ω[slow])")
+        t = r.tongue(COMBINATION_CHECK)
+        if t is not None:
+            ex = floquet_exponent(sc, "sway")(t.centre, COMBINATION_CHECK)
+            combination_ok = ex > 0.5 * t.growth_rate
+            evidence.append(
+                Evidence(
+                    f"sway {COMBINATION_CHECK:g} m/s²: growth at the centre of {r.label}",
+                    t.growth_rate,
+                    ex,
+                    "1/s",
+                )
+            )
+    verdict: ClaimVerdict
+    if not unstable_exact:
+        verdict = "holds" if any(unstable_pred) else "does not hold"
+        checked = "not checked by the exact Floquet exponent"
+    else:
+        confirmed = [all(unstable_exact), bool(combination_ok)]
+        verdict = (
+            "holds" if all(confirmed) else "holds in part" if any(confirmed) else "does not hold"
+        )
+        checked = (
+            "the exact Floquet exponent "
+            + ("confirms" if confirmed[0] else "does not confirm")
+            + " the principal nutation tongues and "
+            + ("confirms" if confirmed[1] else "does not confirm")
+            + f" the sum combination tongue (sway, {COMBINATION_CHECK:g} m/s²)"
+        )
     return Claim(
         "conclusion",
         "the base motion can make the gyrocompass lose stability through principal and "
@@ -385,12 +415,7 @@ def _stability(sc: Scenario, exact: ExactExponent | None) -> Claim:
         tuple(evidence),
         verdict,
         f"averaging finds tongues open at 1 m/s² for {', '.join(sorted(opened))}, closed for "
-        f"{', '.join(sorted(closed - opened)) or 'none'}; "
-        + (
-            "the exact Floquet exponent confirms the principal nutation tongue"
-            if unstable_exact
-            else "no exact Floquet engine was given to confirm them"
-        ),
+        f"{', '.join(sorted(closed - opened)) or 'none'}; {checked}",
     )
 
 
@@ -422,7 +447,7 @@ def _boundaries_in_paper(sc: Scenario) -> Claim:
     )
 
 
-def conclusions(rep: Reproduction, exact: ExactExponent | None = None) -> tuple[Claim, ...]:
+def conclusions(rep: Reproduction, *, exact: bool = True) -> tuple[Claim, ...]:
     """Every claim of the paper's text, with evidence and verdict.
 
     Parameters
@@ -430,8 +455,9 @@ def conclusions(rep: Reproduction, exact: ExactExponent | None = None) -> tuple[
     rep
         The reproduction (its scenario and exact runs are reused).
     exact
-        An exact Floquet engine for the stability claim, ``(ν, ε) -> largest exponent``;
-        without one that claim rests on the averaging alone and says so.
+        Confirm the stability claim by the exact Floquet exponent
+        (:func:`gyrocompass.analysis.stability.floquet`) at the centre of each principal
+        nutation tongue; without it that claim rests on the averaging alone and says so.
     """
     sc = rep.scenario
     return (

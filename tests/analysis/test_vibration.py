@@ -263,12 +263,24 @@ def test_combination_tongue_is_not_confirmed_by_the_floquet_engine(sway) -> None
     assert floquet_exponent(sc, "sway")(t.centre, 0.01) < 0.1 * t.growth_rate
 
 
+@pytest.mark.slow
 def test_predicted_curves_on_the_chart(heave, tmp_path) -> None:  # type: ignore[no-untyped-def]
-    from gyrocompass.plots.stability import BoundaryCurve
+    from gyrocompass.analysis.stability import stability_chart
+    from gyrocompass.plots import BoundaryCurve, plot_stability_chart
 
-    (c,) = predicted_boundaries(heave, [1.0, 2.0], frequency_range=(7000.0, 8000.0))
+    (c,) = predicted_boundaries(heave, [5.0, 10.0], frequency_range=(7000.0, 8000.0))
     freq, amp = c.outline()
-    assert list(amp) == [1.0, 2.0, 2.0, 1.0]
+    assert list(amp) == [5.0, 10.0, 10.0, 5.0]
     assert freq[1] < freq[0] < freq[3] < freq[2]  # the tongue widens with the amplitude
-    curve = BoundaryCurve(c.label, freq, amp)
-    assert curve.frequencies.shape == curve.amplitudes.shape
+    # A 7 x 2 chart across the predicted tongue at 10 m/s²: the cells inside the
+    # predicted edges are unstable, those outside stable, and the curve is drawn.
+    centre = 0.5 * (freq[1] + freq[2])
+    half = 0.5 * (freq[2] - freq[1])
+    nus = centre + half * np.array([-1.6, -1.2, -0.8, 0.0, 0.8, 1.2, 1.6])
+    chart = stability_chart(paper_scenario(), "heave", nus, [5.0, 10.0], workers=1)
+    unstable = chart.largest_exponent[-1] > 1e-3 * heave.resonance(PRINCIPAL).growth_rate(
+        centre, 10.0
+    )
+    assert list(unstable) == [False, False, True, True, True, False, False]
+    out = plot_stability_chart(chart, tmp_path / "chart.png", [BoundaryCurve(c.label, freq, amp)])
+    assert out.stat().st_size > 0

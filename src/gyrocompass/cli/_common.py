@@ -190,7 +190,6 @@ class ProgressBar:
         If given, progress counts these (``"points"``) instead of simulated seconds.
     """
 
-
     def __init__(
         self,
         label: str,
@@ -201,9 +200,13 @@ class ProgressBar:
         counting: str = "",
     ) -> None:
         self.label = label
-        what = f"{{n:.0f}} of {{total:.0f}} {counting}" if counting else "t = {n:.4g} s of {total:g} s"
+        what = (
+            f"{{n:.0f}} of {{total:.0f}} {counting}" if counting else "t = {n:.4g} s of {total:g} s"
+        )
         self.format = "{desc} {percentage:5.1f}%|{bar:30}| " + what + " [{elapsed}<{remaining}]"
-        self.line = "{desc} {percentage:5.1f}%  " + what + "  [{elapsed} elapsed, {remaining} to go]"
+        self.line = (
+            "{desc} {percentage:5.1f}%  " + what + "  [{elapsed} elapsed, {remaining} to go]"
+        )
         self.stream = sys.stderr if stream is None else stream
         self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
         self.delay = delay if self.tty else quiet_for

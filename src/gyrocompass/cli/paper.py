@@ -64,7 +64,15 @@ def _table(rows: list[dict[str, object]]) -> str:
     return "\n".join(lines)
 
 
-def _report(rep: Any, directory: Path) -> list[Path]:
+def _claims(claims: list[dict[str, object]]) -> str:
+    lines = ["", "The paper's claims", "------------------"]
+    for c in claims:
+        lines.append(f"[{c['verdict']}] {c['place']}: {c['claim']}")
+        lines.append(" " * 4 + f"-> {c['note']}")
+    return "\n".join(lines)
+
+
+def _report(rep: Any, claims: Any, directory: Path) -> list[Path]:
     """Write the report into a staging directory inside ``directory``, then move every
     file into place: a report is all of one run, never part of one and part of another.
     An interruption or a write failure removes the staging directory (``directory``
@@ -74,7 +82,7 @@ def _report(rep: Any, directory: Path) -> list[Path]:
 
     staging = Path(tempfile.mkdtemp(prefix=".report-", dir=directory))
     try:
-        files = write_report(rep, staging)
+        files = write_report(rep, staging, claims)
         written = []
         # Moving is quick: a signal now waits until every file is in place.
         with signals_deferred(STOP_SIGNALS, "moving the report into place") as seen:
@@ -88,12 +96,12 @@ def _report(rep: Any, directory: Path) -> list[Path]:
         shutil.rmtree(staging, ignore_errors=True)
 
 
-def _write(rep: Any, directory: Path) -> int:
+def _write(rep: Any, claims: Any, directory: Path) -> int:
     """Write the report; a write failure is one note (exit status 1)."""
     from gyrocompass.cli._common import note
 
     try:
-        written = _report(rep, directory)
+        written = _report(rep, claims, directory)
     except OSError as exc:
         note(
             f"gyrocompass paper: the report could not be written into {directory} "
@@ -107,7 +115,7 @@ def _write(rep: Any, directory: Path) -> int:
 def run(args: argparse.Namespace) -> int:
     from gyrocompass.cli import _common
     from gyrocompass.io import to_json
-    from gyrocompass.paper import reproduce_paper
+    from gyrocompass.paper import conclusions, reproduce_paper
 
     lock = None
     if args.report:
@@ -117,8 +125,9 @@ def run(args: argparse.Namespace) -> int:
     try:
         with _common.signals_interrupt(_common.STOP_SIGNALS, abort=True):
             rep = reproduce_paper()
+            claims = conclusions(rep)
             if lock is not None:
-                code = _write(rep, Path(args.report))
+                code = _write(rep, claims, Path(args.report))
     except (KeyboardInterrupt, _common.Aborted) as exc:
         if lock is not None:
             done = "after the report was written" in str(exc)
@@ -132,7 +141,7 @@ def run(args: argparse.Namespace) -> int:
             lock.release()
     rows = rep.to_list()
     if args.json:
-        sys.stdout.write(to_json(rows))
+        sys.stdout.write(to_json({"rows": rows, "claims": [c.to_dict() for c in claims]}))
     else:
-        sys.stdout.write(_table(rows) + "\n")
+        sys.stdout.write(_table(rows) + "\n" + _claims([c.to_dict() for c in claims]) + "\n")
     return code

@@ -10,6 +10,7 @@ import numpy as np
 
 from gyrocompass.equations import System
 from gyrocompass.model import Scenario, Segment, SimulationSettings
+from gyrocompass.solvers.averaged import check_model, choose_model, simulate_averaged
 from gyrocompass.solvers.reference import ScipyStepper
 from gyrocompass.solvers.taylor import TaylorStepper
 from gyrocompass.solvers.trajectory import Status, Trajectory
@@ -36,6 +37,7 @@ def simulate(
     solver: str | None = None,
     tolerance: float | None = None,
     progress: Progress | None = None,
+    model: str = "exact",
 ) -> Trajectory:
     """Integrate the full nonlinear equations of motion over the scenario's voyage.
 
@@ -48,6 +50,11 @@ def simulate(
         ``solver`` is ``"taylor"`` (heyoka, default), ``"dop853"`` or ``"radau"`` (SciPy).
     progress
         Called as ``progress(t, t_end)`` between chunks of output samples.
+    model
+        ``"exact"`` (default), ``"averaged"`` (the nutation-averaged model,
+        :func:`~gyrocompass.solvers.averaged.simulate_averaged`) or ``"auto"`` (the
+        averaged model where :func:`~gyrocompass.solvers.averaged.choose_model`'s rule
+        holds); ``Trajectory.model`` and ``model_reason`` say which ran and why.
 
     Returns
     -------
@@ -69,6 +76,13 @@ def simulate(
         solver=base_settings.solver if solver is None else solver,
         tolerance=base_settings.tolerance if tolerance is None else tolerance,
     )
+    reason = f"{check_model(model)} model as requested"
+    if model != "exact":
+        run = replace(scenario, simulation=settings)
+        choice = choose_model(run, model)
+        if choice.model == "averaged":
+            return simulate_averaged(run, progress=progress, choice=choice)
+        reason = choice.reason
 
     t_end = settings.duration
     step = settings.step()
@@ -132,6 +146,8 @@ def simulate(
         status=status,
         message=message,
         t_reached=t_reached,
+        model="exact",
+        model_reason=reason,
     )
 
 

@@ -42,6 +42,10 @@ class Trajectory:
         ``t_reached`` kept and ``message`` saying why it stopped.
     t_reached
         The last time the integrator reached, s.
+    model, model_reason
+        ``"exact"`` (the full equations) or ``"averaged"`` (the nutation-averaged model
+        of :mod:`gyrocompass.solvers.averaged`: the guiding centre, no nutation), and
+        why that model was used.
     """
 
     t: NDArray[np.float64]
@@ -61,6 +65,8 @@ class Trajectory:
     status: Status
     message: str
     t_reached: float
+    model: Literal["exact", "averaged"] = "exact"
+    model_reason: str = "exact model as requested"
 
     @property
     def final_state(self) -> tuple[float, float, float, float]:

@@ -1,0 +1,485 @@
+"""The nutation-averaged (guiding-centre) model: the slow motion of the spin axis.
+
+The full equations are :math:`\\ddot q = f(t, q, \\dot q)` for :math:`q = (\\alpha,
+\\beta)`, with a gyroscopic part of size :math:`H/J_e` (the nutation frequency) in
+:math:`\\partial f/\\partial\\dot q`.  Their slow manifold :math:`\\dot q = u(t, q)` is
+invariant: :math:`f(t, q, u) = D_tu = \\partial_tu + (\\partial_qu)\\,u + \\dots` (the
+ship's states move too).  Since :math:`f` is quadratic in :math:`\\dot q`,
+
+.. math::
+
+    f(t, q, \\dot q) = f_0 + B_0\\dot q + Q(\\dot q, \\dot q), \\qquad
+    f_0 = f(t, q, 0), \\quad B_0 = \\partial f/\\partial\\dot q\\,|_{\\dot q = 0},
+
+and one step of Newton's method on the invariance equation from the precession rates
+:math:`u_a = -B_0^{-1}f_0` (the gyroscopic balance :math:`H\\times` rates = torques)
+gives
+
+.. math::
+
+    u = u_a + B_0^{-1}\\left[D_tu_a - f(t, q, u_a)\\right],
+
+exact up to :math:`O(\\epsilon^2)` with :math:`\\epsilon` the ratio of the slow rates
+(precession, ship's manoeuvres, harmonics) to the nutation frequency: the two terms in
+the bracket are the axial inertia of the precession (:math:`J_e\\ddot q`) and the
+quadratic inertia terms, each :math:`O(\\epsilon)` against :math:`u_a`.  The derivatives
+are taken symbolically by heyoka from the same right-hand side the exact solver
+integrates (:meth:`~gyrocompass.equations.System.rhs`), so the two models share one set
+of equations.
+
+The solution of the full equations is the guiding centre :math:`q_c` on this manifold
+plus the nutation, :math:`q = q_c + B^{-1}(\\dot q - u)` to first order (the nutation
+velocity :math:`w = \\dot q - u` turns at the nutation frequency, :math:`\\dot w \\approx
+Bw`, so its displacement is :math:`B^{-1}w`).  The model starts from the guiding centre
+of the initial state, and where a leg of the voyage begins the base acceleration jumps,
+:math:`u` jumps while :math:`(q, \\dot q)` are continuous, so the guiding centre jumps by
+:math:`B^{-1}(u^+ - u^-)`.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from functools import cache
+from typing import Any, Literal
+
+import numpy as np
+from numpy.typing import NDArray
+
+from gyrocompass.equations import System
+from gyrocompass.equations.system import HarmonicLayout
+from gyrocompass.model import InputError, Scenario, SimulationSettings
+from gyrocompass.solvers.trajectory import Status, Trajectory
+
+Progress = Callable[[float, float], None]
+ModelName = Literal["exact", "averaged"]
+MODELS = ("auto", "exact", "averaged")
+
+#: Largest ratio of the base's fastest rate to the nutation frequency for which
+#: ``auto`` takes the averaged model: its error is :math:`O(\epsilon^2)` of the slow
+#: rates (see docs/voyages.md for the measured table).
+MAX_RATE_RATIO = 1e-2
+
+#: States of the averaged model: the guiding centre's angles and the ship.
+AVERAGED_STATE = ("alpha", "beta", "latitude", "speed_over_radius", "course")
+
+
+@dataclass(frozen=True)
+class _Expressions:
+    """The averaged system as heyoka expressions (see the module notes)."""
+
+    states: list[Any]
+    rhs: list[Any]
+    rates: list[Any]
+    gyroscopic: list[Any]
+
+
+def _expressions(layout: HarmonicLayout, n_pars: int) -> _Expressions:
+    import heyoka as hy
+
+    al, be, phi, r, k = hy.make_vars(*AVERAGED_STATE)
+    # heyoka differentiates with respect to variables only: time is a variable until the
+    # end, then substituted.
+    ad, bd, clock = hy.make_vars("alpha_rate", "beta_rate", "clock")
+    p = [hy.par[i] for i in range(n_pars)]
+    full = System(False, layout).rhs(hy, clock, [al, be, ad, bd, phi, r, k], p)
+    f = [full[2], full[3]]
+    ship = [full[4], full[5], full[6]]
+    rest = {"alpha_rate": hy.expression(0.0), "beta_rate": hy.expression(0.0)}
+    f0 = hy.subs(f, rest)
+    b0 = hy.subs([hy.diff(fi, v) for fi in f for v in (ad, bd)], rest)
+    solve = _solver(b0)
+    ua = solve([-f0[0], -f0[1]])
+    flow = [ua[0], ua[1], *ship, hy.expression(1.0)]
+    args = [al, be, phi, r, k, clock]
+    dua = [hy.sum([hy.diff(ui, a) * fa for a, fa in zip(args, flow, strict=True)]) for ui in ua]
+    fa = hy.subs(f, {"alpha_rate": ua[0], "beta_rate": ua[1]})
+    corr = solve([dua[0] - fa[0], dua[1] - fa[1]])
+    u = [ua[0] + corr[0], ua[1] + corr[1]]
+    now = {"clock": hy.time}
+    rates, ship, b0 = hy.subs(u, now), hy.subs(ship, now), hy.subs(b0, now)
+    return _Expressions([al, be, phi, r, k], [*rates, *ship], rates, b0)
+
+
+def _solver(b: list[Any]) -> Callable[[list[Any]], list[Any]]:
+    """``x -> B^{-1} x`` for the 2x2 matrix ``b`` (row-major), by Cramer's rule."""
+    det = b[0] * b[3] - b[1] * b[2]
+
+    def solve(x: list[Any]) -> list[Any]:
+        return [(b[3] * x[0] - b[1] * x[1]) / det, (b[0] * x[1] - b[2] * x[0]) / det]
+
+    return solve
+
+
+@dataclass(frozen=True)
+class _Compiled:
+    integrator: Any
+    fields: Any  # cfunc: (u_alpha, u_beta, B0 row-major) from the averaged state
+
+
+@cache
+def _compiled(layout: HarmonicLayout, tolerance: float, n_pars: int) -> _Compiled:
+    """JIT-compile the averaged system and its rate/gyroscopic-matrix function (cached
+    per process).  Compact mode: the differentiated right-hand side is large, and the
+    default mode's compile time grows with it far faster than its run time falls."""
+    import heyoka as hy
+
+    ex = _expressions(layout, n_pars)
+    ta = hy.taylor_adaptive(
+        list(zip(ex.states, ex.rhs, strict=True)),
+        [0.0] * len(ex.states),
+        pars=[0.0] * n_pars,
+        tol=tolerance,
+        compact_mode=True,
+    )
+    fields = hy.cfunc(ex.rates + ex.gyroscopic, ex.states, compact_mode=True)
+    return _Compiled(ta, fields)
+
+
+class _Fields:
+    """Numeric slow rates :math:`u` and gyroscopic matrix :math:`B_0` at one point."""
+
+    def __init__(self, compiled: _Compiled) -> None:
+        self._cf = compiled.fields
+
+    def __call__(
+        self, state: NDArray[np.float64], pars: list[float], t: float
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        out = self._cf(np.asarray(state, dtype=float), pars=np.asarray(pars), time=t)
+        return np.asarray(out[:2]), np.asarray(out[2:]).reshape(2, 2)
+
+    def rates(
+        self, states: NDArray[np.float64], pars: list[float], t: NDArray[np.float64]
+    ) -> NDArray[np.float64]:
+        """:math:`u` at many points at once: ``states`` is ``(n, 5)``, the result ``(n, 2)``."""
+        n = len(t)
+        p = np.repeat(np.asarray(pars, dtype=float)[:, None], n, axis=1)
+        out = self._cf(np.ascontiguousarray(states.T), pars=p, time=np.asarray(t, dtype=float))
+        return np.asarray(out[:2]).T
+
+
+@dataclass(frozen=True)
+class ModelChoice:
+    """Which model a run uses and why.
+
+    Attributes
+    ----------
+    model
+        ``"exact"`` (the full equations, nutation resolved) or ``"averaged"``.
+    requested
+        What was asked for: ``"auto"``, ``"exact"`` or ``"averaged"``.
+    reason
+        One sentence: the rule and the numbers it was decided on.
+    valid
+        Whether the averaged model's validity rule holds for the scenario.
+    nutation_angular_frequency
+        :math:`\\omega_n = \\sqrt{\\det B_0}` at the start, rad/s.
+    fastest_rate
+        The base's fastest rate: the largest of the harmonics' angular frequencies, the
+        turn rates and the precession rate at the start, rad/s.
+    rate_ratio
+        ``fastest_rate / nutation_angular_frequency``; the rule asks for at most
+        :data:`MAX_RATE_RATIO`.
+    resolves_nutation
+        Whether the output step is shorter than half a nutation period (the samples
+        would show the nutation, which the averaged model leaves out).
+    """
+
+    model: ModelName
+    requested: str
+    reason: str
+    valid: bool
+    nutation_angular_frequency: float
+    fastest_rate: float
+    rate_ratio: float
+    resolves_nutation: bool
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "model": self.model,
+            "requested": self.requested,
+            "reason": self.reason,
+            "averaged_valid": self.valid,
+            "nutation_rad_s": self.nutation_angular_frequency,
+            "fastest_base_rate_rad_s": self.fastest_rate,
+            "rate_ratio": self.rate_ratio,
+            "max_rate_ratio": MAX_RATE_RATIO,
+            "output_resolves_nutation": self.resolves_nutation,
+        }
+
+
+def check_model(model: str) -> str:
+    """``model`` if it is one of :data:`MODELS`, else :class:`InputError`."""
+    if model not in MODELS:
+        raise InputError(f"model must be one of {', '.join(MODELS)}; got {model!r}")
+    return model
+
+
+def choose_model(scenario: Scenario, model: str = "auto") -> ModelChoice:
+    """Apply the averaged model's validity rule and pick the model for a run.
+
+    Parameters
+    ----------
+    scenario
+        The problem (its start state gives :math:`\\omega_n` and the precession rate)
+        and the run's settings (output step, solver).
+    model
+        ``"auto"``, ``"exact"`` or ``"averaged"``.  An explicit choice is honoured and
+        the rule still reported.
+
+    Raises
+    ------
+    InputError
+        For an unknown ``model``, or ``"averaged"`` with a solver other than
+        ``"taylor"`` (the averaged model is built and integrated by heyoka).
+
+    Notes
+    -----
+    The rule: the base's fastest rate :math:`\\nu` (harmonic angular frequencies, turn
+    rates, the precession rate) satisfies :math:`\\nu/\\omega_n \\le 10^{-2}` and
+    :math:`\\omega_n` is real (:math:`\\det B_0 > 0`: the spin dominates, the nutation is
+    an oscillation).  The neglected terms are of relative order
+    :math:`(\\nu/\\omega_n)^2`; the ship's harmonics themselves are followed, not
+    averaged, so their slow-mode resonances are in the model.  ``auto`` takes the
+    averaged model where the rule holds and the output step does not resolve the
+    nutation (samples closer than half a nutation period are asked for to see it).
+    """
+    check_model(model)
+    settings = scenario.simulation
+    if model == "averaged" and settings.solver != "taylor":
+        raise InputError(
+            "model 'averaged' is integrated with heyoka: simulation.solver must be taylor; "
+            f"got {settings.solver!r}"
+        )
+    step = settings.step()
+    layout = HarmonicLayout.of(scenario.base.harmonics)
+    system = System(False, layout)
+    pars = system.parameters(scenario)
+    fields = _Fields(_compiled(layout, settings.tolerance, len(pars)))
+    y0 = system.initial_state(scenario)
+    u, b = fields(_averaged_state(y0), pars, 0.0)
+    det = float(np.linalg.det(b))
+    w_n = math.sqrt(det) if det > 0.0 else 0.0
+    rates = [float(np.hypot(*u))]
+    rates += [h.angular_frequency for h in scenario.base.harmonics]
+    rates += [leg.turn_rate for leg in scenario.base.legs if leg.turn_rate is not None]
+    nu = max(rates)
+    ratio = nu / w_n if w_n > 0.0 else math.inf
+    valid = ratio <= MAX_RATE_RATIO
+    resolves = w_n > 0.0 and step < math.pi / w_n
+    if not valid:
+        why = (
+            f"the base's fastest rate {nu:.3g} rad/s is not below {MAX_RATE_RATIO:g} of the "
+            f"nutation frequency {w_n:.6g} rad/s"
+            if w_n > 0.0
+            else "the gyroscopic matrix has no oscillating nutation (det B0 <= 0)"
+        )
+    else:
+        why = (
+            f"the base's fastest rate {nu:.3g} rad/s is {ratio:.2g} of the nutation "
+            f"frequency {w_n:.6g} rad/s (rule: at most {MAX_RATE_RATIO:g})"
+        )
+    if model == "auto":
+        taylor = settings.solver == "taylor"
+        chosen: ModelName = "averaged" if valid and not resolves and taylor else "exact"
+        if valid and resolves:
+            why += f"; but the output step {step:.3g} s resolves the nutation"
+        elif valid and not taylor:
+            why += f"; but the solver {settings.solver} was asked for (averaged: taylor only)"
+        reason = f"auto chose the {chosen} model: {why}"
+    else:
+        chosen = "averaged" if model == "averaged" else "exact"
+        reason = f"{chosen} model as requested; averaged-model rule: {why}"
+    return ModelChoice(chosen, model, reason, valid, w_n, nu, ratio, resolves)
+
+
+def _averaged_state(y: list[float] | NDArray[np.float64]) -> NDArray[np.float64]:
+    """The averaged model's state (α, β, φ, v/R, K) from the 7-state voyage vector."""
+    return np.array([y[0], y[1], y[4], y[5], y[6]], dtype=float)
+
+
+def guiding_centre(
+    scenario: Scenario, state: tuple[float, float, float, float] | None = None
+) -> tuple[float, float]:
+    """The guiding centre :math:`q_c = q - B_0^{-1}(\\dot q - u)` of a full state at the
+    start of the voyage.
+
+    Parameters
+    ----------
+    scenario
+        The problem.
+    state
+        (α, β, α̇, β̇), rad and rad/s; default the scenario's initial state.
+
+    Returns
+    -------
+    tuple of float
+        :math:`(\\alpha_c, \\beta_c)`, rad, to first order in the nutation's amplitude.
+    """
+    system = System(False, HarmonicLayout.of(scenario.base.harmonics))
+    pars = system.parameters(scenario)
+    y = system.initial_state(scenario)
+    if state is not None:
+        y[:4] = list(state)
+    fields = _Fields(_compiled(system.layout, scenario.simulation.tolerance, len(pars)))
+    centre = _centre(fields, np.asarray(y, dtype=float), pars, 0.0)
+    return float(centre[0]), float(centre[1])
+
+
+def _centre(
+    fields: _Fields, y: NDArray[np.float64], pars: list[float], t: float
+) -> NDArray[np.float64]:
+    x = _averaged_state(y)
+    u, b = fields(x, pars, t)
+    x[:2] -= np.linalg.solve(b, y[2:4] - u)
+    return x
+
+
+def _output_grid(settings: SimulationSettings) -> NDArray[np.float64]:
+    step = settings.step()
+    n = int(np.floor(settings.duration / step + 1e-9)) + 1
+    grid = np.minimum(np.arange(n) * step, settings.duration)
+    return (
+        grid if grid[-1] >= settings.duration * (1 - 1e-12) else np.append(grid, settings.duration)
+    )
+
+
+def simulate_averaged(
+    scenario: Scenario,
+    *,
+    duration: float | None = None,
+    output_step: float | None = None,
+    tolerance: float | None = None,
+    progress: Progress | None = None,
+    choice: ModelChoice | None = None,
+) -> Trajectory:
+    """Integrate the nutation-averaged model over the scenario's voyage.
+
+    Parameters
+    ----------
+    scenario
+        Instrument, Earth, base motion, initial state and default settings.
+    duration, output_step, tolerance
+        Override the scenario's :class:`~gyrocompass.model.SimulationSettings`.
+    progress
+        Called as ``progress(t, t_end)`` after each leg of the voyage.
+    choice
+        How the model was chosen (default: requested explicitly).
+
+    Returns
+    -------
+    Trajectory
+        The guiding centre's angles (``alpha``, ``beta``) and its rates (``alpha_rate``,
+        ``beta_rate`` = :math:`u`), with ``model = "averaged"``.  The guiding centre
+        differs from the mean of the exact angles over one nutation period by the
+        neglected :math:`O(\\epsilon^2)` terms; the nutation itself is left out.
+
+    Notes
+    -----
+    See the module notes: the start is the guiding centre of the initial state, and
+    the guiding centre jumps by :math:`B_0^{-1}(u^+ - u^-)` where a leg begins.
+    """
+    base = scenario.simulation
+    settings = SimulationSettings(  # validates the overrides before any work
+        duration=base.duration if duration is None else duration,
+        output_step=base.output_step if output_step is None else output_step,
+        solver="taylor",
+        tolerance=base.tolerance if tolerance is None else tolerance,
+    )
+    scenario = replace(scenario, simulation=settings)
+    if choice is None:
+        choice = choose_model(scenario, "averaged")
+    t_end = settings.duration
+    grid = _output_grid(settings)
+    layout = HarmonicLayout.of(scenario.base.harmonics)
+    system = System(False, layout)
+    n_pars = system.n_parameters(scenario)
+    start = time.perf_counter()
+    compiled = _compiled(layout, settings.tolerance, n_pars)
+    ta = copy.deepcopy(compiled.integrator)
+    fields = _Fields(compiled)
+    setup = time.perf_counter() - start
+
+    plan = [
+        (seg, system.parameters(scenario, seg.speed_rate, seg.course_rate))
+        for seg in scenario.base.segments(t_end)
+    ]
+    chunks: list[NDArray[np.float64]] = []
+    status: Status = "completed"
+    message = "completed"
+    steps = 0
+    start = time.perf_counter()
+    try:
+        ta.time = 0.0
+        ta.state[:] = _centre(fields, np.asarray(system.initial_state(scenario)), plan[0][1], 0.0)
+        previous = plan[0][1]
+        for k, (seg, pars) in enumerate(plan):
+            if k:  # the base acceleration jumps: so does the guiding centre
+                x = np.array(ta.state)
+                u_before, _ = fields(x, previous, seg.start)
+                u_after, b = fields(x, pars, seg.start)
+                ta.state[0:2] = x[:2] + np.linalg.solve(b, u_after - u_before)
+            ta.pars[:] = pars
+            previous = pars
+            last = k == len(plan) - 1
+            pts = grid[(grid >= seg.start) & ((grid <= seg.end) if last else (grid < seg.end))]
+            if len(pts):
+                if pts[0] > ta.time:
+                    res = ta.propagate_until(float(pts[0]))
+                    steps += int(res[3])
+                    _check(res[0], ta)
+                res = ta.propagate_grid(pts)
+                steps += int(res[3])
+                _check(res[0], ta)
+                out = np.asarray(res[-1])
+                chunks.append(np.column_stack([out, fields.rates(out, pars, pts)]))
+            res = ta.propagate_until(seg.end)
+            steps += int(res[3])
+            _check(res[0], ta)
+            if progress is not None:
+                progress(float(ta.time), t_end)
+    except KeyboardInterrupt:
+        status, message = "interrupted", "interrupted by the user"
+    except _AveragedError as exc:
+        status, message = "failed", str(exc)
+    wall = time.perf_counter() - start
+    data = np.concatenate(chunks) if chunks else np.empty((0, 7))
+    t = np.asarray(grid[: len(data)], dtype=np.float64)
+    t_reached = float(ta.time) if math.isfinite(ta.time) else (float(t[-1]) if len(t) else 0.0)
+    if status != "completed":
+        message = f"{message}; stopped at t = {t_reached:.9g} s of {t_end:g} s"
+    return Trajectory(
+        t=t,
+        alpha=np.ascontiguousarray(data[:, 0]),
+        beta=np.ascontiguousarray(data[:, 1]),
+        alpha_rate=np.ascontiguousarray(data[:, 5]),
+        beta_rate=np.ascontiguousarray(data[:, 6]),
+        latitude=np.ascontiguousarray(data[:, 2]),
+        speed=data[:, 3] * scenario.earth.radius,
+        course=np.ascontiguousarray(data[:, 4]),
+        scenario=scenario,
+        solver="taylor",
+        tolerance=settings.tolerance,
+        steps=steps,
+        wall_time=wall,
+        setup_time=setup,
+        status=status,
+        message=message,
+        t_reached=t_reached,
+        model="averaged",
+        model_reason=choice.reason,
+    )
+
+
+def _check(outcome: Any, ta: Any) -> None:
+    import heyoka as hy
+
+    if outcome != hy.taylor_outcome.time_limit:
+        raise _AveragedError(f"heyoka stopped with outcome {outcome} at t = {ta.time:.9g} s")
+
+
+class _AveragedError(RuntimeError):
+    pass

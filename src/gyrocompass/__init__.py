@@ -19,7 +19,7 @@ from gyrocompass.model import (
     Scenario,
     SimulationSettings,
 )
-from gyrocompass.solvers import Trajectory, simulate
+from gyrocompass.solvers import ModelChoice, Trajectory, choose_model, simulate, simulate_averaged
 
 __version__ = _version("gyrocompass")
 
@@ -32,6 +32,7 @@ __all__ = [
     "InitialState",
     "InputError",
     "Leg",
+    "ModelChoice",
     "Modes",
     "Rotor",
     "Scenario",
@@ -39,7 +40,9 @@ __all__ = [
     "Trajectory",
     "__version__",
     "base_kinematics",
+    "choose_model",
     "equilibrium",
     "modes",
     "simulate",
+    "simulate_averaged",
 ]

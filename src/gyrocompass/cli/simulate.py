@@ -43,6 +43,13 @@ def register(subparsers: Any) -> None:
     parser.add_argument(
         "--tolerance", type=float, metavar="X", help="override simulation.tolerance, e.g. 1e-14"
     )
+    parser.add_argument(
+        "--model",
+        metavar="NAME",
+        default="exact",
+        help="exact (default: the full equations, nutation resolved), averaged (the "
+        "nutation-averaged model, docs/voyages.md) or auto (averaged where its rule holds)",
+    )
     parser.add_argument("--no-plots", action="store_true", help="do not draw trajectory.png")
     parser.set_defaults(handler=run)
 
@@ -63,8 +70,9 @@ def _human_summary(summary: dict[str, Any], files: dict[str, str]) -> str:
     s = summary
     lines = [
         f"{s['name']}: {s['status']}, t = {s['t_reached_s']:.6g} s of {s['t_end_s']:g} s "
-        f"({s['solver']}, tolerance {s['tolerance']:g}, {s['steps']} steps, "
+        f"({s['model']} model, {s['solver']}, tolerance {s['tolerance']:g}, {s['steps']} steps, "
         f"{s['wall_time_s']:.3g} s wall, {s['n_samples']} samples)",
+        f"  {s['model_reason']}",
     ]
     if s["final_state"] is not None:
         alpha, beta, alpha_rate, beta_rate = s["final_state"]
@@ -114,6 +122,10 @@ def run(args: argparse.Namespace) -> int:
         "tolerance": args.tolerance,
     }
     _check_overrides(scenario.simulation, overrides)
+    if args.model not in gyrocompass.solvers.MODELS:
+        raise gyrocompass.InputError(
+            f"--model must be one of {', '.join(gyrocompass.solvers.MODELS)}; got {args.model!r}"
+        )
     out = Path(args.out) if args.out else _common.output_dir(scenario.name)
     try:
         out.mkdir(parents=True, exist_ok=True)
@@ -123,7 +135,9 @@ def run(args: argparse.Namespace) -> int:
         ) from None
 
     with _common.ProgressBar(f"simulate {scenario.name}") as progress:
-        trajectory = gyrocompass.simulate(scenario, progress=progress, **overrides)
+        trajectory = gyrocompass.simulate(
+            scenario, progress=progress, model=args.model, **overrides
+        )
 
     summary = io.trajectory_summary(trajectory)
     files = {"csv": str(out / CSV_NAME), "summary": str(out / SUMMARY_NAME)}

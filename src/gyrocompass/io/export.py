@@ -75,6 +75,7 @@ def trajectory_summary(trajectory: Trajectory) -> dict[str, Any]:
     ``message``, ``t_end_s`` (the end time asked for), ``t_reached_s`` (the time the
     integrator reached), ``final_time_s`` and ``final_state`` = [α, β, α̇, β̇] (rad,
     rad/s) at the last sample (both None if there is none), ``state_order``,
+    ``model`` (``"exact"`` or ``"averaged"``) and ``model_reason`` (why),
     ``solver``, ``tolerance``, ``steps``, ``wall_time_s``, ``setup_time_s``,
     ``n_samples``, ``output_step_s``, ``max_abs_alpha_rad``, ``max_abs_beta_rad`` and
     ``inputs`` (:func:`~gyrocompass.io.scenario_to_dict`).  Non-finite numbers become
@@ -92,6 +93,8 @@ def trajectory_summary(trajectory: Trajectory) -> dict[str, Any]:
         "final_time_s": float(tr.t[-1]) if has_samples else None,
         "final_state": [_finite_or_none(x) for x in tr.final_state] if has_samples else None,
         "state_order": list(STATE_ORDER),
+        "model": tr.model,
+        "model_reason": tr.model_reason,
         "solver": tr.solver,
         "tolerance": float(tr.tolerance),
         "steps": int(tr.steps),

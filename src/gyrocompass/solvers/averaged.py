@@ -47,11 +47,12 @@ from functools import cache
 from typing import Any, Literal
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from gyrocompass.equations import System
 from gyrocompass.equations.system import HarmonicLayout
 from gyrocompass.model import InputError, Scenario, SimulationSettings
+from gyrocompass.solvers._grid import output_grid
 from gyrocompass.solvers.trajectory import Status, Trajectory
 
 Progress = Callable[[float, float], None]
@@ -338,15 +339,6 @@ def _centre(
     return x
 
 
-def _output_grid(settings: SimulationSettings) -> NDArray[np.float64]:
-    step = settings.step()
-    n = int(np.floor(settings.duration / step + 1e-9)) + 1
-    grid = np.minimum(np.arange(n) * step, settings.duration)
-    return (
-        grid if grid[-1] >= settings.duration * (1 - 1e-12) else np.append(grid, settings.duration)
-    )
-
-
 def simulate_averaged(
     scenario: Scenario,
     *,
@@ -355,6 +347,7 @@ def simulate_averaged(
     tolerance: float | None = None,
     progress: Progress | None = None,
     choice: ModelChoice | None = None,
+    times: ArrayLike | None = None,
 ) -> Trajectory:
     """Integrate the nutation-averaged model over the scenario's voyage.
 
@@ -368,6 +361,9 @@ def simulate_averaged(
         Called as ``progress(t, t_end)`` after each leg of the voyage.
     choice
         How the model was chosen (default: requested explicitly).
+    times
+        Sample at these times instead of every output step (as
+        :func:`~gyrocompass.solvers.simulate`).
 
     Returns
     -------
@@ -393,7 +389,7 @@ def simulate_averaged(
     if choice is None:
         choice = choose_model(scenario, "averaged")
     t_end = settings.duration
-    grid = _output_grid(settings)
+    grid = output_grid(settings, times)
     layout = HarmonicLayout.of(scenario.base.harmonics)
     system = System(False, layout)
     n_pars = system.n_parameters(scenario)

@@ -7,9 +7,11 @@ from collections.abc import Callable
 from dataclasses import replace
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from gyrocompass.equations import System
 from gyrocompass.model import Scenario, Segment, SimulationSettings
+from gyrocompass.solvers._grid import output_grid
 from gyrocompass.solvers.averaged import check_model, choose_model, simulate_averaged
 from gyrocompass.solvers.reference import ScipyStepper
 from gyrocompass.solvers.taylor import TaylorStepper
@@ -38,6 +40,7 @@ def simulate(
     tolerance: float | None = None,
     progress: Progress | None = None,
     model: str = "exact",
+    times: ArrayLike | None = None,
 ) -> Trajectory:
     """Integrate the full nonlinear equations of motion over the scenario's voyage.
 
@@ -55,6 +58,9 @@ def simulate(
         :func:`~gyrocompass.solvers.averaged.simulate_averaged`) or ``"auto"`` (the
         averaged model where :func:`~gyrocompass.solvers.averaged.choose_model`'s rule
         holds); ``Trajectory.model`` and ``model_reason`` say which ran and why.
+    times
+        Sample at these times (increasing, within the duration) instead of every
+        output step: a long run can sample short windows far apart.
 
     Returns
     -------
@@ -77,20 +83,15 @@ def simulate(
         tolerance=base_settings.tolerance if tolerance is None else tolerance,
     )
     reason = f"{check_model(model)} model as requested"
+    grid = output_grid(settings, times)
     if model != "exact":
         run = replace(scenario, simulation=settings)
         choice = choose_model(run, model)
         if choice.model == "averaged":
-            return simulate_averaged(run, progress=progress, choice=choice)
+            return simulate_averaged(run, times=times, progress=progress, choice=choice)
         reason = choice.reason
 
     t_end = settings.duration
-    step = settings.step()
-    n = int(np.floor(t_end / step + 1e-9)) + 1
-    # Clamp: n*step can round above the duration, and the last sample must be kept.
-    grid = np.minimum(np.arange(n) * step, t_end)
-    if grid[-1] < t_end - 1e-12 * t_end:
-        grid = np.append(grid, t_end)
     segments = scenario.base.segments(t_end)
 
     system = System.of(scenario)

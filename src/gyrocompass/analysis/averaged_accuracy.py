@@ -10,7 +10,9 @@ angles over one nutation period :math:`T_n = 2\\pi/\\omega_n`, taken as the mean
     t_c = t_0 + \\frac{N-1}{2N}T_n,
 
 which is exact for the nutation and its harmonics below :math:`N/2` and, for the slow
-part, equals its value at the centroid :math:`t_c` up to :math:`T_n^2\\ddot q/24`.
+part, equals its value at the centroid :math:`t_c` up to :math:`T_n^2\\ddot q/24`.  That
+last term is a property of the mean, not of either model, so the averaged model is put
+through the same mean on the same samples before the two are compared.
 :math:`\\omega_n` is the nutation frequency of :func:`~gyrocompass.analysis.modes` at
 the start; it moves with the base rates by a relative :math:`\\sim 2P/\\omega_n`
 (:math:`10^{-8}` for a ship), which leaves a part :math:`\\pi\\,\\delta T_n/T_n` of the
@@ -46,7 +48,7 @@ class AveragedComparison:
     exact_alpha, exact_beta
         The exact solution's nutation means there, rad.
     averaged_alpha, averaged_beta
-        The averaged model there, rad.
+        The averaged model's mean over the same samples, rad.
     nutation_period
         :math:`T_n`, s.
     samples_per_period
@@ -93,6 +95,12 @@ class AveragedComparison:
             "exact_status": self.exact.status,
             "averaged_status": self.averaged.status,
         }
+
+
+def _window_means(trajectory: Trajectory, windows: int, n: int) -> NDArray[np.float64]:
+    """(α, β) averaged over each window of ``n`` consecutive samples, ``(windows, 2)``."""
+    q = np.column_stack([trajectory.alpha, trajectory.beta])[: windows * n]
+    return q.reshape(windows, n, 2).mean(axis=1)
 
 
 def window_starts(duration: float, windows: int, period: float) -> NDArray[np.float64]:
@@ -144,23 +152,18 @@ def compare_averaged(
     starts = window_starts(duration, windows, period)
     grid = (starts[:, None] + np.arange(n)[None, :] * (period / n)).ravel()
     exact = simulate(scenario, duration=duration, tolerance=tolerance, times=grid)
-    done = len(exact.t) // n
-    means = np.column_stack([exact.alpha, exact.beta])[: done * n].reshape(done, n, 2).mean(axis=1)
-    centres = starts[:done] + (n - 1) / (2 * n) * period
     averaged = simulate(
-        scenario,
-        duration=duration,
-        tolerance=tolerance,
-        model="averaged",
-        times=centres if done else None,
+        scenario, duration=duration, tolerance=tolerance, model="averaged", times=grid
     )
-    k = min(done, len(averaged.t))
+    k = min(len(exact.t), len(averaged.t)) // n
+    centres = starts[:k] + (n - 1) / (2 * n) * period
+    exact_mean, averaged_mean = (_window_means(tr, k, n) for tr in (exact, averaged))
     return AveragedComparison(
-        t=centres[:k],
-        exact_alpha=means[:k, 0],
-        exact_beta=means[:k, 1],
-        averaged_alpha=averaged.alpha[:k],
-        averaged_beta=averaged.beta[:k],
+        t=centres,
+        exact_alpha=exact_mean[:, 0],
+        exact_beta=exact_mean[:, 1],
+        averaged_alpha=averaged_mean[:, 0],
+        averaged_beta=averaged_mean[:, 1],
         nutation_period=period,
         samples_per_period=n,
         exact=exact,

@@ -115,36 +115,42 @@ def _solver(b: list[Any]) -> Callable[[list[Any]], list[Any]]:
     return solve
 
 
-@dataclass(frozen=True)
-class _Compiled:
-    integrator: Any
-    fields: Any  # cfunc: (u_alpha, u_beta, B0 row-major) from the averaged state
+@cache
+def _expressions_cached(layout: HarmonicLayout, n_pars: int) -> _Expressions:
+    return _expressions(layout, n_pars)
 
 
 @cache
-def _compiled(layout: HarmonicLayout, tolerance: float, n_pars: int) -> _Compiled:
-    """JIT-compile the averaged system and its rate/gyroscopic-matrix function (cached
-    per process).  Compact mode: the differentiated right-hand side is large, and the
-    default mode's compile time grows with it far faster than its run time falls."""
+def _integrator(layout: HarmonicLayout, tolerance: float, n_pars: int) -> Any:
+    """JIT-compile the averaged system (cached per process).  Compact mode: the
+    differentiated right-hand side is large, and the default mode's compile time grows
+    with it far faster than its run time falls."""
     import heyoka as hy
 
-    ex = _expressions(layout, n_pars)
-    ta = hy.taylor_adaptive(
+    ex = _expressions_cached(layout, n_pars)
+    return hy.taylor_adaptive(
         list(zip(ex.states, ex.rhs, strict=True)),
         [0.0] * len(ex.states),
         pars=[0.0] * n_pars,
         tol=tolerance,
         compact_mode=True,
     )
-    fields = hy.cfunc(ex.rates + ex.gyroscopic, ex.states, compact_mode=True)
-    return _Compiled(ta, fields)
+
+
+@cache
+def _fields_function(layout: HarmonicLayout, n_pars: int) -> Any:
+    """Compiled (u_alpha, u_beta, B0 row-major) of the averaged state (cached)."""
+    import heyoka as hy
+
+    ex = _expressions_cached(layout, n_pars)
+    return hy.cfunc(ex.rates + ex.gyroscopic, ex.states, compact_mode=True)
 
 
 class _Fields:
     """Numeric slow rates :math:`u` and gyroscopic matrix :math:`B_0` at one point."""
 
-    def __init__(self, compiled: _Compiled) -> None:
-        self._cf = compiled.fields
+    def __init__(self, layout: HarmonicLayout, n_pars: int) -> None:
+        self._cf = _fields_function(layout, n_pars)
 
     def __call__(
         self, state: NDArray[np.float64], pars: list[float], t: float
@@ -259,7 +265,7 @@ def choose_model(scenario: Scenario, model: str = "auto") -> ModelChoice:
     layout = HarmonicLayout.of(scenario.base.harmonics)
     system = System(False, layout)
     pars = system.parameters(scenario)
-    fields = _Fields(_compiled(layout, settings.tolerance, len(pars)))
+    fields = _Fields(layout, len(pars))
     y0 = system.initial_state(scenario)
     u, b = fields(_averaged_state(y0), pars, 0.0)
     det = float(np.linalg.det(b))
@@ -325,7 +331,7 @@ def guiding_centre(
     y = system.initial_state(scenario)
     if state is not None:
         y[:4] = list(state)
-    fields = _Fields(_compiled(system.layout, scenario.simulation.tolerance, len(pars)))
+    fields = _Fields(system.layout, len(pars))
     centre = _centre(fields, np.asarray(y, dtype=float), pars, 0.0)
     return float(centre[0]), float(centre[1])
 
@@ -394,9 +400,8 @@ def simulate_averaged(
     system = System(False, layout)
     n_pars = system.n_parameters(scenario)
     start = time.perf_counter()
-    compiled = _compiled(layout, settings.tolerance, n_pars)
-    ta = copy.deepcopy(compiled.integrator)
-    fields = _Fields(compiled)
+    ta = copy.deepcopy(_integrator(layout, settings.tolerance, n_pars))
+    fields = _Fields(layout, n_pars)
     setup = time.perf_counter() - start
 
     plan = [

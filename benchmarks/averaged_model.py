@@ -5,6 +5,7 @@ Run from the repository root::
     python benchmarks/averaged_model.py                  # exact run over 1 h, a few minutes
     python benchmarks/averaged_model.py --exact-hours 24 # the whole day exactly (long)
     python benchmarks/averaged_model.py --quick          # 10 min exact, no manoeuvre table
+    python benchmarks/averaged_model.py --no-manoeuvres  # tables 1 and 2 only
 
 The problem is the paper's example (steel cylinder r = 3 cm, h = 2 cm, 0.46 kg,
 20000 rpm, l = 0.1 mm, φ = 60°, a = (1, 1, 0) m/s², the paper's Earth, no Coriolis
@@ -110,7 +111,8 @@ def _median_time(scenario: Scenario, duration: float, repeats: int) -> tuple[flo
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--exact-hours", type=float, default=1.0)
-    parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--quick", action="store_true", help="10 min exact, no table 3")
+    parser.add_argument("--no-manoeuvres", action="store_true", help="leave out table 3")
     args = parser.parse_args()
     exact_span = 600.0 if args.quick else args.exact_hours * 3600.0
     s = voyage()
@@ -166,7 +168,7 @@ def main() -> None:
         f"{'' if measured else ' where measured; the day was not run exactly'})\n"
     )
 
-    if args.quick:
+    if args.quick or args.no_manoeuvres:
         return
     print("## 3. Accuracy against manoeuvre (10 min each)\n")
     print("| manoeuvre | max abs d_alpha, rad | max abs d_beta, rad | exact, s | averaged, s |")

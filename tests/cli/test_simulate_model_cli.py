@@ -44,7 +44,6 @@ def test_bad_model_is_one_line_before_any_work(
     out, err = capsys.readouterr()
     assert code == 2 and out == ""
     assert err == (
-        "gyrocompass simulate: error: --model must be one of auto, exact, averaged; "
-        "got 'fast'\n"
+        "gyrocompass simulate: error: --model must be one of auto, exact, averaged; got 'fast'\n"
     )
     assert not out_dir.exists()

@@ -12,6 +12,7 @@ import pytest
 from gyrocompass import Harmonic, InitialState, InputError, Leg, Scenario, simulate
 from gyrocompass.analysis.averaged_accuracy import compare_averaged
 from gyrocompass.equations import System
+from gyrocompass.model import Oscillation
 from gyrocompass.paper.example import KMH, paper_scenario
 from gyrocompass.solvers import MODELS, choose_model, guiding_centre
 
@@ -171,3 +172,21 @@ def test_times_are_checked_before_any_work() -> None:
         simulate(paper_scenario(), times=[0.0, 2.0])
     with pytest.raises(InputError, match="times must increase strictly"):
         simulate(paper_scenario(), model="averaged", times=[0.5, 0.1])
+
+
+def test_rolling_and_pitching_deck() -> None:
+    # The deck's roll and pitch turn the frame of alpha and beta: a forced response of
+    # 0.04 rad.  The model's neglected terms are O(eps^2) of it, eps = 2 pi / (T omega_n)
+    # = 2.5e-4 for the faster (7 s) oscillation: 2.4e-9 rad; the bound allows 4 times
+    # that.  Without the first-order correction the error would be O(eps), 1e-5 rad.
+    roll = Oscillation("roll", math.radians(5.0), 10.0)
+    pitch = Oscillation("pitch", math.radians(2.0), 7.0, 0.3)
+    s = with_base(paper_scenario(), oscillations=(roll, pitch))
+    c = compare_averaged(s, 30.0, windows=6)
+    response = max(np.max(np.abs(c.exact_alpha)), np.max(np.abs(c.exact_beta)))
+    assert response > 0.01
+    eps = 2 * math.pi / 7.0 / c.averaged.scenario.instrument.angular_momentum
+    eps *= c.averaged.scenario.instrument.equatorial_inertia
+    bound = 4 * eps**2 * response
+    assert c.max_abs_dalpha < bound
+    assert c.max_abs_dbeta < bound

@@ -94,6 +94,8 @@ def _expressions(layout: HarmonicLayout, n_pars: int) -> _Expressions:
     b0 = hy.subs([hy.diff(fi, v) for fi in f for v in (ad, bd)], rest)
     solve = _solver(b0)
     ua = solve([-f0[0], -f0[1]])
+    # One Newton step on the invariance equation (see the module notes); a second one
+    # gains a factor eps but costs 4x the run time and 10x the compile time.
     flow = [ua[0], ua[1], *ship, hy.expression(1.0)]
     args = [al, be, phi, r, k, clock]
     dua = [hy.sum([hy.diff(ui, a) * fa for a, fa in zip(args, flow, strict=True)]) for ui in ua]
@@ -185,8 +187,9 @@ class ModelChoice:
     nutation_angular_frequency
         :math:`\\omega_n = \\sqrt{\\det B_0}` at the start, rad/s.
     fastest_rate
-        The base's fastest rate: the largest of the harmonics' angular frequencies, the
-        turn rates and the precession rate at the start, rad/s.
+        The base's fastest rate: the largest of the angular frequencies of the harmonics
+        and of the deck's roll, pitch and yaw, the turn rates and the precession rate at
+        the start, rad/s.
     rate_ratio
         ``fastest_rate / nutation_angular_frequency``; the rule asks for at most
         :data:`MAX_RATE_RATIO`.
@@ -245,13 +248,17 @@ def choose_model(scenario: Scenario, model: str = "auto") -> ModelChoice:
 
     Notes
     -----
-    The rule: the base's fastest rate :math:`\\nu` (harmonic angular frequencies, turn
-    rates, the precession rate) satisfies :math:`\\nu/\\omega_n \\le 10^{-2}` and
-    :math:`\\omega_n` is real (:math:`\\det B_0 > 0`: the spin dominates, the nutation is
-    an oscillation).  The neglected terms are of relative order
-    :math:`(\\nu/\\omega_n)^2`; the ship's harmonics themselves are followed, not
-    averaged, so their slow-mode resonances are in the model.  ``auto`` takes the
-    averaged model where the rule holds and the output step does not resolve the
+    The rule: the base's fastest rate :math:`\\nu` (angular frequencies of the harmonics
+    and of the deck's oscillations, turn rates, the precession rate) satisfies
+    :math:`\\nu/\\omega_n \\le 10^{-2}` and :math:`\\omega_n` is real
+    (:math:`\\det B_0 > 0`: the spin dominates, the nutation is an oscillation).
+    The neglected terms are of relative order :math:`(\\nu/\\omega_n)^2` (measured:
+    the error of a forced oscillation is that fraction of its amplitude, see
+    docs/voyages.md); the ship's harmonics themselves are followed, not averaged, so the
+    slow mode's resonances with them are in the model.  The resonances of the nutation
+    with the base (at :math:`\\nu \\approx \\omega_n`, :math:`2\\omega_n`,
+    :math:`\\omega_n \\pm \\omega_s`) all lie far above the rule's bound.  ``auto``
+    takes the averaged model where the rule holds and the output step does not resolve the
     nutation (samples closer than half a nutation period are asked for to see it).
     """
     check_model(model)
@@ -262,7 +269,7 @@ def choose_model(scenario: Scenario, model: str = "auto") -> ModelChoice:
             f"got {settings.solver!r}"
         )
     step = settings.step()
-    layout = HarmonicLayout.of(scenario.base.harmonics)
+    layout = HarmonicLayout.of_base(scenario.base)
     system = System(False, layout)
     pars = system.parameters(scenario)
     fields = _Fields(layout, len(pars))
@@ -272,6 +279,7 @@ def choose_model(scenario: Scenario, model: str = "auto") -> ModelChoice:
     w_n = math.sqrt(det) if det > 0.0 else 0.0
     rates = [float(np.hypot(*u))]
     rates += [h.angular_frequency for h in scenario.base.harmonics]
+    rates += [o.angular_frequency for o in scenario.base.oscillations]
     rates += [leg.turn_rate for leg in scenario.base.legs if leg.turn_rate is not None]
     nu = max(rates)
     ratio = nu / w_n if w_n > 0.0 else math.inf
@@ -326,7 +334,7 @@ def guiding_centre(
     tuple of float
         :math:`(\\alpha_c, \\beta_c)`, rad, to first order in the nutation's amplitude.
     """
-    system = System(False, HarmonicLayout.of(scenario.base.harmonics))
+    system = System(False, HarmonicLayout.of_base(scenario.base))
     pars = system.parameters(scenario)
     y = system.initial_state(scenario)
     if state is not None:
@@ -396,7 +404,7 @@ def simulate_averaged(
         choice = choose_model(scenario, "averaged")
     t_end = settings.duration
     grid = output_grid(settings, times)
-    layout = HarmonicLayout.of(scenario.base.harmonics)
+    layout = HarmonicLayout.of_base(scenario.base)
     system = System(False, layout)
     n_pars = system.n_parameters(scenario)
     start = time.perf_counter()

@@ -28,6 +28,9 @@ Tables
    solution's nutation mean up to each duration.
 3. Accuracy against manoeuvre (not with --quick): turns, a speed change, harmonic heave,
    surge and sway at ship periods, a start with the nutation excited; 10 minutes each.
+4. The validity rule's ratio (not with --quick): 1 m/s^2 surge and heave from ship
+   periods down to 30 ms, 5 s each; the error against the ratio of the excitation's
+   frequency to the nutation's.
 """
 
 from __future__ import annotations
@@ -41,7 +44,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from gyrocompass import Harmonic, InitialState, Leg, Scenario, simulate
+from gyrocompass import Harmonic, InitialState, Leg, Scenario, choose_model, simulate
 from gyrocompass.analysis.averaged_accuracy import compare_averaged
 from gyrocompass.paper.example import KMH, paper_scenario
 
@@ -178,6 +181,20 @@ def main() -> None:
         print(
             f"| {name} | {c.max_abs_dalpha:.2e} | {c.max_abs_dbeta:.2e} | "
             f"{c.exact.wall_time:.2f} | {c.averaged.wall_time:.4f} |"
+        )
+
+    print("\n## 4. Error against the rule's ratio (1 m/s^2 surge and heave, 5 s each)\n")
+    print("| period, s | ratio | max abs d_alpha, rad | max abs d_beta, rad | auto picks |")
+    print("|---|---|---|---|---|")
+    base = paper_scenario()
+    for period in (6.0, 1.0, 0.3, 0.1, 0.03):
+        shake = (Harmonic("surge", 1.0, period), Harmonic("heave", 1.0, 1.1 * period))
+        sc = replace(base, base=replace(base.base, harmonics=shake))
+        choice = choose_model(replace(sc, simulation=replace(sc.simulation, duration=DAY)))
+        c = compare_averaged(sc, 5.0, windows=10)
+        print(
+            f"| {period:g} | {choice.rate_ratio:.2g} | {c.max_abs_dalpha:.2e} | "
+            f"{c.max_abs_dbeta:.2e} | {choice.model} |"
         )
 
 

@@ -47,3 +47,16 @@ def test_bad_model_is_one_line_before_any_work(
         "gyrocompass simulate: error: --model must be one of auto, exact, averaged; got 'fast'\n"
     )
     assert not out_dir.exists()
+
+
+@pytest.mark.slow
+def test_readme_day_of_the_voyage(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # README: `simulate examples/voyage.toml --model auto --duration "24 h"` averages the
+    # nutation out (the voyage's fastest rate, its 8 s heave, is 2e-4 of the nutation's).
+    voyage = str(ROOT / "examples" / "voyage.toml")
+    argv = ["simulate", voyage, "--model", "auto", "--duration", "24 h", "--out", str(tmp_path)]
+    code = main([*argv, "--json", "--no-plots"])
+    summary = json.loads(capsys.readouterr()[0])
+    assert code == 0 and summary["status"] == "completed"
+    assert summary["model"] == "averaged"
+    assert summary["t_reached_s"] == pytest.approx(86400.0)

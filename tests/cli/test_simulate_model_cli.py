@@ -26,7 +26,7 @@ def test_auto_reports_the_averaged_model_for_an_hour(
     assert json.loads((tmp_path / "summary.json").read_text())["model"] == "averaged"
     assert main([*argv, "--no-plots"]) == 0
     human, _ = capsys.readouterr()
-    assert "(averaged model, taylor" in human and "auto chose the averaged model" in human
+    assert "samples, averaged model)" in human and "auto chose the averaged model" in human
 
 
 def test_exact_is_the_default(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -70,8 +70,8 @@ def _human_summary(summary: dict[str, Any], files: dict[str, str]) -> str:
     s = summary
     lines = [
         f"{s['name']}: {s['status']}, t = {s['t_reached_s']:.6g} s of {s['t_end_s']:g} s "
-        f"({s['model']} model, {s['solver']}, tolerance {s['tolerance']:g}, {s['steps']} steps, "
-        f"{s['wall_time_s']:.3g} s wall, {s['n_samples']} samples)",
+        f"({s['solver']}, tolerance {s['tolerance']:g}, {s['steps']} steps, "
+        f"{s['wall_time_s']:.3g} s wall, {s['n_samples']} samples, {s['model']} model)",
         f"  {s['model_reason']}",
     ]
     if s["final_state"] is not None:

@@ -20,20 +20,21 @@ gives
     u = u_a + B_0^{-1}\\left[D_tu_a - f(t, q, u_a)\\right],
 
 exact up to :math:`O(\\epsilon^2)` with :math:`\\epsilon` the ratio of the slow rates
-(precession, ship's manoeuvres, harmonics) to the nutation frequency: the two terms in
-the bracket are the axial inertia of the precession (:math:`J_e\\ddot q`) and the
+(precession, ship's manoeuvres, harmonics, the deck's oscillations) to the nutation
+frequency: the two terms in
+the bracket are the equatorial inertia of the precession (:math:`J_e\\ddot q`) and the
 quadratic inertia terms, each :math:`O(\\epsilon)` against :math:`u_a`.  The derivatives
 are taken symbolically by heyoka from the same right-hand side the exact solver
 integrates (:meth:`~gyrocompass.equations.System.rhs`), so the two models share one set
 of equations.
 
 The solution of the full equations is the guiding centre :math:`q_c` on this manifold
-plus the nutation, :math:`q = q_c + B^{-1}(\\dot q - u)` to first order (the nutation
+plus the nutation, :math:`q = q_c + B_0^{-1}(\\dot q - u)` to first order (the nutation
 velocity :math:`w = \\dot q - u` turns at the nutation frequency, :math:`\\dot w \\approx
-Bw`, so its displacement is :math:`B^{-1}w`).  The model starts from the guiding centre
+B_0w`, so its displacement is :math:`B_0^{-1}w`).  The model starts from the guiding centre
 of the initial state, and where a leg of the voyage begins the base acceleration jumps,
 :math:`u` jumps while :math:`(q, \\dot q)` are continuous, so the guiding centre jumps by
-:math:`B^{-1}(u^+ - u^-)`.
+:math:`B_0^{-1}(u^+ - u^-)`.
 """
 
 from __future__ import annotations

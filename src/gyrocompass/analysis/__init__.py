@@ -1,5 +1,6 @@
 """Analysis of the equations of motion: steady position, small oscillations, the paper's
-successive approximations and averaging, and drift measured on the exact solution.
+successive approximations and averaging, drift measured on the exact solution, and the
+nutation-averaged model against the exact solution's nutation mean.
 
 The successive approximations derive their expansions with SymPy; they are imported on
 first use, so that ``import gyrocompass`` stays light.
@@ -8,6 +9,7 @@ first use, so that ``import gyrocompass`` stays light.
 from importlib import import_module
 from typing import Any
 
+from gyrocompass.analysis.averaged_accuracy import AveragedComparison, compare_averaged
 from gyrocompass.analysis.equilibrium import Equilibrium, equilibrium
 from gyrocompass.analysis.modes import Modes, modes
 
@@ -33,6 +35,7 @@ def __getattr__(name: str) -> Any:
 
 
 __all__ = [
+    "AveragedComparison",
     "AveragedDrift",
     "ClosedForm",
     "DriftMeasurement",
@@ -43,6 +46,7 @@ __all__ = [
     "approximate_drift",
     "averaged_drift",
     "closed_form",
+    "compare_averaged",
     "equilibrium",
     "exact_drift",
     "first_approximation",

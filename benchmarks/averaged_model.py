@@ -2,7 +2,8 @@
 
 Run from the repository root::
 
-    python benchmarks/averaged_model.py                  # exact run over 1 h, a few minutes
+    python benchmarks/averaged_model.py                  # exact run over 1 h
+    python benchmarks/averaged_model.py --exact-hours 6  # every manoeuvre exactly
     python benchmarks/averaged_model.py --exact-hours 24 # the whole day exactly (long)
     python benchmarks/averaged_model.py --quick          # 10 min exact, no manoeuvre table
     python benchmarks/averaged_model.py --no-manoeuvres  # tables 1 and 2 only
@@ -10,7 +11,9 @@ Run from the repository root::
 The problem is the paper's example (steel cylinder r = 3 cm, h = 2 cm, 0.46 kg,
 20000 rpm, l = 0.1 mm, φ = 60°, a = (1, 1, 0) m/s², the paper's Earth, no Coriolis
 term, α0 = β0 = 0 at rest) on a 24-hour voyage from 100 km/h on course 30°: three
-turns (1, 3 and 2 °/s, one of them 180°) and two speed changes (to 50 km/h and back).
+turns (1, 3 and 2 °/s, one of them 180°) and two speed changes (to 50 km/h and back),
+one manoeuvre an hour for five hours, then steady (so that an exact run of six hours
+covers every manoeuvre).
 
 Both models run in this process.  The averaged model runs the whole day (output every
 0.864 s, 100 001 samples); the exact one runs the first ``--exact-hours`` of the same
@@ -55,16 +58,17 @@ TARGET_S, TARGET_RAD = 1.0, 1e-8
 def voyage() -> Scenario:
     """The paper's example on the benchmark's 24-hour voyage."""
     deg = math.radians
+    hour = 3600.0
     legs = (
-        Leg.steady(2 * 3600.0),
+        Leg.steady(hour),
         Leg.turn(deg(120.0), deg(1.0)),
-        Leg.steady(3 * 3600.0),
+        Leg.steady(hour),
         Leg.speed_change(50.0 * KMH, 0.1),
-        Leg.steady(4 * 3600.0),
+        Leg.steady(hour),
         Leg.turn(deg(300.0), deg(3.0)),
-        Leg.steady(5 * 3600.0),
+        Leg.steady(hour),
         Leg.speed_change(100.0 * KMH, 0.05),
-        Leg.steady(6 * 3600.0),
+        Leg.steady(hour),
         Leg.turn(deg(30.0), deg(2.0)),
     )
     s = paper_scenario()

@@ -9,7 +9,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from gyrocompass import Harmonic, InitialState, InputError, Leg, Scenario, simulate
+from gyrocompass import Earth, Harmonic, InitialState, InputError, Leg, Scenario, simulate
 from gyrocompass.analysis.averaged_accuracy import compare_averaged
 from gyrocompass.equations import System
 from gyrocompass.model import Oscillation
@@ -174,7 +174,8 @@ def test_times_are_checked_before_any_work() -> None:
         simulate(paper_scenario(), model="averaged", times=[0.5, 0.1])
 
 
-def test_rolling_and_pitching_deck() -> None:
+@pytest.mark.parametrize("lab", [False, True], ids=["at-sea", "laboratory-table"])
+def test_rolling_and_pitching_deck(lab: bool) -> None:
     # The deck's roll and pitch turn the frame of alpha and beta: a forced response of
     # 0.04 rad.  The model's neglected terms are O(eps^2) of it, eps = 2 pi / (T omega_n)
     # = 2.5e-4 for the faster (7 s) oscillation: 2.4e-9 rad; the bound allows 4 times
@@ -182,6 +183,8 @@ def test_rolling_and_pitching_deck() -> None:
     roll = Oscillation("roll", math.radians(5.0), 10.0)
     pitch = Oscillation("pitch", math.radians(2.0), 7.0, 0.3)
     s = with_base(paper_scenario(), oscillations=(roll, pitch))
+    if lab:  # a rolling table without Earth rate: the equilibrium (no north) is undefined
+        s = replace(with_base(s, speed=0.0), earth=Earth(0.0, 6.3e6, 9.81))
     c = compare_averaged(s, 30.0, windows=6)
     response = max(np.max(np.abs(c.exact_alpha)), np.max(np.abs(c.exact_beta)))
     assert response > 0.01

@@ -14,8 +14,9 @@ part, equals its value at the centroid :math:`t_c` up to :math:`T_n^2\\ddot q/24
 last term is a property of the mean, not of either model, so the averaged model is put
 through the same mean on the same samples before the two are compared.
 :math:`\\omega_n` is the nutation frequency of :func:`~gyrocompass.analysis.modes` at
-the start; it moves with the base rates by a relative :math:`\\sim 2P/\\omega_n`
-(:math:`10^{-8}` for a ship), which leaves a part :math:`\\pi\\,\\delta T_n/T_n` of the
+the start (:math:`\\sqrt{\\det B_0}` where the equilibrium is undefined); it moves with
+the base rates by a relative :math:`\\sim 2P/\\omega_n` (:math:`10^{-8}` for a ship),
+which leaves a part :math:`\\pi\\,\\delta T_n/T_n` of the
 nutation's amplitude in the mean.  The exact run samples only these windows, so a day
 costs its integration and not its output.
 """
@@ -31,7 +32,7 @@ from numpy.typing import NDArray
 
 from gyrocompass.analysis.modes import modes
 from gyrocompass.model import InputError, Scenario
-from gyrocompass.solvers import Trajectory, simulate
+from gyrocompass.solvers import Trajectory, choose_model, simulate
 
 #: Samples per nutation period of the nutation mean.
 SAMPLES_PER_PERIOD = 32
@@ -97,6 +98,16 @@ class AveragedComparison:
         }
 
 
+def _nutation_frequency(scenario: Scenario) -> float:
+    """:math:`\\omega_n` of the linearised equations at the equilibrium; where that is
+    undefined (no north to seek: a laboratory base), :math:`\\sqrt{\\det B_0}`, which
+    leaves out the stiffness's relative :math:`3\\cdot10^{-7}`."""
+    try:
+        return modes(scenario).nutation_angular_frequency
+    except InputError:
+        return choose_model(scenario, "averaged").nutation_angular_frequency
+
+
 def _window_means(trajectory: Trajectory, windows: int, n: int) -> NDArray[np.float64]:
     """(α, β) averaged over each window of ``n`` consecutive samples, ``(windows, 2)``."""
     q = np.column_stack([trajectory.alpha, trajectory.beta])[: windows * n]
@@ -142,7 +153,7 @@ def compare_averaged(
         raise InputError(f"windows must be at least 1; got {windows}")
     if samples_per_period < 4:
         raise InputError(f"samples_per_period must be at least 4; got {samples_per_period}")
-    period = 2.0 * math.pi / modes(scenario).nutation_angular_frequency
+    period = 2.0 * math.pi / _nutation_frequency(scenario)
     if not duration >= windows * period:
         raise InputError(
             f"duration must be at least windows = {windows} nutation periods "

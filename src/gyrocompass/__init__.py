@@ -26,7 +26,13 @@ if TYPE_CHECKING:
         Scenario,
         SimulationSettings,
     )
-    from gyrocompass.solvers import Trajectory, simulate
+    from gyrocompass.solvers import (
+        ModelChoice,
+        Trajectory,
+        choose_model,
+        simulate,
+        simulate_averaged,
+    )
 
 _LAZY = {
     "Equilibrium": "gyrocompass.analysis",
@@ -45,8 +51,11 @@ _LAZY = {
     "Rotor": "gyrocompass.model",
     "Scenario": "gyrocompass.model",
     "SimulationSettings": "gyrocompass.model",
+    "ModelChoice": "gyrocompass.solvers",
     "Trajectory": "gyrocompass.solvers",
+    "choose_model": "gyrocompass.solvers",
     "simulate": "gyrocompass.solvers",
+    "simulate_averaged": "gyrocompass.solvers",
 }
 
 
@@ -75,6 +84,7 @@ __all__ = [
     "InitialState",
     "InputError",
     "Leg",
+    "ModelChoice",
     "Modes",
     "Oscillation",
     "Rotor",
@@ -83,7 +93,9 @@ __all__ = [
     "Trajectory",
     "__version__",
     "base_kinematics",
+    "choose_model",
     "equilibrium",
     "modes",
     "simulate",
+    "simulate_averaged",
 ]

@@ -1,5 +1,6 @@
 """Analysis of the equations of motion: steady position, small oscillations, the paper's
-successive approximations and averaging, and drift measured on the exact solution.
+successive approximations and averaging, drift measured on the exact solution, and the
+nutation-averaged model against the exact solution's nutation mean.
 
 The successive approximations derive their expansions with SymPy; they are imported on
 first use, so that ``import gyrocompass`` stays light.
@@ -29,6 +30,8 @@ _LAZY = {
     "predicted_boundaries": "gyrocompass.analysis.vibration",
     "rectified_error": "gyrocompass.analysis.vibration",
     "compare_with_exact": "gyrocompass.analysis.vibration",
+    "compare_averaged": "gyrocompass.analysis.averaged_accuracy",
+    "AveragedComparison": "gyrocompass.analysis.averaged_accuracy",
 }
 
 
@@ -39,6 +42,7 @@ def __getattr__(name: str) -> Any:
 
 
 __all__ = [
+    "AveragedComparison",
     "AveragedDrift",
     "ClosedForm",
     "DriftMeasurement",
@@ -50,6 +54,7 @@ __all__ = [
     "approximate_drift",
     "averaged_drift",
     "closed_form",
+    "compare_averaged",
     "compare_with_exact",
     "equilibrium",
     "exact_drift",

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import math
 import threading
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -64,6 +65,13 @@ def register(subparsers: Any) -> None:
     parser.add_argument(
         "--tolerance", type=float, metavar="X", help="override simulation.tolerance, e.g. 1e-14"
     )
+    parser.add_argument(
+        "--model",
+        metavar="NAME",
+        default="exact",
+        help="exact (default: the full equations, nutation resolved), averaged (the "
+        "nutation-averaged model, docs/voyages.md) or auto (averaged where its rule holds)",
+    )
     parser.add_argument("--no-plots", action="store_true", help="do not draw trajectory.png")
     parser.add_argument(
         "--max-samples",
@@ -103,7 +111,8 @@ def _human_summary(summary: dict[str, Any], files: dict[str, str]) -> str:
     lines = [
         f"{s['name']}: {s['status']}, t = {s['t_reached_s']:.6g} s of {s['t_end_s']:g} s "
         f"({s['solver']}, tolerance {s['tolerance']:g}, {s['steps']} steps, "
-        f"{s['n_samples']} samples)",
+        f"{s['n_samples']} samples, {s['model']} model)",
+        f"  {s['model_reason']}",
         f"  time: import {s['import_time_s']:.2g} s, "
         f"{'compile' if s['setup'] == 'compiled' else 'set-up'} {s['setup_time_s']:.2g} s, "
         f"integrate {s['wall_time_s']:.3g} s",
@@ -125,14 +134,14 @@ def _human_summary(summary: dict[str, Any], files: dict[str, str]) -> str:
     return "\n".join(lines)
 
 
-def _check_overrides(settings: Any, overrides: dict[str, Any]) -> None:
-    """Validate the command-line overrides (exit 2) before any directory is created; an
-    error names the option when it comes from one."""
+def _check_overrides(settings: Any, overrides: dict[str, Any]) -> Any:
+    """The settings with the command-line overrides, validated (exit 2) before any
+    directory is created; an error names the option when it comes from one."""
     import gyrocompass
 
     merged = {k: getattr(settings, k) if v is None else v for k, v in overrides.items()}
     try:
-        gyrocompass.SimulationSettings(**merged)
+        return gyrocompass.SimulationSettings(**merged)
     except gyrocompass.InputError as exc:
         message = str(exc)
         for key, value in overrides.items():
@@ -160,9 +169,13 @@ def _size(n_bytes: float) -> str:
     return f"{n_bytes:.0f} B"
 
 
-def _check_cost(args: argparse.Namespace, scenario: Any, overrides: dict[str, Any]) -> Any:
+def _check_cost(
+    args: argparse.Namespace, scenario: Any, overrides: dict[str, Any], *, exact: bool
+) -> Any:
     """Estimate the run and refuse it (one line naming the key) above the limits; warn of
-    a long one.  The calibration compiles the integrator, which the run then reuses."""
+    a long one.  The calibration compiles the integrator, which the run then reuses.  The
+    run time is estimated for the ``exact`` model only (the averaged model does not
+    resolve the nutation); the number of samples always."""
     from gyrocompass.solvers.estimate import estimate_run
 
     if args.max_samples < 1:
@@ -184,6 +197,8 @@ def _check_cost(args: argparse.Namespace, scenario: Any, overrides: dict[str, An
             f"(~{_size(est.n_samples * CSV_ROW_BYTES)} of CSV), more than --max-samples "
             f"{args.max_samples:,}; choose a longer output step, or raise --max-samples"
         )
+    if not exact:
+        return est
     if limits and est.compile_seconds > MAX_COMPILE:
         n = len(scenario.base.harmonics)
         raise _common.InputError(
@@ -297,6 +312,7 @@ def run(args: argparse.Namespace) -> int:
 
 def _run(args: argparse.Namespace) -> int:
     import gyrocompass
+    from gyrocompass.solvers import choose_model
 
     scenario = _common.load(args.scenario)
     overrides = {
@@ -305,8 +321,9 @@ def _run(args: argparse.Namespace) -> int:
         "solver": args.solver,
         "tolerance": args.tolerance,
     }
-    _check_overrides(scenario.simulation, overrides)
-    estimate = _check_cost(args, scenario, overrides)
+    settings = _check_overrides(scenario.simulation, overrides)
+    model = choose_model(replace(scenario, simulation=settings), args.model)
+    estimate = _check_cost(args, scenario, overrides, exact=model.model == "exact")
     if args.out:
         out, what = Path(args.out), "--out"
     else:
@@ -325,6 +342,7 @@ def _run(args: argparse.Namespace) -> int:
                     keep=PLOT_SAMPLES,
                     stop=stop,
                     stop_signals=_common.STOP_SIGNALS,
+                    model=args.model,
                     **overrides,
                 )
             with _common.signals_deferred(_common.STOP_SIGNALS, "writing the results") as deferred:

@@ -113,6 +113,7 @@ def trajectory_summary(trajectory: Trajectory) -> dict[str, Any]:
     ``message``, ``t_end_s`` (the end time asked for), ``t_reached_s`` (the time the
     integrator reached), ``final_time_s`` and ``final_state`` = [α, β, α̇, β̇] (rad,
     rad/s) at the last sample (both None if there is none), ``state_order``,
+    ``model`` (``"exact"`` or ``"averaged"``) and ``model_reason`` (why),
     ``solver``, ``tolerance``, ``steps``, the times ``import_time_s`` (loading the
     integrator's library), ``setup_time_s`` (compiling it, or fetching a copy compiled
     earlier: ``setup`` says which) and ``wall_time_s`` (integrating), ``n_samples``,
@@ -132,6 +133,8 @@ def trajectory_summary(trajectory: Trajectory) -> dict[str, Any]:
         "final_time_s": float(tr.t[-1]) if has_samples else None,
         "final_state": [_finite_or_none(x) for x in tr.final_state] if has_samples else None,
         "state_order": list(STATE_ORDER),
+        "model": tr.model,
+        "model_reason": tr.model_reason,
         "solver": tr.solver,
         "tolerance": float(tr.tolerance),
         "steps": int(tr.steps),

@@ -12,10 +12,12 @@ from dataclasses import replace
 from types import FrameType
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from gyrocompass.equations import System
 from gyrocompass.model import Scenario, SimulationSettings
+from gyrocompass.solvers._grid import output_grid
+from gyrocompass.solvers.averaged import check_model, choose_model, simulate_averaged
 from gyrocompass.solvers.reference import ScipyStepper
 from gyrocompass.solvers.taylor import TaylorStepper
 from gyrocompass.solvers.trajectory import SampleStats, Status, Trajectory
@@ -70,6 +72,26 @@ class _Grid:
         while i < self.n and before(i):
             i += 1
         return i
+
+
+class _GivenTimes:
+    """Output times given by the caller (checked by
+    :func:`~gyrocompass.solvers._grid.output_grid`), with the interface of :class:`_Grid`."""
+
+    def __init__(self, settings: SimulationSettings, times: ArrayLike) -> None:
+        self.t_end = settings.duration
+        self.grid = output_grid(settings, times)
+        self.n = len(self.grid)
+
+    def times(self, i0: int, i1: int) -> NDArray[np.float64]:
+        return self.grid[i0:i1]
+
+    def time(self, i: int) -> float:
+        return float(self.grid[i])
+
+    def first(self, b: float, *, inclusive: bool) -> int:
+        """The first index whose time is ``>= b`` (``inclusive``) or ``> b``."""
+        return int(np.searchsorted(self.grid, b, side="left" if inclusive else "right"))
 
 
 def count_samples(duration: float, output_step: float) -> int:
@@ -159,6 +181,8 @@ def simulate(
     keep: int | None = None,
     stop: threading.Event | None = None,
     stop_signals: Sequence[int] = (),
+    model: str = "exact",
+    times: ArrayLike | None = None,
 ) -> Trajectory:
     """Integrate the full nonlinear equations of motion over the scenario's voyage.
 
@@ -188,6 +212,14 @@ def simulate(
         as usual; a ``KeyboardInterrupt`` that reaches the integration (Ctrl-C by
         default) also ends the run as ``"interrupted"``, but loses the samples of the
         chunk under way.
+    model
+        ``"exact"`` (default), ``"averaged"`` (the nutation-averaged model,
+        :func:`~gyrocompass.solvers.averaged.simulate_averaged`) or ``"auto"`` (the
+        averaged model where :func:`~gyrocompass.solvers.averaged.choose_model`'s rule
+        holds); ``Trajectory.model`` and ``model_reason`` say which ran and why.
+    times
+        Sample at these times (increasing, within the duration) instead of every
+        output step: a long run can sample short windows far apart.
 
     Returns
     -------
@@ -214,8 +246,18 @@ def simulate(
         solver=base_settings.solver if solver is None else solver,
         tolerance=base_settings.tolerance if tolerance is None else tolerance,
     )
+    reason = f"{check_model(model)} model as requested"
+    if model != "exact":
+        asked = replace(scenario, simulation=settings)
+        choice = choose_model(asked, model)
+        if choice.model == "averaged":
+            return simulate_averaged(asked, times=times, progress=progress, choice=choice)
+        reason = choice.reason
+
     t_end = settings.duration
-    grid = _Grid(t_end, settings.step())
+    grid: _Grid | _GivenTimes = (
+        _Grid(t_end, settings.step()) if times is None else _GivenTimes(settings, times)
+    )
     stride = 1 if keep is None else max(1, math.ceil(grid.n / max(keep, 1)))
 
     system = System.of(scenario)
@@ -296,6 +338,8 @@ def simulate(
         stop_signal=request.signum if status == "interrupted" else None,
         stride=stride,
         stats=recorder.stats(),
+        model="exact",
+        model_reason=reason,
     )
 
 
@@ -305,7 +349,7 @@ class _Run:
     def __init__(
         self,
         stepper: TaylorStepper | ScipyStepper,
-        grid: _Grid,
+        grid: _Grid | _GivenTimes,
         plan: list[tuple[float, list[float]]],
         recorder: _Recorder,
         columns: Callable[[np.ndarray], np.ndarray],

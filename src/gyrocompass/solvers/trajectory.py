@@ -75,6 +75,10 @@ class Trajectory:
         With ``stride`` > 1 the arrays hold every ``stride``-th sample of the run (and
         its last one); the others went to a sink only.  ``stats`` covers every sample;
         without it (a trajectory built by hand) the arrays are all the samples.
+    model, model_reason
+        ``"exact"`` (the full equations) or ``"averaged"`` (the nutation-averaged model
+        of :mod:`gyrocompass.solvers.averaged`: the guiding centre, no nutation), and
+        why that model was used.
     """
 
     t: NDArray[np.float64]
@@ -99,6 +103,8 @@ class Trajectory:
     stop_signal: int | None = None
     stride: int = 1
     stats: SampleStats | None = None
+    model: Literal["exact", "averaged"] = "exact"
+    model_reason: str = "exact model as requested"
 
     @property
     def final_state(self) -> tuple[float, float, float, float]:

@@ -258,18 +258,19 @@ def test_a_report_is_written_whole_or_not_at_all(
 
     (tmp_path / "report.md").write_text("the previous report")
 
-    def half_written(rep: Any, directory: Path) -> Any:
+    def half_written(rep: Any, directory: Path, claims: Any) -> Any:
         (directory / "report.md").write_text("half of a new report")
         raise failure(errno.ENOSPC, "No space left on device") if failure is OSError else failure
 
     monkeypatch.setattr(paper_pkg, "reproduce_paper", _Rows)
+    monkeypatch.setattr(paper_pkg, "conclusions", lambda rep: [])
     monkeypatch.setattr(paper_pkg, "write_report", half_written)
     code = main(["paper", "--report", str(tmp_path), "--json"])
     out, err = capsys.readouterr()
     assert (tmp_path / "report.md").read_text() == "the previous report"
     assert sorted(p.name for p in tmp_path.iterdir()) == [".gyrocompass.lock", "report.md"]
     if failure is OSError:
-        assert code == 1 and json.loads(out) == []  # the table is still printed
+        assert code == 1 and json.loads(out) == {"rows": [], "claims": []}  # still printed
         assert f"could not be written into {tmp_path} (No space left on device)" in err
     else:
         assert code == 130

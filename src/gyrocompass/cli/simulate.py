@@ -312,7 +312,7 @@ def run(args: argparse.Namespace) -> int:
 
 def _run(args: argparse.Namespace) -> int:
     import gyrocompass
-    from gyrocompass.solvers import choose_model
+    from gyrocompass.solvers import MODELS, choose_model
 
     scenario = _common.load(args.scenario)
     overrides = {
@@ -322,6 +322,10 @@ def _run(args: argparse.Namespace) -> int:
         "tolerance": args.tolerance,
     }
     settings = _check_overrides(scenario.simulation, overrides)
+    if args.model not in MODELS:
+        raise gyrocompass.InputError(
+            f"--model must be one of {', '.join(MODELS)}; got {args.model!r}"
+        )
     model = choose_model(replace(scenario, simulation=settings), args.model)
     estimate = _check_cost(args, scenario, overrides, exact=model.model == "exact")
     if args.out:

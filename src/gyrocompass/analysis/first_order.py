@@ -272,17 +272,37 @@ def propagate(generator: NDArray[Any], z0: NDArray[Any], t: NDArray[np.float64])
 
     Notes
     -----
-    Steps from one sample to the next with :math:`e^{Z\\Delta t}` (one matrix exponential
-    per distinct step, so a uniform grid costs one): the rounding error grows like the
-    square root of the number of steps, far below what the approximations are compared
-    at.
+    On a uniform grid (steps equal to :math:`10^{-15}` s) the samples are built in blocks
+    of :math:`B \\approx \\sqrt{N}`: the first block by steps of :math:`e^{Zh}`, each next
+    one as :math:`e^{ZBh}` times the previous, one matrix product per block.  Otherwise
+    it steps from one sample to the next with :math:`e^{Z\\Delta t}` (one matrix
+    exponential per distinct step).  Either way a sample is reached through at most a
+    few hundred products, whose rounding is far below what the approximations are
+    compared at.
     """
     out = np.empty((len(t), len(z0)), dtype=np.result_type(generator, z0))
+    z = np.array(z0, dtype=out.dtype)
+    if len(t) == 0:
+        return out
+    if t[0] != 0.0:
+        z = sla.expm(generator * float(t[0])) @ z
+    steps = np.diff(t)
+    if len(steps) > 1 and np.all(np.abs(steps - steps[0]) <= 1e-15) and steps[0] > 0.0:
+        h = float(steps[0])
+        block = max(1, math.isqrt(len(t)))
+        phi = sla.expm(generator * h)
+        for i in range(min(block, len(t))):
+            out[i] = z
+            z = phi @ z
+        jump = sla.expm(generator * (block * h))
+        for start in range(block, len(t), block):
+            stop = min(start + block, len(t))
+            out[start:stop] = (jump @ out[start - block : stop - block].T).T
+        return out
+    out[0] = z
     cache: dict[float, NDArray[Any]] = {}
-    z = np.array(z0)
-    prev = 0.0
-    for i, ti in enumerate(t):
-        dt = float(ti - prev)
+    for i in range(1, len(t)):
+        dt = float(t[i] - t[i - 1])
         if dt != 0.0:
             key = round(dt, 15)
             phi = cache.get(key)
@@ -292,7 +312,6 @@ def propagate(generator: NDArray[Any], z0: NDArray[Any], t: NDArray[np.float64])
                     cache[key] = phi
             z = phi @ z
         out[i] = z
-        prev = float(ti)
     return out
 
 

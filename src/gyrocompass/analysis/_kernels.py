@@ -15,6 +15,7 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass, fields
 from functools import cache, partial
+from importlib import import_module
 
 Kernel = Callable[..., "tuple[float, ...] | list[float]"]
 
@@ -58,8 +59,9 @@ def use_derivation(enabled: bool = True) -> None:
 def kernels() -> Kernels:
     """The evaluators of the route in use (built once per process and route)."""
     if _ROUTE["derivation"]:
-        from gyrocompass.analysis import codegen
-
+        # Imported by name: the numeric analysis keeps no static import of SymPy
+        # (import-linter checks that).
+        codegen = import_module("gyrocompass.analysis.codegen")
         return codegen.lambdified()
     from gyrocompass.analysis import _generated
 

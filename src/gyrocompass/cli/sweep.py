@@ -1,0 +1,120 @@
+"""``gyrocompass sweep``: a design sweep or Monte Carlo run, locally or on a Dask cluster."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import Any
+
+from gyrocompass.cli import _common
+
+PLOTS = "_plots"
+_EXIT = {"completed": 0, "incomplete": 1, "interrupted": 130}
+
+
+def register(subparsers: Any) -> None:
+    """Add the ``sweep`` command."""
+    parser = subparsers.add_parser(
+        "sweep",
+        help="compute outputs over a grid or a random sample of scenarios (Parquet)",
+        description=(
+            "Vary keys of a base scenario over a grid and/or a seeded random sample as "
+            "SWEEP.toml says (see docs/sweeps.md), compute the outputs it names for every "
+            "point, and stream the rows to a Parquet dataset.  Running the same command "
+            "again resumes an interrupted sweep."
+        ),
+    )
+    parser.add_argument("sweep", metavar="SWEEP.toml", help="sweep file")
+    parser.add_argument(
+        "--out", metavar="DIR", help="results directory (default: out/<sweep name>)"
+    )
+    where = parser.add_mutually_exclusive_group()
+    where.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="address of a running Dask scheduler, e.g. tcp://10.0.0.1:8786",
+    )
+    where.add_argument(
+        "--serial", action="store_true", help="compute in this process, without Dask"
+    )
+    parser.add_argument(
+        "--workers",
+        type=int,
+        metavar="N",
+        help="worker processes of the local Dask cluster (default: one per core)",
+    )
+    parser.add_argument(
+        "--chunk", type=int, metavar="N", help="scenarios per task (overrides the file's chunk)"
+    )
+    parser.add_argument(
+        "--plot",
+        action="store_true",
+        help=f"draw the response surfaces into DIR/{PLOTS}/ once the sweep has run",
+    )
+    parser.add_argument("--no-progress", action="store_true", help="do not draw a progress bar")
+    parser.add_argument("--json", action="store_true", help="print a JSON summary on stdout")
+    parser.set_defaults(handler=run)
+
+
+def _summary(run: Any, name: str, plots: list[str]) -> dict[str, Any]:
+    return {
+        "name": name,
+        "status": run.status,
+        "message": run.message,
+        "path": str(run.path),
+        "total": run.total,
+        "resumed": run.resumed,
+        "computed": run.computed,
+        "failed": run.failed,
+        "lost_chunks": [chunk for chunk, _ in run.lost],
+        "wall_time_s": run.wall_time,
+        "scenarios_per_s": run.rate,
+        "plots": plots,
+    }
+
+
+def run(args: argparse.Namespace) -> int:
+    """Check the sweep file and options, run the sweep, report; exit code by status."""
+    import gyrocompass
+    from gyrocompass import sweep
+
+    for option, value in (("--workers", args.workers), ("--chunk", args.chunk)):
+        if value is not None and value < 1:
+            raise gyrocompass.InputError(
+                f"{option} must be a whole number of at least 1; got {value}"
+            )
+    if args.workers is not None and (args.serial or args.scheduler):
+        raise gyrocompass.InputError(
+            "--workers sets the size of the local cluster; it cannot go with "
+            + ("--serial" if args.serial else "--scheduler")
+        )
+    spec = sweep.load_sweep(args.sweep, chunk=args.chunk)
+    out = Path(args.out) if args.out else _common.output_dir(spec.name)
+    result = sweep.sweep(
+        spec,
+        out,
+        scheduler=args.scheduler,
+        workers=args.workers,
+        serial=args.serial,
+        progress=False if args.no_progress else None,
+    )
+    plots: list[str] = []
+    if args.plot:
+        table = sweep.read_sweep(out)
+        plots = [str(p) for p in sweep.plot_sweep(table, out / PLOTS)]
+    if args.json:
+        _common.print_json(_summary(result, spec.name, plots))
+    else:
+        print(
+            f"sweep {spec.name}: {result.message} ({result.computed} computed at "
+            f"{result.rate:.3g} scenarios/s, {result.resumed} already there, "
+            f"{result.failed} with an error)"
+        )
+        if plots:
+            print(f"  wrote {len(plots)} plots to {out / PLOTS}")
+    if result.failed:
+        _common.note(
+            f"gyrocompass sweep: {result.failed} of the scenarios computed have an error; "
+            "see the error column"
+        )
+    return _EXIT[result.status]

@@ -159,7 +159,7 @@ def _unknown(spec: Mapping[str, Any], allowed: Sequence[str], where: str) -> Non
         if name not in allowed:
             raise ScenarioError(
                 f"unknown key {name!r}; expected one of: {', '.join(allowed)}",
-                key=f"{where}.{name}",
+                key=f"{where}.{name}" if where else name,
             )
 
 
@@ -229,7 +229,7 @@ def _grid_axis(key: str, spec: Any, where: str) -> GridAxis:
     num = spec.get("num")
     if isinstance(num, bool) or not isinstance(num, int) or num < 1:
         raise ScenarioError(
-            f"num must be a whole number of points, at least 1; got {num!r}", key=f"{where}.num"
+            f"expected a whole number of points, at least 1; got {num!r}", key=f"{where}.num"
         )
     start, stop, unit = _pair(spec, "start", "stop", where)
     scale = spec.get("scale", "linear")
@@ -425,9 +425,12 @@ class Sweep:
         return table
 
     def scenario(self, index: int) -> Scenario:
-        """Point ``index`` as a validated scenario (the loader's errors as they are)."""
+        """Point ``index`` as a validated scenario named ``"<sweep>[<index>]"`` (the
+        loader's errors as they are)."""
         overrides, _ = self.point(index)
-        return parse_scenario(self.table(overrides), default_name=f"{self.name}[{index}]")
+        table = self.table(overrides)
+        table["name"] = f"{self.name}[{index}]"
+        return parse_scenario(table)
 
     def fingerprint(self) -> str:
         """A digest of everything that decides the results (a resumed sweep must match)."""
@@ -497,7 +500,9 @@ def _check(sweep: Sweep, axis: str, section: str, value: Any) -> None:
             detail = exc.detail if exc.key in (axis, None) else f"{exc.key}: {exc.detail}"
         else:
             detail = str(exc)
-        raise ScenarioError(f"{detail} (at the value {value!r})", key=key) from None
+        shown = str(value)
+        detail = detail if shown in detail else f"{detail} (at the value {value!r})"
+        raise ScenarioError(detail, key=key) from None
 
 
 def parse_sweep(

@@ -124,7 +124,11 @@ seed = 3
     bad = np.abs(np.degrees(frame["initial.beta"])) >= 80.0
     assert run.status == "completed" and 0 < bad.sum() < len(frame)
     assert run.failed == bad.sum()
-    assert frame.loc[bad, "error"].str.startswith("scenario: initial.beta: must satisfy |beta| < 80 deg").all()
+    assert (
+        frame.loc[bad, "error"]
+        .str.startswith("scenario: initial.beta: must satisfy |beta| < 80 deg")
+        .all()
+    )
     assert frame.loc[bad, "equilibrium.beta"].isna().all()
     assert (
         frame.loc[~bad, "error"].isna().all() and frame.loc[~bad, "equilibrium.beta"].notna().all()
@@ -174,3 +178,22 @@ def test_a_new_output_is_one_registration(tmp_path: Path, grid_file: Path) -> No
         assert (table.frame["momentum.h"] > 0).all()
     finally:
         del OUTPUTS["momentum"]
+
+
+def test_the_swept_value_reaches_the_physics(tmp_path: Path) -> None:
+    # The nutation frequency is H/(2 pi J_e) less terms of the order of the Earth rate
+    # (modes.py: omega_n = H/J_e - 2P, P ~ 1e-4 rad/s against ~3.6e3 rad/s), and H is
+    # proportional to the spin: doubling the spin doubles it to ~1e-7.
+    text = f"""
+scenario = {PAPER!r}
+outputs = ["modes.nutation_frequency"]
+[grid]
+"rotor.spin" = ["10000 rpm", "20000 rpm", "40000 rpm"]
+"""
+    sweep(parse_sweep(text), tmp_path / "out", serial=True)
+    f = read_sweep(tmp_path / "out").frame["modes.nutation_frequency"].to_numpy()
+    assert f[1] / f[0] == pytest.approx(2.0, rel=1e-6)
+    assert f[2] / f[0] == pytest.approx(4.0, rel=1e-6)
+    inst = load_scenario(PAPER).instrument
+    h_over_je = inst.angular_momentum / inst.equatorial_inertia
+    assert f[1] == pytest.approx(h_over_je / (2 * math.pi), rel=1e-6)

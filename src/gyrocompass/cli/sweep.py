@@ -111,7 +111,7 @@ def run(args: argparse.Namespace) -> int:
             f"{result.failed} with an error)"
         )
         if plots:
-            print(f"  wrote {len(plots)} plots to {out / PLOTS}")
+            print(f"  plots: {out / PLOTS} ({len(plots)} files)")
     if result.failed:
         _common.note(
             f"gyrocompass sweep: {result.failed} of the scenarios computed have an error; "

@@ -1,7 +1,7 @@
 """Response surfaces of a sweep: a heat map over two grid axes, a scatter with quantiles.
 
 The caller arranges the values (:class:`Surface`, :class:`Spread`); these functions only
-draw them.  Values in radians are shown in degrees, the one change of unit made here.
+draw them.  Angles in radians are shown in degrees, the one change of unit made here.
 """
 
 from __future__ import annotations
@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.ticker import MaxNLocator
 from numpy.typing import NDArray
 
 from gyrocompass.plots.trajectory import save_png
@@ -51,8 +52,6 @@ class Spread:
 def _shown(values: NDArray[np.float64], unit: str) -> tuple[NDArray[np.float64], str]:
     if unit == "rad":
         return np.degrees(values), "deg"
-    if unit == "rad/s":
-        return np.degrees(values), "deg/s"
     return values, unit
 
 
@@ -120,6 +119,7 @@ def spread_figure(spreads: list[Spread], *, title: str = "") -> Figure:
             )
         ax.set_xlabel(_label(sp.x_name, xu))
         ax.set_ylabel(_label(sp.y_name, yu))
+        ax.xaxis.set_major_locator(MaxNLocator(5))
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7, loc="best")
     for ax in axes[n:]:

@@ -3,11 +3,17 @@
 A sweep varies keys of a base scenario file over a grid and/or a seeded random sample
 and collects named outputs (:data:`OUTPUTS`) for every point (see docs/sweeps.md)::
 
-    from gyrocompass.sweep import load_sweep, read_sweep, sweep
+    from gyrocompass.sweep import read_sweep, sweep
 
-    run = sweep("examples/sweep-latitude.toml", "out/sweep")
-    table = read_sweep("out/sweep")      # table.frame is a pandas DataFrame
+    run = sweep("examples/sweep-chart.toml", "out/sweep-chart")
+    table = read_sweep("out/sweep-chart")      # table.frame is a pandas DataFrame
+
+Running a sweep (Dask, pyarrow, tqdm) and reading its results (pandas) are imported on
+first use, so that a worker process that only computes points loads neither.
 """
+
+from importlib import import_module
+from typing import Any
 
 from gyrocompass.sweep.evaluate import evaluate_chunk, evaluate_point
 from gyrocompass.sweep.outputs import (
@@ -19,15 +25,6 @@ from gyrocompass.sweep.outputs import (
     register_output,
     select,
 )
-from gyrocompass.sweep.results import (
-    QUANTILES,
-    Spread,
-    Surface,
-    SweepTable,
-    plot_sweep,
-    read_sweep,
-)
-from gyrocompass.sweep.run import MANIFEST, SweepRun, schema, sweep
 from gyrocompass.sweep.spec import (
     DISTRIBUTIONS,
     GridAxis,
@@ -36,6 +33,26 @@ from gyrocompass.sweep.spec import (
     load_sweep,
     parse_sweep,
 )
+
+_LAZY = {
+    "MANIFEST": "gyrocompass.sweep.run",
+    "SweepRun": "gyrocompass.sweep.run",
+    "schema": "gyrocompass.sweep.run",
+    "sweep": "gyrocompass.sweep.run",
+    "QUANTILES": "gyrocompass.sweep.results",
+    "Spread": "gyrocompass.plots.sweep",
+    "Surface": "gyrocompass.plots.sweep",
+    "SweepTable": "gyrocompass.sweep.results",
+    "plot_sweep": "gyrocompass.sweep.results",
+    "read_sweep": "gyrocompass.sweep.results",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        return getattr(import_module(_LAZY[name]), name)
+    raise AttributeError(f"module 'gyrocompass.sweep' has no attribute {name!r}")
+
 
 __all__ = [
     "DISTRIBUTIONS",

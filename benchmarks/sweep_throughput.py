@@ -1,0 +1,261 @@
+"""Throughput of sweeps (scenarios per second): one process per scenario, a serial sweep,
+a sweep on a local Dask cluster, measured side by side in one run.
+
+Run from the repository root::
+
+    python benchmarks/sweep_throughput.py            # a few minutes
+    python benchmarks/sweep_throughput.py --quick    # about a minute
+
+Two workloads on the paper's example (examples/paper.toml):
+
+* ``modes``: steady position and small oscillations (``equilibrium``, ``modes``) over a
+  latitude × course grid: no integration, the cost is reading the scenario and a root.
+* ``simulate``: 0.05 s of the full nonlinear equations (``simulate``) for a Monte Carlo
+  sample of spin, pendulum offset and speed.
+
+Ways of running them:
+
+1. one by one, a process each: ``gyrocompass modes`` / ``gyrocompass simulate`` on a
+   scenario file per point (what a shell loop does; a few points, the rate extrapolated);
+2. ``sweep(..., serial=True)``: one process, one compiled integrator reused;
+3. ``sweep(..., workers=N)``: a local Dask cluster of N worker processes, start-up
+   included.
+
+Then the integration alone, with heyoka's scalar integrator reused (as the sweep does) and
+with its SIMD batch integrator (``taylor_adaptive_batch``), and the cost of one point by
+stage.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import heyoka as hy
+import numpy as np
+
+from gyrocompass.analysis import equilibrium, modes
+from gyrocompass.equations import System
+from gyrocompass.io import parse_scenario, scenario_to_toml
+from gyrocompass.solvers import simulate
+from gyrocompass.sweep import Sweep, parse_sweep, sweep
+
+ROOT = Path(__file__).resolve().parents[1]
+PAPER = str(ROOT / "examples" / "paper.toml")
+
+
+def modes_sweep(n_course: int) -> Sweep:
+    return parse_sweep(
+        f"""
+name = "bench-modes"
+scenario = {PAPER!r}
+outputs = ["equilibrium", "modes"]
+chunk = 8
+[grid]
+"base.latitude" = {{ start = "0 deg", stop = "70 deg", num = 8 }}
+"base.course" = {{ start = "0 deg", stop = "330 deg", num = {n_course} }}
+"""
+    )
+
+
+def simulate_sweep(samples: int) -> Sweep:
+    return parse_sweep(
+        f"""
+name = "bench-simulate"
+scenario = {PAPER!r}
+outputs = ["simulate"]
+samples = {samples}
+seed = 1
+chunk = 4
+[grid]
+"simulation.duration" = ["0.05 s"]
+[random]
+"rotor.spin" = {{ distribution = "normal", mean = "20000 rpm", std = "200 rpm" }}
+"pendulum.offset" = {{ distribution = "log-uniform", low = "0.05 mm", high = "0.2 mm" }}
+"base.speed" = {{ distribution = "uniform", low = "0 km/h", high = "100 km/h" }}
+"""
+    )
+
+
+def per_process(sw: Sweep, command: str, n: int, folder: Path) -> float:
+    """Seconds per scenario when each point is its own ``gyrocompass`` process."""
+    exe = Path(sys.executable).with_name("gyrocompass")
+    folder.mkdir(parents=True)
+    times = []
+    for i in range(n):
+        path = folder / f"point-{i}.toml"
+        path.write_text(scenario_to_toml(sw.scenario(i)), encoding="utf-8")
+        args = [str(exe), command, str(path), "--json"]
+        if command == "simulate":
+            args += ["--no-plots", "--out", str(folder / f"run-{i}")]
+        start = time.perf_counter()
+        subprocess.run(args, check=True, capture_output=True)
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def timed_sweep(sw: Sweep, folder: Path, **kwargs: object) -> tuple[float, float, int]:
+    """Wall time of the sweep, the time to its first chunk (start-up: the cluster, the
+    workers' imports and compilation), and the rows in that chunk."""
+    first: list[tuple[float, int]] = []
+    start = time.perf_counter()
+
+    def note_first(done: int, total: int) -> None:
+        if not first:
+            first.append((time.perf_counter() - start, done))
+
+    run = sweep(sw, folder, progress=False, on_chunk=note_first, **kwargs)  # type: ignore[arg-type]
+    assert run.status == "completed" and run.computed == sw.n_points, run.message
+    return run.wall_time, *first[0]
+
+
+def throughput(quick: bool, workers: int) -> None:
+    cases = {
+        "modes": (modes_sweep(6 if quick else 12), "modes"),
+        "simulate": (simulate_sweep(24 if quick else 96), "simulate"),
+    }
+    print(
+        f"\n1. Throughput, scenarios/s ({os.cpu_count()} cores; local cluster of "
+        f"{workers} worker processes, start-up included)\n"
+    )
+    header = f"{'workload':<10}{'points':>7}  {'way of running':<34}{'wall, s':>9}{'scen/s':>9}"
+    header += f"{'vs one by one':>15}{'start-up, s':>13}{'then scen/s':>13}"
+    print(header)
+    print("-" * len(header))
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        for name, (sw, command) in cases.items():
+            n = sw.n_points
+            one = per_process(sw, command, 3 if quick else 6, folder / f"{name}-cli")
+            rows = [("one by one, a process each", one * n, None)]
+            wall, _ = timed_sweep(sw, folder / f"{name}-serial", serial=True)
+            rows.append(("sweep, serial (this process)", wall, None))
+            wall, _ = timed_sweep(sw, folder / f"{name}-dask", workers=workers)
+            rows.append((f"sweep, local Dask, {workers} workers", wall, None))
+            for label, wall, _ in rows:
+                rate = n / wall
+                print(f"{name:<10}{n:>7}  {label:<34}{wall:>9.3g}{rate:>9.3g}{rate * one:>14.3g}x")
+    print("\n   'one by one' is the median time of a few processes times the number of points.")
+
+
+def integration(quick: bool) -> None:
+    """heyoka's scalar integrator reused against its batch (SIMD) integrator."""
+    sw = simulate_sweep(32 if quick else 128)
+    scenarios = [sw.scenario(i) for i in range(sw.n_points)]
+    system = System.of(scenarios[0])
+    n_pars = system.n_parameters(scenarios[0])
+    y = hy.make_vars(*system.states)
+    f = system.rhs(hy, hy.time, y, [hy.par[i] for i in range(n_pars)])
+    equations = list(zip(y, f, strict=True))
+    lanes = hy.recommended_simd_size()
+    start = time.perf_counter()
+    scalar = hy.taylor_adaptive(equations, [0.0] * len(y), pars=[0.0] * n_pars, tol=1e-14)
+    compile_scalar = time.perf_counter() - start
+    start = time.perf_counter()
+    batch = hy.taylor_adaptive_batch(
+        equations, np.zeros((len(y), lanes)), pars=np.zeros((n_pars, lanes)), tol=1e-14
+    )
+    compile_batch = time.perf_counter() - start
+    t_end = 0.05
+    states = [system.initial_state(s) for s in scenarios]
+    pars = [system.parameters(s) for s in scenarios]
+
+    def run_scalar() -> np.ndarray:
+        out = []
+        for y0, p in zip(states, pars, strict=True):
+            scalar.time = 0.0
+            scalar.state[:] = y0
+            scalar.pars[:] = p
+            scalar.propagate_until(t_end)
+            out.append(np.array(scalar.state))
+        return np.array(out)
+
+    def run_batch() -> np.ndarray:
+        out = []
+        for k in range(0, len(states), lanes):
+            group = range(k, min(k + lanes, len(states)))
+            fill = [group[i % len(group)] for i in range(lanes)]  # pad the last group
+            batch.set_time(np.zeros(lanes))
+            batch.state[:] = np.array([states[i] for i in fill]).T
+            batch.pars[:] = np.array([pars[i] for i in fill]).T
+            batch.propagate_until(t_end)
+            out.extend(np.array(batch.state).T[: len(group)])
+        return np.array(out)
+
+    timings: dict[str, list[float]] = {"scalar": [], "batch": []}
+    results: dict[str, np.ndarray] = {}
+    jobs: dict[str, Callable[[], np.ndarray]] = {"scalar": run_scalar, "batch": run_batch}
+    for _ in range(5):  # interleaved repeats: a busy machine slows both alike
+        for key, job in jobs.items():
+            start = time.perf_counter()
+            results[key] = job()
+            timings[key].append(time.perf_counter() - start)
+    diff = np.max(np.abs(results["batch"] - results["scalar"]), axis=0)
+    scale = np.max(np.abs(results["scalar"]), axis=0)
+    n = len(states)
+    print(f"\n2. Integration alone: {n} scenarios x 0.05 s, tolerance 1e-14, {lanes} SIMD lanes\n")
+    print(f"{'integrator':<34}{'compile, s':>11}{'ms/scenario':>13}{'spread':>14}")
+    print("-" * 72)
+    for key, comp in (("scalar", compile_scalar), ("batch", compile_batch)):
+        ts = timings[key]
+        med = statistics.median(ts)
+        label = "taylor_adaptive, reused" if key == "scalar" else "taylor_adaptive_batch"
+        spread = f"{min(ts) / med - 1:+.0%}/{max(ts) / med - 1:+.0%}"
+        print(f"{label:<34}{comp:>11.3g}{med / n * 1e3:>13.3g}{spread:>14}")
+    speedup = statistics.median(timings["scalar"]) / statistics.median(timings["batch"])
+    print(
+        f"\n   batch speed-up {speedup:.2f}x; largest difference per state, relative to its "
+        f"largest value: {float(np.max(diff / scale)):.1e}"
+    )
+
+
+def stages(quick: bool) -> None:
+    """Milliseconds per point for each stage of a simulate point."""
+    sw = simulate_sweep(8)
+    table = sw.table(sw.point(0)[0])
+    sc = parse_scenario(table)
+    simulate(sc)  # compile once
+    jobs: dict[str, Callable[[], object]] = {
+        "read the point (scenario loader)": lambda: parse_scenario(table),
+        "equilibrium": lambda: equilibrium(sc),
+        "modes (includes equilibrium)": lambda: modes(sc),
+        "simulate 0.05 s (integrator reused)": lambda: simulate(sc),
+    }
+    repeats = 10 if quick else 40
+    print("\n3. Cost of one point, by stage (median of repeats)\n")
+    print(f"{'stage':<40}{'ms':>9}")
+    print("-" * 49)
+    for label, job in jobs.items():
+        ts = []
+        for _ in range(repeats):
+            start = time.perf_counter()
+            job()
+            ts.append(time.perf_counter() - start)
+        print(f"{label:<40}{statistics.median(ts) * 1e3:>9.3g}")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--quick", action="store_true", help="smaller sweeps, fewer repeats")
+    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    args = parser.parse_args()
+    print(
+        f"gyrocompass sweep throughput; Python {platform.python_version()}, heyoka "
+        f"{hy.__version__}, {platform.machine()}, load average "
+        f"{', '.join(f'{x:.1f}' for x in os.getloadavg())}"
+    )
+    throughput(args.quick, args.workers)
+    integration(args.quick)
+    stages(args.quick)
+
+
+if __name__ == "__main__":
+    main()

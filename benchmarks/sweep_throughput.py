@@ -146,9 +146,9 @@ def throughput(quick: bool, workers: int) -> None:
     print("\n   'one by one' is the median time of a few processes times the number of points.")
 
 
-def integration(quick: bool) -> None:
+def integration(quick: bool, t_end: float) -> None:
     """heyoka's scalar integrator reused against its batch (SIMD) integrator."""
-    sw = simulate_sweep(32 if quick else 128)
+    sw = simulate_sweep(16 if quick or t_end > 0.1 else 64)
     scenarios = [sw.scenario(i) for i in range(sw.n_points)]
     system = System.of(scenarios[0])
     n_pars = system.n_parameters(scenarios[0])
@@ -164,7 +164,6 @@ def integration(quick: bool) -> None:
         equations, np.zeros((len(y), lanes)), pars=np.zeros((n_pars, lanes)), tol=1e-14
     )
     compile_batch = time.perf_counter() - start
-    t_end = 0.05
     states = [system.initial_state(s) for s in scenarios]
     pars = [system.parameters(s) for s in scenarios]
 
@@ -193,7 +192,7 @@ def integration(quick: bool) -> None:
     timings: dict[str, list[float]] = {"scalar": [], "batch": []}
     results: dict[str, np.ndarray] = {}
     jobs: dict[str, Callable[[], np.ndarray]] = {"scalar": run_scalar, "batch": run_batch}
-    for _ in range(5):  # interleaved repeats: a busy machine slows both alike
+    for _ in range(3 if quick else 5):  # interleaved repeats: a busy machine slows both alike
         for key, job in jobs.items():
             start = time.perf_counter()
             results[key] = job()
@@ -201,7 +200,10 @@ def integration(quick: bool) -> None:
     diff = np.max(np.abs(results["batch"] - results["scalar"]), axis=0)
     scale = np.max(np.abs(results["scalar"]), axis=0)
     n = len(states)
-    print(f"\n2. Integration alone: {n} scenarios x 0.05 s, tolerance 1e-14, {lanes} SIMD lanes\n")
+    print(
+        f"\n2. Integration alone: {n} scenarios x {t_end:g} s, tolerance 1e-14, "
+        f"{lanes} SIMD lanes\n"
+    )
     print(f"{'integrator':<34}{'compile, s':>11}{'ms/scenario':>13}{'spread':>14}")
     print("-" * 72)
     for key, comp in (("scalar", compile_scalar), ("batch", compile_batch)):
@@ -253,7 +255,8 @@ def main() -> None:
         f"{', '.join(f'{x:.1f}' for x in os.getloadavg())}"
     )
     throughput(args.quick, args.workers)
-    integration(args.quick)
+    for t_end in (0.05, 1.0):
+        integration(args.quick, t_end)
     stages(args.quick)
 
 

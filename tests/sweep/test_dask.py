@@ -3,9 +3,13 @@ process, also when a worker is killed while it computes a chunk."""
 
 from __future__ import annotations
 
+import json
 import logging
 import os
 import signal
+import subprocess
+import sys
+import time
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -13,6 +17,7 @@ import distributed
 import pandas as pd
 import pytest
 
+from gyrocompass import InputError
 from gyrocompass.sweep import parse_sweep, read_sweep, sweep
 from sweep_files import GRID
 
@@ -68,3 +73,44 @@ def test_killed_worker_chunks_are_recomputed_and_rows_equal_the_serial_run(
     pd.testing.assert_frame_equal(
         read_sweep(tmp_path / "dask").frame, read_sweep(tmp_path / "serial").frame, check_exact=True
     )
+
+
+@pytest.mark.slow
+def test_a_cluster_started_with_dask_scheduler_and_dask_worker(tmp_path: Path) -> None:
+    # As docs/sweeps.md starts one on several machines, here on this one.
+    dask = Path(sys.executable).with_name("dask")
+    info = tmp_path / "scheduler.json"
+    quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
+    scheduler = subprocess.Popen(
+        [dask, "scheduler", "--port", "0", "--no-dashboard", "--scheduler-file", info], **quiet
+    )
+    worker = None
+    try:
+        deadline = time.monotonic() + 120.0
+        while not info.exists() and time.monotonic() < deadline:
+            time.sleep(0.2)
+        address = json.loads(info.read_text())["address"]
+        worker = subprocess.Popen(
+            [dask, "worker", address, "--nworkers", "1", "--nthreads", "1", "--no-dashboard"],
+            **quiet,
+        )
+        spec = parse_sweep(GRID)
+        run = sweep(spec, tmp_path / "cluster", scheduler=address)
+        assert (run.status, run.computed) == ("completed", spec.n_points)
+        sweep(spec, tmp_path / "serial", serial=True)
+        pd.testing.assert_frame_equal(
+            read_sweep(tmp_path / "cluster").frame,
+            read_sweep(tmp_path / "serial").frame,
+            check_exact=True,
+        )
+    finally:
+        for process in (worker, scheduler):
+            if process is not None:
+                process.terminate()
+                process.wait(timeout=60)
+
+
+@pytest.mark.slow  # the client tries for 10 s before it gives up
+def test_an_unreachable_scheduler_is_one_line(grid_file: Path, tmp_path: Path) -> None:
+    with pytest.raises(InputError, match=r"^scheduler: cannot connect to 'tcp://127.0.0.1:9'"):
+        sweep(grid_file, tmp_path / "out", scheduler="tcp://127.0.0.1:9")

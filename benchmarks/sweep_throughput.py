@@ -135,15 +135,22 @@ def throughput(quick: bool, workers: int) -> None:
         for name, (sw, command) in cases.items():
             n = sw.n_points
             one = per_process(sw, command, 3 if quick else 6, folder / f"{name}-cli")
-            rows = [("one by one, a process each", one * n, None)]
-            wall, _ = timed_sweep(sw, folder / f"{name}-serial", serial=True)
-            rows.append(("sweep, serial (this process)", wall, None))
-            wall, _ = timed_sweep(sw, folder / f"{name}-dask", workers=workers)
-            rows.append((f"sweep, local Dask, {workers} workers", wall, None))
-            for label, wall, _ in rows:
+            rows = [("one by one, a process each", one * n, one, 1)]
+            wall, first, rows_first = timed_sweep(sw, folder / f"{name}-serial", serial=True)
+            rows.append(("sweep, serial (this process)", wall, first, rows_first))
+            wall, first, rows_first = timed_sweep(sw, folder / f"{name}-dask", workers=workers)
+            rows.append((f"sweep, local Dask, {workers} workers", wall, first, rows_first))
+            for label, wall, first, rows_first in rows:
                 rate = n / wall
-                print(f"{name:<10}{n:>7}  {label:<34}{wall:>9.3g}{rate:>9.3g}{rate * one:>14.3g}x")
-    print("\n   'one by one' is the median time of a few processes times the number of points.")
+                then = (n - rows_first) / (wall - first) if wall > first else float("nan")
+                print(
+                    f"{name:<10}{n:>7}  {label:<34}{wall:>9.3g}{rate:>9.3g}"
+                    f"{rate * one:>14.3g}x{first:>13.3g}{then:>13.3g}"
+                )
+    print(
+        "\n   'one by one' is the median time of a few processes times the number of points;"
+        "\n   start-up is the time to the first chunk written, 'then' the rate after it."
+    )
 
 
 def integration(quick: bool, t_end: float) -> None:

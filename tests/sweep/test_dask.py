@@ -11,14 +11,16 @@ import subprocess
 import sys
 import time
 from collections.abc import Iterator
+from dataclasses import replace
 from pathlib import Path
 
+import dask
 import distributed
 import pandas as pd
 import pytest
 
-from gyrocompass import InputError
-from gyrocompass.sweep import parse_sweep, read_sweep, sweep
+from gyrocompass import InputError, Scenario
+from gyrocompass.sweep import Column, Output, Selection, parse_sweep, read_sweep, sweep
 from sweep_files import GRID
 
 # More chunks than the two workers hold at once, so that the kill finds work in flight.
@@ -27,13 +29,18 @@ SWEEP = GRID.replace("num = 3", "num = 6").replace("chunk = 2", "chunk = 1")
 
 @pytest.fixture(scope="module")
 def cluster() -> Iterator[distributed.LocalCluster]:
-    with distributed.LocalCluster(
-        n_workers=2,
-        threads_per_worker=1,
-        processes=True,
-        dashboard_address=None,
-        silence_logs=logging.CRITICAL,
-    ) as c:
+    # A chunk may be on a worker that dies once and still be computed; the second time
+    # it is given up (Dask's default is three times: fewer worker restarts to wait for).
+    with (
+        dask.config.set({"distributed.scheduler.allowed-failures": 1}),
+        distributed.LocalCluster(
+            n_workers=2,
+            threads_per_worker=1,
+            processes=True,
+            dashboard_address=None,
+            silence_logs=logging.CRITICAL,
+        ) as c,
+    ):
         yield c
 
 
@@ -114,3 +121,38 @@ def test_a_cluster_started_with_dask_scheduler_and_dask_worker(tmp_path: Path) -
 def test_an_unreachable_scheduler_is_one_line(grid_file: Path, tmp_path: Path) -> None:
     with pytest.raises(InputError, match=r"^scheduler: cannot connect to 'tcp://127.0.0.1:9'"):
         sweep(grid_file, tmp_path / "out", scheduler="tcp://127.0.0.1:9")
+
+
+def _die_in_a_worker(scenario: Scenario) -> dict[str, float]:
+    """Kills the Dask worker process that computes point 0 (as a crash in compiled code
+    would); elsewhere, and at any other point, returns the number of the scenario."""
+    number = int(scenario.name.rsplit("[", 1)[1].rstrip("]"))
+    try:
+        distributed.get_worker()
+    except ValueError:  # not in a worker
+        return {"point": float(number)}
+    if number == 0:
+        os._exit(1)
+    return {"point": float(number)}
+
+
+@pytest.mark.slow
+def test_a_chunk_that_kills_its_workers_is_reported_and_retried_by_the_next_run(
+    cluster: distributed.LocalCluster, tmp_path: Path
+) -> None:
+    lethal = Output("lethal", "test", (Column("point", "", "the point"),), _die_in_a_worker)
+    base = parse_sweep(GRID)
+    spec = replace(base, outputs=Selection(((lethal, ("point",)),)))
+    out = tmp_path / "out"
+    run = sweep(spec, out, scheduler=cluster.scheduler_address)
+    lost = dict(run.lost)
+    assert run.status == "incomplete" and 0 in lost and "KilledWorker" in lost[0]
+    assert "incomplete" in run.message and "run again" in run.message
+    assert run.computed == spec.n_points - sum(len(spec.chunk_range(c)) for c in lost)
+    # The next run (here in this process, where the output does not crash) computes
+    # only the chunks that were lost.
+    again = sweep(spec, out, serial=True)
+    assert (again.status, again.resumed + again.computed) == ("completed", spec.n_points)
+    assert again.computed == sum(len(spec.chunk_range(c)) for c in lost)
+    frame = read_sweep(out).frame
+    assert list(frame["lethal.point"]) == [float(i) for i in range(spec.n_points)]

@@ -11,7 +11,7 @@ import warnings
 from typing import Any
 
 from gyrocompass.model import InputError
-from gyrocompass.sweep.outputs import OUTPUTS, Value
+from gyrocompass.sweep.outputs import Value
 from gyrocompass.sweep.spec import Sweep
 
 INDEX, ERROR, WARNINGS = "index", "error", "warnings"
@@ -40,15 +40,15 @@ def evaluate_point(sweep: Sweep, index: int) -> dict[str, Value]:
         except Exception as exc:  # any failure is the row's, not the sweep's
             scenario = None
             errors.append(f"scenario: {_one_line(exc)}")
-        for name, columns in sweep.outputs.items:
+        for out, columns in sweep.outputs.items:
             values: Any = {}
             if scenario is not None:
                 try:
-                    values = OUTPUTS[name].compute(scenario)
+                    values = out.compute(scenario)
                 except Exception as exc:
-                    errors.append(f"{name}: {_one_line(exc)}")
+                    errors.append(f"{out.name}: {_one_line(exc)}")
             for column in columns:
-                row[f"{name}.{column}"] = values.get(column)
+                row[f"{out.name}.{column}"] = values.get(column)
     row[ERROR] = "; ".join(errors) or None
     notes = dict.fromkeys(" ".join(str(w.message).split()) for w in caught)
     row[WARNINGS] = "; ".join(notes) or None

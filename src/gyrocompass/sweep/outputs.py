@@ -81,20 +81,19 @@ def output(name: str, description: str, *columns: Column) -> Callable[[Compute],
 
 @dataclass(frozen=True)
 class Selection:
-    """The outputs a sweep collects: for each output, the columns asked for (in order)."""
+    """The outputs a sweep collects: each :class:`Output` with the names of the columns
+    asked for (in order).  The outputs themselves travel with the sweep to the worker
+    processes, so an output registered in the session that starts a sweep (a notebook,
+    a script) is computed on the workers too."""
 
-    items: tuple[tuple[str, tuple[str, ...]], ...]
+    items: tuple[tuple[Output, tuple[str, ...]], ...]
 
     def columns(self) -> list[tuple[str, Column]]:
         """``(table column name, Column)`` for every selected column, in order."""
-        return [
-            (f"{name}.{col}", OUTPUTS[name].column(col))
-            for name, cols in self.items
-            for col in cols
-        ]
+        return [(f"{o.name}.{c}", o.column(c)) for o, cols in self.items for c in cols]
 
     def names(self) -> list[str]:
-        return [f"{name}.{col}" for name, cols in self.items for col in cols]
+        return [name for name, _ in self.columns()]
 
 
 def select(names: Iterable[str], *, key: str = "outputs") -> Selection:
@@ -122,7 +121,7 @@ def select(names: Iterable[str], *, key: str = "outputs") -> Selection:
         for c in [col] if col else [c.name for c in OUTPUTS[head].columns]:
             if c not in cols:
                 cols.append(c)
-    return Selection(tuple((name, tuple(cols)) for name, cols in chosen.items()))
+    return Selection(tuple((OUTPUTS[name], tuple(cols)) for name, cols in chosen.items()))
 
 
 # ---------------------------------------------------------------------------------------

@@ -66,7 +66,7 @@ class SweepTable:
 
     def to_xarray(self) -> Any:
         """An :class:`xarray.Dataset` on the grid axes (and ``sample`` for the draws),
-        each variable's unit in its ``attrs``.  Needs xarray."""
+        each variable's unit in its ``attrs``."""
         frame = self.frame.copy()
         dims = list(self.grid)
         if self.random:

@@ -18,8 +18,10 @@ Ways of running them:
 1. one by one, a process each: ``gyrocompass modes`` / ``gyrocompass simulate`` on a
    scenario file per point (what a shell loop does; a few points, the rate extrapolated);
 2. ``sweep(..., serial=True)``: one process, one compiled integrator reused;
-3. ``sweep(..., workers=N)``: a local Dask cluster of N worker processes, start-up
-   included.
+3. ``sweep(..., workers=N)``: a local Dask cluster of N worker processes started for the
+   sweep, start-up included;
+4. ``sweep(..., scheduler=ADDRESS)``: a running cluster of N worker processes that has
+   computed the same workload once already (imports done, integrator compiled).
 
 Then the integration alone, with heyoka's scalar integrator reused (as the sweep does) and
 with its SIMD batch integrator (``taylor_adaptive_batch``), and the cost of one point by
@@ -29,6 +31,7 @@ stage.
 from __future__ import annotations
 
 import argparse
+import logging
 import os
 import platform
 import statistics
@@ -41,6 +44,7 @@ from pathlib import Path
 
 import heyoka as hy
 import numpy as np
+from dask.distributed import LocalCluster
 
 from gyrocompass.analysis import equilibrium, modes
 from gyrocompass.equations import System
@@ -130,16 +134,28 @@ def throughput(quick: bool, workers: int) -> None:
     header += f"{'vs one by one':>15}{'start-up, s':>13}{'then scen/s':>13}"
     print(header)
     print("-" * len(header))
-    with tempfile.TemporaryDirectory() as tmp:
+    with (
+        tempfile.TemporaryDirectory() as tmp,
+        LocalCluster(
+            n_workers=workers,
+            threads_per_worker=1,
+            dashboard_address=":0",
+            silence_logs=logging.CRITICAL,
+        ) as cluster,
+    ):
         folder = Path(tmp)
         for name, (sw, command) in cases.items():
             n = sw.n_points
-            one = per_process(sw, command, 3 if quick else 6, folder / f"{name}-cli")
+            one = per_process(sw, command, 2 if quick else 4, folder / f"{name}-cli")
             rows = [("one by one, a process each", one * n, one, 1)]
             wall, first, rows_first = timed_sweep(sw, folder / f"{name}-serial", serial=True)
             rows.append(("sweep, serial (this process)", wall, first, rows_first))
             wall, first, rows_first = timed_sweep(sw, folder / f"{name}-dask", workers=workers)
-            rows.append((f"sweep, local Dask, {workers} workers", wall, first, rows_first))
+            rows.append((f"sweep, new local cluster, {workers} w.", wall, first, rows_first))
+            address = cluster.scheduler_address
+            timed_sweep(sw, folder / f"{name}-warm-up", scheduler=address)
+            wall, first, rows_first = timed_sweep(sw, folder / f"{name}-warm", scheduler=address)
+            rows.append((f"sweep, running cluster, {workers} w.", wall, first, rows_first))
             for label, wall, first, rows_first in rows:
                 rate = n / wall
                 then = (n - rows_first) / (wall - first) if wall > first else float("nan")

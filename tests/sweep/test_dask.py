@@ -37,7 +37,7 @@ def cluster() -> Iterator[distributed.LocalCluster]:
             n_workers=2,
             threads_per_worker=1,
             processes=True,
-            dashboard_address=None,
+            dashboard_address=":0",
             silence_logs=logging.CRITICAL,
         ) as c,
     ):

@@ -198,7 +198,7 @@ def _client(scheduler: str | None, workers: int | None) -> Iterator[Any]:
             n_workers=n,
             threads_per_worker=1,
             processes=True,
-            dashboard_address=None,
+            dashboard_address=":0",  # any free port: two clusters never clash
             silence_logs=logging.CRITICAL,
         ) as cluster,
         Client(cluster) as client,

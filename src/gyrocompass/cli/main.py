@@ -61,6 +61,9 @@ COMMANDS: dict[str, dict[str, str]] = {
     "gyrocompass.cli.stability": {
         "stability": "Floquet stability chart of a scenario on a vibrating base",
     },
+    "gyrocompass.cli.sweep": {
+        "sweep": "compute outputs over a grid or a random sample of scenarios (Parquet)",
+    },
 }
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130

@@ -24,6 +24,7 @@ from gyrocompass.analysis.stability import (
     floquet,
     linear_periodic_system,
     periodic_floquet,
+    slow_floquet,
 )
 from gyrocompass.analysis.stability.chart import (
     NOT_COMPUTED,
@@ -261,3 +262,39 @@ def test_lab_base_stability() -> None:
     assert floquet(lab, Excitation("heave", 5.0, 1.37 * wn)).stable
     tongue = floquet(lab, Excitation("heave", 5.0, 2.0 * wn))
     assert not tongue.stable and tongue.converged
+
+
+@pytest.mark.slow
+def test_slow_excitation_of_the_north_seeking_mode() -> None:
+    # Heave modulates the pendulous moment m l (g + a): at nu = 2 ws the north-seeking
+    # mode is excited parametrically.  One period is 4.7 h, 1e7 nutation periods: the
+    # scaled-inertia analysis makes it affordable, and two scalings three times apart must
+    # agree within the errors they state.
+    sc = example.paper_scenario()
+    ws = modes(sc).slow_angular_frequency
+    ex = Excitation("heave", 1.0, 2.0 * ws)
+    tongue = slow_floquet(sc, ex)
+    finer = slow_floquet(sc, ex, separation=3000.0)
+    assert tongue.verdict == "unstable" and tongue.inertia_scale > 5e3
+    assert abs(tongue.largest_exponent - finer.largest_exponent) < tongue.exponent_error
+    assert tongue.exponent_error < 0.01 * tongue.largest_exponent
+    assert slow_floquet(sc, Excitation("heave", 1.0, 3.0 * ws)).verdict == "stable"
+    with pytest.raises(InputError, match="is not slow"):
+        slow_floquet(sc, Excitation("heave", 1.0, 1000.0))
+
+
+@pytest.mark.slow
+def test_slow_analysis_equals_the_direct_one() -> None:
+    # A fast turntable (rate 0.1 rad/s) and a 3000 rpm rotor: ws = 0.096 rad/s, so one
+    # period at 2 ws (33 s, 18 000 Taylor steps) can be integrated directly.  The scaled
+    # analysis (J_e x 2.9) must give the same exponent within its stated error.
+    sc = _fast_top()
+    sc = replace(sc, earth=replace(sc.earth, rate=0.1))
+    lps = linear_periodic_system(sc, Excitation("heave", 1.0, 1.0))
+    ws = float(np.min(np.abs(np.linalg.eigvals(lps.state_matrix).imag)))
+    ex = Excitation("heave", 1.0, 2.0 * ws)
+    reduced = slow_floquet(sc, ex)
+    direct = floquet(sc, ex)
+    assert not direct.stable and reduced.verdict == "unstable"
+    assert abs(reduced.largest_exponent - direct.largest_exponent) < 3.0 * reduced.exponent_error
+    assert reduced.exponent_error < 1e-3 * direct.largest_exponent

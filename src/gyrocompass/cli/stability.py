@@ -55,6 +55,11 @@ def register(subparsers: Any) -> None:
         metavar="QUANTITY",
         help='locate each stable/unstable edge by bisection to this tolerance, e.g. "1e-6 rad/s"',
     )
+    parser.add_argument(
+        "--slow",
+        action="store_true",
+        help="excitations far below the nutation: scaled-inertia analysis (docs/stability.md)",
+    )
     parser.add_argument("--workers", type=int, metavar="N", help="processes (default: all cores)")
     parser.add_argument("--out", metavar="DIR", help="output directory (default: out/<name>)")
     parser.add_argument("--json", action="store_true", help="print the JSON summary (only it)")
@@ -106,17 +111,40 @@ def _grid(text: str | None) -> tuple[int, int]:
 
 
 def _point(scenario: Any, args: argparse.Namespace, nu: float, amp: float) -> int:
-    from gyrocompass.analysis.stability import Excitation, floquet
+    from gyrocompass.analysis.stability import Excitation, floquet, slow_floquet
 
-    res = floquet(scenario, Excitation(args.axis, amp, nu))
-    data = {"axis": args.axis, "angular_frequency_rad_s": nu, "amplitude": amp, **res.to_dict()}
+    extra: dict[str, Any] = {}
+    if args.slow:
+        reduced = slow_floquet(scenario, Excitation(args.axis, amp, nu))
+        res = reduced.scaled
+        extra = {
+            "inertia_scale": reduced.inertia_scale,
+            "extrapolated_exponent_1_s": reduced.largest_exponent,
+            "exponent_error_1_s": reduced.exponent_error,
+            "verdict": reduced.verdict,
+        }
+    else:
+        res = floquet(scenario, Excitation(args.axis, amp, nu))
+    data = {
+        "axis": args.axis,
+        "angular_frequency_rad_s": nu,
+        "amplitude": amp,
+        **res.to_dict(),
+        **extra,
+    }
     if args.json:
         _common.print_json(data)
         return 0
     print(
         f"{scenario.name}: {args.axis} {amp:.6g} at nu = {nu:.12g} rad/s "
-        f"(T = {res.period:.6g} s): {res.verdict}"
+        f"(T = {res.period:.6g} s): {data['verdict']}"
     )
+    if extra:
+        print(
+            f"  J_e scaled by {extra['inertia_scale']:.4g}; multipliers of the scaled "
+            f"instrument; exponent extrapolated {extra['extrapolated_exponent_1_s']:.6e} "
+            f"+- {extra['exponent_error_1_s']:.1e} 1/s"
+        )
     for k, mu in enumerate(res.multipliers):
         print(
             f"  mu{k + 1} = {mu.real:+.15f} {mu.imag:+.15f}i   |mu| - 1 = {abs(mu) - 1.0:+.3e}   "
@@ -167,6 +195,7 @@ def run(args: argparse.Namespace) -> int:
             workers=args.workers,
             checkpoint=checkpoint,
             refine=refine,
+            slow=args.slow,
             progress=lambda done, total: bar(float(done), float(total)),
         )
     files = {"csv": out / CSV_NAME, "npz": out / NPZ_NAME, "json": out / JSON_NAME}

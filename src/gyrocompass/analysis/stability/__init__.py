@@ -21,10 +21,12 @@ from gyrocompass.analysis.stability.periodic import (
     Excitation,
     LinearPeriodicSystem,
     PeriodicSystem,
+    SlowFloquetResult,
     excited,
     floquet,
     linear_periodic_system,
     rest_point,
+    slow_floquet,
 )
 
 __all__ = [
@@ -37,6 +39,7 @@ __all__ = [
     "PeriodicSystem",
     "Region",
     "Resonance",
+    "SlowFloquetResult",
     "StabilityChart",
     "VariationalFlow",
     "chart_grid",
@@ -47,5 +50,6 @@ __all__ = [
     "periodic_floquet",
     "resonances",
     "rest_point",
+    "slow_floquet",
     "stability_chart",
 ]

@@ -35,6 +35,7 @@ from gyrocompass._files import atomic_write_bytes
 from gyrocompass.analysis.stability.floquet import FloquetError, FloquetResult, VariationalFlow
 from gyrocompass.analysis.stability.periodic import (
     EXCITATION_AXES,
+    SEPARATION,
     TOLERANCE,
     Excitation,
     PeriodicSystem,
@@ -100,16 +101,6 @@ def nearest_resonance(nu: float, candidates: Sequence[Resonance]) -> Resonance |
     if not candidates:
         return None
     return min(candidates, key=lambda r: abs(nu - r.angular_frequency) / r.angular_frequency)
-
-
-def mode_frequencies(a0: NDArray[np.float64]) -> tuple[float, float]:
-    """:math:`(\\omega_n, \\omega_s)` from the quiet base's state matrix: the largest and
-    the smallest imaginary part of its eigenvalues (the split that
-    :func:`~gyrocompass.analysis.modes` makes; on a laboratory base :math:`\\omega_s` may
-    be 0)."""
-    lam = np.linalg.eigvals(a0)
-    lam = lam[np.argsort(-np.abs(lam))]
-    return float(abs(lam[0].imag)), float(abs(lam[2].imag))
 
 
 @dataclass(frozen=True)
@@ -305,21 +296,28 @@ def chart_grid(lower: float, upper: float, count: int, name: str) -> NDArray[np.
 _WORKER: dict[str, Any] = {}
 
 
-def _worker_init(template: PeriodicSystem, tolerance: float) -> None:
+def _worker_init(
+    template: PeriodicSystem, tolerance: float, slow: tuple[float, float] | None = None
+) -> None:
     _WORKER["system"] = template
     _WORKER["flow"] = template.flow(tolerance)
+    _WORKER["slow"] = slow
 
 
 def _evaluate(system: PeriodicSystem, flow: VariationalFlow, nu: float, amp: float) -> tuple:
-    ex = Excitation(system.excitation.axis, amp, nu)
+    ps = system.with_excitation(Excitation(system.excitation.axis, amp, nu))
+    slow = _WORKER.get("slow")
     try:
-        res: FloquetResult | None = system.with_excitation(ex).floquet(flow)
+        if slow is None:
+            res: FloquetResult = ps.floquet(flow)
+            lam, stable = res.largest_exponent, res.stable
+        else:
+            reduced = ps.slow_floquet(flow, *slow)
+            res, lam, stable = reduced.scaled, reduced.largest_exponent, reduced.stable
     except FloquetError:
-        res = None
-    if res is None:
         return (FAILED, np.full(4, np.nan + 0j), math.nan, math.nan, math.nan)
-    code = STABLE if res.stable else (UNSTABLE if res.converged else NO_PERIODIC_MOTION)
-    return (code, res.multipliers, res.spectral_radius, res.largest_exponent, res.margin)
+    code = STABLE if stable else (UNSTABLE if res.converged else NO_PERIODIC_MOTION)
+    return (code, res.multipliers, res.spectral_radius, lam, res.margin)
 
 
 def _work(points: list[tuple[int, int, float, float]]) -> list[tuple[int, int, tuple]]:
@@ -399,6 +397,7 @@ def stability_chart(
     checkpoint: str | Path | None = None,
     refine: float | None = None,
     progress: Progress | None = None,
+    slow: bool = False,
 ) -> StabilityChart:
     r"""Floquet verdicts over ``frequencies`` × ``amplitudes`` of an excitation along ``axis``.
 
@@ -426,6 +425,11 @@ def stability_chart(
         bisection to this tolerance, rad/s.
     progress
         Called as ``progress(done, total)`` as points finish.
+    slow
+        Analyse every point by :func:`~gyrocompass.analysis.stability.slow_floquet` (an
+        equatorial inertia scaled up, the exponent extrapolated back), for excitations far
+        below the nutation; ``largest_exponent`` is then the extrapolated one, the
+        multipliers those of the scaled instrument.
 
     Returns
     -------
@@ -447,11 +451,13 @@ def stability_chart(
         raise InputError(f"workers must be a positive integer; got {workers!r}")
     # Validates the scenario and the excitation's axis and units before any work.
     template = PeriodicSystem.of(scenario, Excitation(axis, float(amps[-1]), float(freqs[0])))  # type: ignore[arg-type]
-    _, a0 = PeriodicSystem.of(
-        scenario,
-        Excitation(axis, 0.0, float(freqs[0])),  # type: ignore[arg-type]
-    ).jacobian(0.0, np.array(template.rest))
-    w_n, w_s = mode_frequencies(a0)
+    w_n, w_s = template.mode_frequencies()
+    slow_modes = (w_n, w_s) if slow else None
+    if slow and w_n <= SEPARATION * max(float(freqs[-1]), w_s):
+        raise InputError(
+            f"slow charts need every frequency {SEPARATION:g} times below the nutation "
+            f"({w_n:.6g} rad/s); got up to {float(freqs[-1]):.6g} rad/s"
+        )
 
     shape = (len(amps), len(freqs))
     arrays: dict[str, NDArray[Any]] = {
@@ -461,7 +467,7 @@ def stability_chart(
         "largest_exponent": np.full(shape, np.nan),
         "margin": np.full(shape, np.nan),
     }
-    inputs = _inputs(scenario, axis, freqs, amps, tolerance)
+    inputs = {**_inputs(scenario, axis, freqs, amps, tolerance), "slow": slow}
     key = _key(inputs)
     path = None if checkpoint is None else Path(checkpoint)
     resumed = 0
@@ -503,7 +509,7 @@ def stability_chart(
     pool: ProcessPoolExecutor | None = None
     try:
         if workers == 1 or len(todo) <= CHUNK:
-            _worker_init(template, tolerance)
+            _worker_init(template, tolerance, slow_modes)
             for k in range(0, len(todo), LOCAL_CHUNK):
                 store(_work(todo[k : k + LOCAL_CHUNK]))
         else:
@@ -516,7 +522,7 @@ def stability_chart(
                 max_workers=workers,
                 mp_context=multiprocessing.get_context(method),
                 initializer=_worker_init,
-                initargs=(template, tolerance),
+                initargs=(template, tolerance, slow_modes),
             )
             futures: set[Future[Any]] = {
                 pool.submit(_work, todo[k : k + CHUNK]) for k in range(0, len(todo), CHUNK)
@@ -526,7 +532,7 @@ def stability_chart(
                 for fut in finished:
                     store(fut.result())
         if refine is not None:
-            boundaries = _refine(arrays["verdicts"], freqs, amps, refine, pool, template, tolerance)
+            boundaries = _refine(arrays["verdicts"], freqs, amps, refine, pool)
     except KeyboardInterrupt:
         complete = False
     finally:
@@ -566,8 +572,6 @@ def _refine(
     amps: NDArray[np.float64],
     tol: float,
     pool: ProcessPoolExecutor | None,
-    template: PeriodicSystem,
-    tolerance: float,
 ) -> tuple[Boundary, ...]:
     """Bisect every stable/unstable pair of neighbouring cells along the frequency axis."""
     tasks = []
@@ -577,8 +581,7 @@ def _refine(
             if {int(a), int(b)} == {STABLE, UNSTABLE}:
                 s, u = (freqs[j], freqs[j + 1]) if a == STABLE else (freqs[j + 1], freqs[j])
                 tasks.append((float(amps[i]), float(s), float(u), tol))
-    if pool is None:
-        _worker_init(template, tolerance)
+    if pool is None:  # this process was set up by the chart itself
         results = [_bisect_work(t) for t in tasks]
     else:
         results = list(pool.map(_bisect_work, tasks))

@@ -34,6 +34,9 @@ LINEAR_AXES = ("surge", "sway", "heave")
 # The Floquet integrations' tolerance: the multipliers' error is a few hundred times it
 # over one period (see FloquetResult.margin), far below the growth the chart resolves.
 TOLERANCE = 1e-15
+# Slow excitations: the nutation is kept this many times faster than the excitation
+# and the north-seeking mode when the equatorial inertia is scaled up.
+SEPARATION = 1000.0
 
 
 @dataclass(frozen=True)
@@ -172,6 +175,38 @@ class PeriodicSystem:
         return replace(
             self, scenario=sc, excitation=excitation, parameters=tuple(self.system.parameters(sc))
         )
+
+    def mode_frequencies(self) -> tuple[float, float]:
+        """:math:`(\\omega_n, \\omega_s)` of the quiet base: the largest and smallest
+        imaginary parts of the state matrix's eigenvalues at the rest point (the split of
+        :func:`~gyrocompass.analysis.modes`; :math:`\\omega_s = 0` on a laboratory base)."""
+        quiet_ps = PeriodicSystem.of(self.scenario, replace(self.excitation, amplitude=0.0))
+        _, a0 = quiet_ps.jacobian(0.0, np.array(self.rest))
+        lam = np.linalg.eigvals(a0)
+        lam = lam[np.argsort(-np.abs(lam))]
+        return float(abs(lam[0].imag)), float(abs(lam[2].imag))
+
+    def slow_floquet(
+        self, flow: VariationalFlow, w_n: float, w_s: float, separation: float = SEPARATION
+    ) -> SlowFloquetResult:
+        """The analysis of :func:`slow_floquet` with the modes' frequencies given."""
+        nu = self.excitation.angular_frequency
+        k = w_n / (separation * max(nu, w_s))
+        if k <= 1.0:
+            raise InputError(
+                f"excitation.angular_frequency {nu:.6g} rad/s is not slow: the nutation "
+                f"({w_n:.6g} rad/s) is less than {separation:g} times faster; use floquet()"
+            )
+        runs = []
+        for scale in (k, 2.0 * k):
+            scaled = replace(self, parameters=(scale * self.parameters[0], *self.parameters[1:]))
+            runs.append(scaled.floquet(flow))
+        lam_k, lam_2k = runs[0].largest_exponent, runs[1].largest_exponent
+        extrapolated = lam_k - (lam_2k - lam_k) * (k - 1.0) / k
+        error = abs(lam_2k - lam_k)
+        growth = (extrapolated - error) * self.excitation.period
+        stable = runs[0].converged and growth <= math.log1p(runs[0].margin)
+        return SlowFloquetResult(runs[0], runs[1], k, extrapolated, error, stable)
 
     def floquet(self, flow: VariationalFlow) -> FloquetResult:
         """Floquet analysis about the periodic motion (see :func:`floquet`)."""
@@ -313,3 +348,72 @@ def floquet(
     """
     ps = PeriodicSystem.of(scenario, excitation)
     return ps.floquet(ps.flow(tolerance))
+
+
+@dataclass(frozen=True)
+class SlowFloquetResult:
+    r"""Floquet analysis of a slow excitation on a gyrocompass with a scaled :math:`J_e`.
+
+    Attributes
+    ----------
+    scaled
+        The analysis with :math:`J_e` multiplied by ``inertia_scale`` (its multipliers,
+        margin and periodic motion).
+    doubled
+        The same with twice the scale, for the error estimate.
+    inertia_scale
+        :math:`k`.
+    largest_exponent
+        :math:`\lambda` extrapolated linearly in :math:`k` to the real instrument,
+        :math:`\lambda(1) = \lambda(k) - (\lambda(2k) - \lambda(k))(k - 1)/k`, 1/s.
+    exponent_error
+        :math:`|\lambda(2k) - \lambda(k)|`, the size of the whole correction: a bound of
+        the extrapolation's error while the dependence on :math:`k` is linear.
+    stable
+        True unless :math:`(\lambda - \text{error})\,T` exceeds the scaled run's margin.
+    """
+
+    scaled: FloquetResult
+    doubled: FloquetResult
+    inertia_scale: float
+    largest_exponent: float
+    exponent_error: float
+    stable: bool
+
+    @property
+    def verdict(self) -> str:
+        if not (self.scaled.converged and self.doubled.converged):
+            return "no periodic motion"
+        return "stable" if self.stable else "unstable"
+
+
+def slow_floquet(
+    scenario: Scenario,
+    excitation: Excitation,
+    *,
+    separation: float = SEPARATION,
+    tolerance: float = TOLERANCE,
+) -> SlowFloquetResult:
+    r"""Floquet analysis of an excitation far below the nutation, made affordable.
+
+    One period of an excitation near the north-seeking frequency spans some :math:`10^7`
+    nutation periods (81 minutes per point on the paper's example,
+    ``benchmarks/stability_chart.py``).  The slow motion depends on :math:`J_e` only
+    through terms of relative size :math:`J_e\omega/H` (the modes' expansion in
+    :func:`~gyrocompass.analysis.modes`), while the nutation frequency is
+    :math:`H/J_e`.  So :math:`J_e` is multiplied by
+    :math:`k = \omega_n/(\text{separation}\cdot\max(\nu, \omega_s))`, which keeps the
+    nutation ``separation`` times faster than both and cuts the steps by :math:`k`; the
+    analysis is repeated at :math:`2k` and the largest exponent extrapolated linearly to
+    :math:`k = 1`, with the correction's size as its error.
+
+    Raises
+    ------
+    InputError
+        If the excitation is not slow (:math:`k \le 1`: use :func:`floquet`).
+    """
+    if not (math.isfinite(separation) and separation > 1.0):
+        raise InputError(f"separation must be a number above 1; got {separation!r}")
+    ps = PeriodicSystem.of(scenario, excitation)
+    w_n, w_s = ps.mode_frequencies()
+    return ps.slow_floquet(ps.flow(tolerance), w_n, w_s, separation)

@@ -20,7 +20,8 @@ Tables
    compilation included) against the SciPy time extrapolated from table 1 (SciPy's
    chart is not run: it would take the time printed).
 4. A low-frequency excitation, ν = 2ωs (one period ≈ 4.7 h ≈ 1e7 nutation periods):
-   the cost of integrating one period, extrapolated from a measured stretch.
+   the cost of integrating one period, extrapolated from a measured stretch, and the
+   cost of the scaled-inertia analysis ``slow_floquet`` at the same point.
 
 The machine is shared: each timing is the median of repeats, with the spread shown.
 """
@@ -45,6 +46,7 @@ from gyrocompass.analysis.stability import (
     Excitation,
     PeriodicSystem,
     classify,
+    slow_floquet,
     stability_chart,
 )
 from gyrocompass.analysis.stability.periodic import TOLERANCE
@@ -183,6 +185,14 @@ def main() -> int:
     print(
         f"   {steps} steps in {stretch:g} s simulated took {cost:.3f} s: one period "
         f"= {per_period:.0f} s ({per_period / 60:.1f} min) per chart point"
+    )
+    t0 = time.perf_counter()
+    reduced = slow_floquet(sc, slow)
+    cost = time.perf_counter() - t0
+    print(
+        f"   slow_floquet (J_e x {reduced.inertia_scale:.3g}, two runs): {cost:.2f} s, "
+        f"{reduced.scaled.steps} steps per period; exponent "
+        f"{reduced.largest_exponent:.4e} +- {reduced.exponent_error:.1e} 1/s, {reduced.verdict}"
     )
     return 0
 

@@ -298,3 +298,15 @@ def test_slow_analysis_equals_the_direct_one() -> None:
     assert not direct.stable and reduced.verdict == "unstable"
     assert abs(reduced.largest_exponent - direct.largest_exponent) < 3.0 * reduced.exponent_error
     assert reduced.exponent_error < 1e-3 * direct.largest_exponent
+
+
+@pytest.mark.slow
+def test_slow_chart() -> None:
+    sc = example.paper_scenario()
+    ws = modes(sc).slow_angular_frequency
+    chart = stability_chart(sc, "heave", [2.0 * ws, 3.0 * ws], [1.0], workers=1, slow=True)
+    assert chart.verdicts.tolist() == [[UNSTABLE, STABLE]]
+    assert chart.region_info[0].resonance is not None
+    assert chart.region_info[0].resonance.label == "2ws/1"
+    with pytest.raises(InputError, match="slow charts need every frequency"):
+        stability_chart(sc, "heave", [1000.0], [1.0], slow=True)

@@ -310,3 +310,21 @@ def test_slow_chart() -> None:
     assert chart.region_info[0].resonance.label == "2ws/1"
     with pytest.raises(InputError, match="slow charts need every frequency"):
         stability_chart(sc, "heave", [1000.0], [1.0], slow=True)
+
+
+def test_principal_tongue_width_is_four_growth_rates() -> None:
+    # For a principal parametric resonance, first-order averaging gives the half-width
+    # |nu - 2 wn| < 2 lambda_max: the tongue's edges (bisection to 1e-7 rad/s) against
+    # the largest exponent at its centre, at 10 m/s^2 (the figure of docs/stability.md:
+    # edges 7296.60274 and 7296.60380 rad/s).
+    sc = example.paper_scenario()
+    nu = 2.0 * modes(sc).nutation_angular_frequency
+    chart = stability_chart(
+        sc, "heave", nu + np.array([-8e-4, 0.0, 8e-4]), [10.0], workers=1, refine=1e-7
+    )
+    low, high = sorted(b.frequency for b in chart.boundaries)
+    lam = float(chart.largest_exponent[0, 1])
+    assert abs((high - low) / (4.0 * lam) - 1.0) < 0.02
+    assert low == pytest.approx(7296.60274, abs=1e-5) and high == pytest.approx(
+        7296.60380, abs=1e-5
+    )

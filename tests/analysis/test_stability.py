@@ -24,6 +24,7 @@ from gyrocompass.analysis.stability import (
     floquet,
     linear_periodic_system,
     periodic_floquet,
+    slow_floquet,
 )
 from gyrocompass.analysis.stability.chart import (
     NOT_COMPUTED,
@@ -261,3 +262,69 @@ def test_lab_base_stability() -> None:
     assert floquet(lab, Excitation("heave", 5.0, 1.37 * wn)).stable
     tongue = floquet(lab, Excitation("heave", 5.0, 2.0 * wn))
     assert not tongue.stable and tongue.converged
+
+
+@pytest.mark.slow
+def test_slow_excitation_of_the_north_seeking_mode() -> None:
+    # Heave modulates the pendulous moment m l (g + a): at nu = 2 ws the north-seeking
+    # mode is excited parametrically.  One period is 4.7 h, 1e7 nutation periods: the
+    # scaled-inertia analysis makes it affordable, and two scalings three times apart must
+    # agree within the errors they state.
+    sc = example.paper_scenario()
+    ws = modes(sc).slow_angular_frequency
+    ex = Excitation("heave", 1.0, 2.0 * ws)
+    tongue = slow_floquet(sc, ex)
+    finer = slow_floquet(sc, ex, separation=3000.0)
+    assert tongue.verdict == "unstable" and tongue.inertia_scale > 5e3
+    assert abs(tongue.largest_exponent - finer.largest_exponent) < tongue.exponent_error
+    assert tongue.exponent_error < 0.01 * tongue.largest_exponent
+    assert slow_floquet(sc, Excitation("heave", 1.0, 3.0 * ws)).verdict == "stable"
+    with pytest.raises(InputError, match="is not slow"):
+        slow_floquet(sc, Excitation("heave", 1.0, 1000.0))
+
+
+@pytest.mark.slow
+def test_slow_analysis_equals_the_direct_one() -> None:
+    # A fast turntable (rate 0.1 rad/s) and a 3000 rpm rotor: ws = 0.096 rad/s, so one
+    # period at 2 ws (33 s, 18 000 Taylor steps) can be integrated directly.  The scaled
+    # analysis (J_e x 2.9) must give the same exponent within its stated error.
+    sc = _fast_top()
+    sc = replace(sc, earth=replace(sc.earth, rate=0.1))
+    lps = linear_periodic_system(sc, Excitation("heave", 1.0, 1.0))
+    ws = float(np.min(np.abs(np.linalg.eigvals(lps.state_matrix).imag)))
+    ex = Excitation("heave", 1.0, 2.0 * ws)
+    reduced = slow_floquet(sc, ex)
+    direct = floquet(sc, ex)
+    assert not direct.stable and reduced.verdict == "unstable"
+    assert abs(reduced.largest_exponent - direct.largest_exponent) < 3.0 * reduced.exponent_error
+    assert reduced.exponent_error < 1e-3 * direct.largest_exponent
+
+
+@pytest.mark.slow
+def test_slow_chart() -> None:
+    sc = example.paper_scenario()
+    ws = modes(sc).slow_angular_frequency
+    chart = stability_chart(sc, "heave", [2.0 * ws, 3.0 * ws], [1.0], workers=1, slow=True)
+    assert chart.verdicts.tolist() == [[UNSTABLE, STABLE]]
+    assert chart.region_info[0].resonance is not None
+    assert chart.region_info[0].resonance.label == "2ws/1"
+    with pytest.raises(InputError, match="slow charts need every frequency"):
+        stability_chart(sc, "heave", [1000.0], [1.0], slow=True)
+
+
+def test_principal_tongue_width_is_four_growth_rates() -> None:
+    # For a principal parametric resonance, first-order averaging gives the half-width
+    # |nu - 2 wn| < 2 lambda_max: the tongue's edges (bisection to 1e-7 rad/s) against
+    # the largest exponent at its centre, at 10 m/s^2 (the figure of docs/stability.md:
+    # edges 7296.60274 and 7296.60380 rad/s).
+    sc = example.paper_scenario()
+    nu = 2.0 * modes(sc).nutation_angular_frequency
+    chart = stability_chart(
+        sc, "heave", nu + np.array([-8e-4, 0.0, 8e-4]), [10.0], workers=1, refine=1e-7
+    )
+    low, high = sorted(b.frequency for b in chart.boundaries)
+    lam = float(chart.largest_exponent[0, 1])
+    assert abs((high - low) / (4.0 * lam) - 1.0) < 0.02
+    assert low == pytest.approx(7296.60274, abs=1e-5) and high == pytest.approx(
+        7296.60380, abs=1e-5
+    )

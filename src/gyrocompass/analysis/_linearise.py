@@ -12,15 +12,20 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import KW_ONLY, dataclass, replace
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from gyrocompass.equations import _generated as gen
 from gyrocompass.equations import base_kinematics
-from gyrocompass.equations.system import is_steady
+from gyrocompass.equations.system import (
+    InstrumentKind,
+    gyro_accelerations,
+    instrument_kind,
+    instrument_parameters,
+    is_steady,
+)
 from gyrocompass.model import InputError, Scenario
 
 
@@ -97,6 +102,13 @@ class DualMath:
             return Dual(math.tan(x.value), x.grad / math.cos(x.value) ** 2)
         return math.tan(x)
 
+    @staticmethod
+    def tanh(x: Any) -> Any:
+        if isinstance(x, Dual):
+            th = math.tanh(x.value)
+            return Dual(th, (1.0 - th * th) * x.grad)
+        return math.tanh(x)
+
 
 @dataclass(frozen=True)
 class Conditions:
@@ -113,6 +125,9 @@ class Conditions:
     steady
         True when the scenario's base motion is steady, so the frozen conditions hold for
         the whole voyage; False when they are only those at the start.
+    instrument, options
+        Which generated accelerations the instrument needs and its damping and parts
+        parameters (:func:`gyrocompass.equations.system.instrument_parameters`).
     """
 
     rates: tuple[float, float, float]
@@ -122,6 +137,9 @@ class Conditions:
     ml: float
     g: float
     steady: bool
+    _: KW_ONLY
+    instrument: InstrumentKind = "plain"
+    options: tuple[float, ...] = ()
 
     @classmethod
     def of(cls, scenario: Scenario) -> Conditions:
@@ -146,24 +164,15 @@ class Conditions:
             ml=inst.pendulosity,
             g=scenario.earth.gravity,
             steady=is_steady(scenario),
+            instrument=instrument_kind(inst),
+            options=tuple(instrument_parameters(inst)),
         )
 
     def accelerations(self, m: Any, y: Sequence[Any]) -> tuple[Any, Any]:
         """:math:`(\\ddot\\alpha, \\ddot\\beta)` at the state ``y`` = (α, β, α̇, β̇)."""
-        out = gen.accelerations(
-            m,
-            *y,
-            *self.rates,
-            0.0,
-            0.0,
-            0.0,
-            *self.acceleration,
-            self.je,
-            self.h,
-            self.ml,
-            self.g,
-        )
-        return out[0], out[1]
+        still = (0.0, 0.0, 0.0)  # frozen conditions: no rate of change of w0
+        args = (*y, *self.rates, *still, *self.acceleration, self.je, self.h, self.ml, self.g)
+        return gyro_accelerations(m, self.instrument, args, self.options)
 
 
 def _grad(x: Any, n: int) -> NDArray[np.float64]:

@@ -30,6 +30,88 @@ def accelerations(m, alpha, beta, alpha_dot, beta_dot, w0x, w0y, w0z, dw0x, dw0y
     return ((omega_y*(2*beta_dot + u) + sin_beta*(torque_z/(cos_beta*je) - (alpha_dot*u + ds)) - H*omega_x/je)/cos_beta - dw0z, alpha_dot*s + (H*omega_z + torque_x)/je - (du + omega_y*omega_z),)
 
 
+def damped_accelerations(m, alpha, beta, alpha_dot, beta_dot, w0x, w0y, w0z, dw0x, dw0y, dw0z, a0x, a0y, a0z, je, H, ml, g, c_tilt, c_outer, c_inner, f_outer, f_inner, k_f):  # noqa: PLR0913
+    """accelerations() with the damping and friction torques of derivation.damping_forces; after Je, H, ml, g: c_tilt, c_outer, c_inner, f_outer, f_inner, k_f = 1/q_f."""
+    sin_alpha = m.sin(alpha)
+    cos_alpha = m.cos(alpha)
+    sin_beta = m.sin(beta)
+    cos_beta = m.cos(beta)
+    u = cos_alpha*w0x + sin_alpha*w0y
+    s = sin_alpha*w0x - cos_alpha*w0y
+    w = alpha_dot + w0z
+    du = cos_alpha*dw0x + dw0y*sin_alpha
+    ds = dw0x*sin_alpha - cos_alpha*dw0y
+    omega_x = beta_dot + u
+    k1 = cos_beta*(w - s)
+    k2 = w*(sin_beta - cos_beta)
+    k3 = s*(cos_beta + sin_beta)
+    omega_y = k1 + k2
+    omega_z = k1 + k3
+    torque_x = ml*(cos_beta*(a0x*sin_alpha - a0y*cos_alpha) - (a0z*sin_beta + g*sin_beta))
+    torque_z = ml*(a0x*cos_alpha + a0y*sin_alpha)
+    torque_alpha = -(alpha_dot*c_outer + c_tilt*sin_beta + f_outer*m.tanh(alpha_dot*k_f))
+    torque_beta = torque_x - (beta_dot*c_inner + f_inner*m.tanh(beta_dot*k_f))
+    return ((omega_y*(2*beta_dot + u) + (sin_beta*torque_z + torque_alpha)/(cos_beta*je) - (H*omega_x/je + sin_beta*(alpha_dot*u + ds)))/cos_beta - dw0z, alpha_dot*s + (H*omega_z + torque_beta)/je - (du + omega_y*omega_z),)
+
+
+def instrument_accelerations(m, alpha, beta, alpha_dot, beta_dot, w0x, w0y, w0z, dw0x, dw0y, dw0z, a0x, a0y, a0z, je, H, ml, g, c_tilt, c_outer, c_inner, f_outer, f_inner, k_f, J_x, J_y, J_z, J_o):  # noqa: PLR0913
+    """(alpha_ddot, beta_ddot) of derivation.derive_instrument: damped_accelerations' arguments, then the inertias J_x, J_y, J_z of the inner frame (gimbal and pendulum) and J_o of the outer gimbal about the vertical."""
+    sin_alpha = m.sin(alpha)
+    cos_alpha = m.cos(alpha)
+    sin_beta = m.sin(beta)
+    cos_beta = m.cos(beta)
+    x0 = cos_beta*cos_beta
+    x1 = je*x0
+    x2 = sin_beta*sin_beta
+    x3 = J_y*x2
+    x4 = J_z*x0
+    x5 = H*cos_beta
+    x6 = cos_alpha*w0x
+    x7 = sin_alpha*w0y
+    x8 = je*w0x
+    x9 = beta_dot*sin_alpha
+    x10 = J_x*w0x
+    x11 = cos_beta*sin_beta
+    x12 = je*x11
+    x13 = dw0x*sin_alpha
+    x14 = J_y*x11
+    x15 = J_z*x11
+    x16 = cos_alpha*je
+    x17 = w0x*w0x
+    x18 = sin_alpha*x17
+    x19 = sin_alpha*sin_alpha
+    x20 = w0y*x19
+    x21 = J_x*cos_alpha
+    x22 = 2*beta_dot*x14
+    x23 = w0y*w0y
+    x24 = cos_alpha*cos_alpha
+    x25 = beta_dot*w0y
+    x26 = w0x*x9
+    x27 = J_y*x0
+    x28 = cos_alpha*x25
+    x29 = J_z*x2
+    x30 = sin_alpha*x23
+    x31 = w0y*x24
+    x32 = cos_alpha*x30
+    x33 = w0x*x31
+    x34 = cos_alpha*dw0x
+    x35 = dw0y*sin_alpha
+    x36 = ml*sin_beta
+    x37 = cos_alpha*w0y
+    x38 = alpha_dot*w0y
+    x39 = alpha_dot*alpha_dot
+    x40 = w0z*w0z
+    x41 = 2*alpha_dot
+    x42 = x1*x37
+    x43 = x3*x37
+    x44 = sin_alpha*w0x
+    x45 = x27*x44
+    x46 = x37*x4
+    x47 = x29*x44
+    x48 = 2*x7
+    return ((J_x*beta_dot*cos_alpha*w0y + J_x*cos_alpha*sin_alpha*x23 + J_x*w0x*w0y*x24 + J_y*beta_dot*cos_alpha*w0y*x2 + J_y*beta_dot*sin_alpha*w0x*x0 + J_y*cos_alpha*sin_alpha*x0*x17 + J_y*cos_beta*dw0x*sin_alpha*sin_beta + J_y*w0x*w0y*x0*x19 + 2*J_z*alpha_dot*beta_dot*cos_beta*sin_beta + J_z*beta_dot*cos_alpha*w0y*x0 + 2*J_z*beta_dot*cos_beta*sin_beta*w0z + J_z*beta_dot*sin_alpha*w0x*x2 + J_z*cos_alpha*cos_beta*dw0y*sin_beta + J_z*cos_alpha*cos_beta*sin_beta*w0x*w0z + J_z*cos_alpha*sin_alpha*x17*x2 + J_z*cos_beta*sin_alpha*sin_beta*w0y*w0z + J_z*w0x*w0y*x19*x2 + a0x*cos_alpha*ml*sin_beta + a0y*ml*sin_alpha*sin_beta + 2*alpha_dot*beta_dot*cos_beta*je*sin_beta + beta_dot*cos_alpha*je*w0y*x0 + beta_dot*cos_alpha*je*w0y + 2*beta_dot*cos_beta*je*sin_beta*w0z + beta_dot*je*sin_alpha*w0x*x2 + cos_alpha*cos_beta*dw0y*je*sin_beta + cos_alpha*cos_beta*je*sin_beta*w0x*w0z + cos_alpha*je*sin_alpha*x17*x2 + cos_alpha*je*sin_alpha*x23 + cos_beta*je*sin_alpha*sin_beta*w0y*w0z + je*w0x*w0y*x19*x2 + je*w0x*w0y*x24 - (J_o*dw0z + alpha_dot*c_outer + alpha_dot*x22 + beta_dot*x5 + c_tilt*sin_beta + cos_alpha*dw0y*x14 + dw0z*x1 + dw0z*x3 + dw0z*x4 + f_outer*m.tanh(alpha_dot*k_f) + w0z*x14*x6 + w0z*x14*x7 + w0z*x22 + x1*x26 + x10*x20 + x10*x9 + x12*x13 + x13*x15 + x16*x18 + x16*x2*x25 + x16*x2*x30 + x18*x21 + x2*x31*x8 + x20*x8 + x26*x3 + x26*x4 + x27*x28 + x27*x32 + x27*x33 + x28*x29 + x29*x32 + x29*x33 + x5*x6 + x5*x7 + x8*x9))/(J_o + x1 + x3 + x4), (H*alpha_dot*cos_beta + H*cos_beta*w0z + H*sin_alpha*sin_beta*w0x + J_x*alpha_dot*sin_alpha*w0x + J_y*alpha_dot*cos_alpha*w0y*x0 + 2*J_y*alpha_dot*cos_beta*sin_beta*w0z + J_y*alpha_dot*sin_alpha*w0x*x2 + 2*J_y*cos_alpha*cos_beta*sin_alpha*sin_beta*w0x*w0y + J_y*cos_alpha*w0y*w0z*x0 + J_y*cos_beta*sin_beta*x39 + J_y*cos_beta*sin_beta*x40 + J_y*sin_alpha*w0x*w0z*x2 + J_z*alpha_dot*cos_alpha*w0y*x2 + J_z*alpha_dot*sin_alpha*w0x*x0 + J_z*cos_alpha*w0y*w0z*x2 + J_z*cos_beta*sin_beta*x17*x19 + J_z*cos_beta*sin_beta*x23*x24 + J_z*sin_alpha*w0x*w0z*x0 + a0x*cos_beta*ml*sin_alpha + alpha_dot*cos_alpha*je*w0y*x2 + alpha_dot*je*sin_alpha*w0x*x0 + alpha_dot*je*sin_alpha*w0x + cos_alpha*je*w0y*w0z*x2 + cos_beta*je*sin_beta*x17*x19 + cos_beta*je*sin_beta*x23*x24 + je*sin_alpha*w0x*w0z*x0 - (H*sin_beta*x37 + J_x*x34 + J_x*x35 + a0y*cos_alpha*cos_beta*ml + a0z*x36 + alpha_dot*sin_alpha*x2*x8 + alpha_dot*x42 + alpha_dot*x43 + alpha_dot*x45 + alpha_dot*x46 + alpha_dot*x47 + beta_dot*c_inner + f_inner*m.tanh(beta_dot*k_f) + g*x36 + je*x34 + je*x35 + sin_alpha*w0z*x2*x8 + w0x*x11*x16*x48 + w0z*x12*x41 + w0z*x15*x41 + w0z*x42 + w0z*x43 + w0z*x45 + w0z*x46 + w0z*x47 + x12*x39 + x12*x40 + x14*x17*x19 + x14*x23*x24 + x15*x39 + x15*x40 + x15*x48*x6 + x16*x38 + x21*x38))/(J_x + je),)
+
+
 def residuals(m, alpha, beta, alpha_dot, beta_dot, alpha_ddot, beta_ddot, w0x, w0y, w0z, dw0x, dw0y, dw0z, a0x, a0y, a0z, je, H, ml, g):  # noqa: PLR0913
     """M q_ddot - F for the alpha and beta equations (zero on a solution)."""
     sin_alpha = m.sin(alpha)

@@ -33,6 +33,11 @@ PARAMS = (d.Je, d.H, d.ml, d.g)
 KIN_STATE = (d.phi, d.speed, d.course)
 KIN_RATES = (d.phi_dot, d.speed_dot, d.course_dot)
 EARTH = (d.earth_rate, d.earth_radius)
+# The instrument's options; dry friction enters through k_f = 1/q_f, so that the
+# integrator multiplies by a parameter instead of dividing.
+friction_gain = sp.Symbol("k_f", positive=True)
+DAMPING = (d.c_tilt, d.c_outer, d.c_inner, d.f_outer, d.f_inner, friction_gain)
+PARTS = (d.J_x, d.J_y, d.J_z, d.J_o)
 
 
 class _Printer(PythonCodePrinter):
@@ -40,11 +45,11 @@ class _Printer(PythonCodePrinter):
 
     def _print_Function(self, expr: sp.Function) -> str:
         name = type(expr).__name__
-        if name in {"sin", "cos", "tan"}:
+        if name in {"sin", "cos", "tan", "tanh"}:
             return f"m.{name}({self._print(expr.args[0])})"
         raise ValueError(f"codegen: no mapping for function {name!r}")
 
-    _print_sin = _print_cos = _print_tan = _print_Function
+    _print_sin = _print_cos = _print_tan = _print_tanh = _print_Function
 
     def _print_Add(self, expr: sp.Add, order: str | None = None) -> str:
         # Start with a positive term: Python reads "-a*x" as (-a)*x, and heyoka turns
@@ -95,7 +100,9 @@ _TRIG_NAMES = {
 }
 
 
-def _resal_form() -> tuple[list[tuple[sp.Symbol, sp.Expr]], list[sp.Expr]]:
+def _resal_form(
+    damped: bool = False,
+) -> tuple[list[tuple[sp.Symbol, sp.Expr]], list[sp.Expr]]:
     r"""The accelerations as Euler's equations of the Resal trihedron.
 
     With the trihedron's angular velocity in its own axes,
@@ -139,6 +146,11 @@ def _resal_form() -> tuple[list[tuple[sp.Symbol, sp.Expr]], list[sp.Expr]]:
     series on their own (``H*omega_x/je``), never as a product of parameters, which
     heyoka would treat as one more series.
 
+    With ``damped``, the non-potential forces of
+    :func:`~gyrocompass.equations.derivation.damping_forces` are added:
+    :math:`Q_\beta^{nc}` to the torque about :math:`x_1` and
+    :math:`Q_\alpha^{nc}/\cos\beta` to the one about :math:`z_1`.
+
     Returns the assignments ``(symbol, expression)`` in order and the two outputs.
     """
     sa, ca, sb, cb = _TRIG_NAMES.values()
@@ -162,9 +174,33 @@ def _resal_form() -> tuple[list[tuple[sp.Symbol, sp.Expr]], list[sp.Expr]]:
         (qx, d.ml * ((d.a0x * sa - d.a0y * ca) * cb - d.a0z * sb - d.g * sb)),
         (qz, d.ml * (d.a0x * ca + d.a0y * sa)),
     ]
-    beta_ddot = (d.H * oz + qx) / d.Je - oz * oy + s * d.alpha_dot - du
+    if not damped:
+        beta_ddot = (d.H * oz + qx) / d.Je - oz * oy + s * d.alpha_dot - du
+        alpha_ddot = (
+            oy * (2 * d.beta_dot + u)
+            - d.H * ox / d.Je
+            + sb * (qz / (d.Je * cb) - ds - u * d.alpha_dot)
+        ) / cb - d.dw0z
+        return assignments, [alpha_ddot, beta_ddot]
+    qa, qb = sp.symbols("torque_alpha torque_beta")
+    c_tilt, c_outer, c_inner, f_outer, f_inner, k_f = DAMPING
+    assignments += [
+        (
+            qa,
+            -(
+                c_tilt * sb
+                + c_outer * d.alpha_dot
+                + f_outer * sp.tanh(k_f * d.alpha_dot)
+            ),
+        ),
+        (qb, qx - (c_inner * d.beta_dot + f_inner * sp.tanh(k_f * d.beta_dot))),
+    ]
+    beta_ddot = (d.H * oz + qb) / d.Je - oz * oy + s * d.alpha_dot - du
     alpha_ddot = (
-        oy * (2 * d.beta_dot + u) - d.H * ox / d.Je + sb * (qz / (d.Je * cb) - ds - u * d.alpha_dot)
+        oy * (2 * d.beta_dot + u)
+        - d.H * ox / d.Je
+        + (sb * qz + qa) / (d.Je * cb)
+        - sb * (ds + u * d.alpha_dot)
     ) / cb - d.dw0z
     return assignments, [alpha_ddot, beta_ddot]
 
@@ -183,10 +219,18 @@ def _check_identity(
     """
     sa, ca, sb, cb = _TRIG_NAMES.values()
     identities = [sa**2 + ca**2 - 1, sb**2 + cb**2 - 1]
+    # Dry friction's tanh terms as plain symbols, with k_f = 1/q_f.
+    tanh_a, tanh_b = sp.symbols("tanh_a tanh_b")
+    friction = {
+        sp.tanh(d.alpha_dot / d.friction_rate): tanh_a,
+        sp.tanh(d.beta_dot / d.friction_rate): tanh_b,
+    }
     for k, (out, ref) in enumerate(zip(outputs, reference, strict=True)):
         for sym, expr in reversed(assignments):
             out = out.subs(sym, expr)
-        ref = sp.expand_trig(sp.sympify(ref)).subs(_TRIG_NAMES)
+        out = out.subs(friction_gain, 1 / d.friction_rate).subs(friction)
+        ref = sp.sympify(ref).subs(friction)
+        ref = sp.expand_trig(ref).subs(_TRIG_NAMES)
         numerator = sp.expand(sp.fraction(sp.together(out - ref))[0])
         remainder = sp.reduced(numerator, identities, sa, sb, ca, cb)[1]
         if sp.expand(remainder) != 0:
@@ -356,6 +400,15 @@ def generate_source() -> str:
     _check_identity(assignments, outputs, list(eom.accelerations()))
     kin_assignments, kin_outputs = _voyage_kinematics_form()
     _check_kinematics(kin_assignments, kin_outputs)
+    inst = d.derive_instrument()
+    damped_assignments, damped_outputs = _resal_form(damped=True)
+    no_parts = dict.fromkeys(PARTS, 0)
+    _check_identity(
+        damped_assignments,
+        damped_outputs,
+        [e.subs(no_parts) for e in inst.accelerations()],
+    )
+    full = [e.subs(d.friction_rate, 1 / friction_gain) for e in inst.accelerations()]
     state_doc = "state (alpha, beta, alpha_dot, beta_dot)"
     base_doc = "base rates w0, their derivatives dw0, base acceleration a0 (geographic E, N, Up)"
     blocks = [
@@ -367,6 +420,23 @@ def generate_source() -> str:
             f"(alpha_ddot, beta_ddot) = M^-1 F; arguments: {state_doc}, {base_doc}, "
             "then Je, H, ml, g.  Written as Euler's equations of the Resal trihedron "
             "(omega_x, omega_y, omega_z: its angular velocity in its own axes).",
+        ),
+        _structured_function(
+            "damped_accelerations",
+            STATE + BASE + PARAMS + DAMPING,
+            damped_assignments,
+            damped_outputs,
+            "accelerations() with the damping and friction torques of "
+            "derivation.damping_forces; after Je, H, ml, g: c_tilt, c_outer, c_inner, "
+            "f_outer, f_inner, k_f = 1/q_f.",
+        ),
+        _function(
+            "instrument_accelerations",
+            STATE + BASE + PARAMS + DAMPING + PARTS,
+            full,
+            "(alpha_ddot, beta_ddot) of derivation.derive_instrument: damped_accelerations' "
+            "arguments, then the inertias J_x, J_y, J_z of the inner frame (gimbal and "
+            "pendulum) and J_o of the outer gimbal about the vertical.",
         ),
         _function(
             "residuals",

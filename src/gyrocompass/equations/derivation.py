@@ -166,12 +166,32 @@ class EquationsOfMotion:
         return sp.expand(h)
 
 
-@cache
-def derive() -> EquationsOfMotion:
-    """Derive the reduced equations of motion from T (eq. 2) and Q (eq. 5)."""
+# Options of the instrument (gyrocompass.model.Damping, NeglectedParts): damping and
+# friction coefficients, the smoothing rate of dry friction, and the inertias of the
+# non-spinning parts (inner frame about x1, y1, z1 with the pendulum's m l^2; outer
+# gimbal about the vertical).
+c_tilt, c_outer, c_inner = sp.symbols("c_tilt c_outer c_inner", real=True)
+f_outer, f_inner = sp.symbols("f_outer f_inner", real=True)
+friction_rate = sp.Symbol("q_f", positive=True)
+J_x, J_y, J_z, J_o = sp.symbols("J_x J_y J_z J_o", real=True)
+
+
+def _trihedron_rates() -> sp.Matrix:
+    """Angular velocity of the Resal trihedron (the inner frame, no spin), Resal axes."""
+    inner = rot_x(_fb) * rot_z(_fa)
+    return (
+        inner * sp.Matrix(_fw)
+        + rot_x(_fb) * sp.Matrix([0, 0, sp.diff(_fa, t)])
+        + sp.Matrix([sp.diff(_fb, t), 0, 0])
+    )
+
+
+def _lagrange(extra_energy: sp.Expr, extra_forces: tuple[sp.Expr, sp.Expr]) -> EquationsOfMotion:
+    """Reduced equations from T (eq. 2) plus ``extra_energy`` and Q (eq. 5) plus
+    ``extra_forces`` (non-potential generalised forces, in the plain symbols)."""
     kin = _time_kinematics()
     wx, wy, wz = kin.omega_resal
-    T = sp.Rational(1, 2) * (Je * (wx**2 + wz**2) + J0 * wy**2)
+    T = sp.Rational(1, 2) * (Je * (wx**2 + wz**2) + J0 * wy**2) + extra_energy
 
     # Spun-up rotor: J0*wy = H fixes gamma_dot; Routhian R = T - H*gamma_dot.
     gdot = sp.diff(_fg, t)
@@ -188,9 +208,9 @@ def derive() -> EquationsOfMotion:
     V = -(force.T * arm)[0]
 
     eqs = []
-    for q in q_funcs:
+    for i, q in enumerate(q_funcs):
         lhs = sp.diff(sp.diff(routh, sp.diff(q, t)), t) - sp.diff(routh, q)
-        eqs.append(_to_symbols(sp.expand(lhs)) - _to_symbols(Q[q_funcs.index(q)]))
+        eqs.append(_to_symbols(sp.expand(lhs)) - _to_symbols(Q[i]) - extra_forces[i])
     # Write m*l as the single pendulosity parameter ml.
     eqs = [sp.expand(e).subs(m * l, ml) for e in eqs]
     qdd = (alpha_ddot, beta_ddot)
@@ -208,6 +228,60 @@ def derive() -> EquationsOfMotion:
         potential=sp.expand(_to_symbols(V)).subs(m * l, ml),
         omega_resal=kin.omega_resal.applyfunc(_to_symbols),
     )
+
+
+@cache
+def derive() -> EquationsOfMotion:
+    """Derive the reduced equations of motion from T (eq. 2) and Q (eq. 5)."""
+    return _lagrange(sp.Integer(0), (sp.Integer(0), sp.Integer(0)))
+
+
+def damping_forces() -> tuple[sp.Expr, sp.Expr]:
+    r"""Non-potential generalised forces of the damping designs and bearing friction.
+
+    .. math::
+
+        Q_\alpha^{nc} = -c_t\sin\beta - c_\alpha\dot\alpha
+            - f_\alpha\tanh(\dot\alpha/\dot q_f),\qquad
+        Q_\beta^{nc} = -c_\beta\dot\beta - f_\beta\tanh(\dot\beta/\dot q_f):
+
+    a torque about the vertical proportional to the tilt (damping in tilt), viscous
+    torques at the gimbal axes (with damping in azimuth in :math:`c_\beta`), and smoothed
+    dry friction of the bearings.  Their power is
+    :math:`Q^{nc}\cdot\dot q`, by which the Jacobi integral changes.
+    """
+    q_alpha = (
+        -c_tilt * sp.sin(beta) - c_outer * alpha_dot - f_outer * sp.tanh(alpha_dot / friction_rate)
+    )
+    q_beta = -c_inner * beta_dot - f_inner * sp.tanh(beta_dot / friction_rate)
+    return q_alpha, q_beta
+
+
+@cache
+def derive_instrument() -> EquationsOfMotion:
+    r"""The equations with the instrument's options (:mod:`gyrocompass.model.damping`).
+
+    To :math:`T` (eq. 2) are added the kinetic energies of the non-spinning parts,
+
+    .. math::
+
+        T_p = \tfrac12(J_x\Omega_x^2 + J_y\Omega_y^2 + J_z\Omega_z^2)
+            + \tfrac12 J_o(\omega_{0z} + \dot\alpha)^2,
+
+    with :math:`\boldsymbol\Omega` the angular velocity of the Resal trihedron (the
+    inner frame) in its own axes: :math:`J_x, J_y, J_z` are the inner gimbal's moments
+    plus, about :math:`x_1` and :math:`y_1`, the pendulum's own :math:`m l^2` (a point
+    mass at :math:`C`, :math:`|\boldsymbol\Omega\times\vec{AC}|^2 =
+    l^2(\Omega_x^2 + \Omega_y^2)`); :math:`J_o` is the outer gimbal's moment about the
+    vertical (with equal horizontal moments its horizontal rates do not depend on
+    :math:`\alpha` and drop out).  To Q (eq. 5) are added :func:`damping_forces`.
+    """
+    om = _trihedron_rates()
+    w_outer = _fw[2] + sp.diff(_fa, t)
+    energy = sp.Rational(1, 2) * (
+        J_x * om[0] ** 2 + J_y * om[1] ** 2 + J_z * om[2] ** 2 + J_o * w_outer**2
+    )
+    return _lagrange(energy, damping_forces())
 
 
 @dataclass(frozen=True)

@@ -18,10 +18,10 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 from gyrocompass.equations import _generated as gen
-from gyrocompass.model import Harmonic, Scenario
+from gyrocompass.model import Gyrocompass, Harmonic, Scenario
 
 STATE = ("alpha", "beta", "alpha_rate", "beta_rate", "latitude", "speed_over_radius", "course")
 PARAMETERS = (
@@ -49,6 +49,69 @@ DERIVED_PARAMETERS = (
     "coriolis_radius",
     "coriolis_2_omega_radius",
 )
+
+
+# The instrument's options (gyrocompass.model.Damping, NeglectedParts), appended to either
+# parameter vector when the instrument has any: see instrument_parameters.
+INSTRUMENT_PARAMETERS = (
+    "c_tilt",
+    "c_outer",
+    "c_inner",
+    "f_outer",
+    "f_inner",
+    "k_f",
+    "J_x",
+    "J_y",
+    "J_z",
+    "J_o",
+)
+InstrumentKind = Literal["plain", "damped", "full"]
+
+
+def instrument_kind(instrument: Gyrocompass) -> InstrumentKind:
+    """Which generated accelerations the instrument needs: ``"plain"`` (the paper's
+    model), ``"damped"`` (damping or friction torques: the Resal form with them) or
+    ``"full"`` (added inertias: the expanded form of ``derive_instrument``)."""
+    if instrument.parts.inertial:
+        return "full"
+    if instrument.damping.active or instrument.parts.friction:
+        return "damped"
+    return "plain"
+
+
+def instrument_parameters(instrument: Gyrocompass) -> list[float]:
+    """Values of :data:`INSTRUMENT_PARAMETERS` for ``instrument`` (runtime parameters,
+    so that one compiled integrator serves every damping design)."""
+    dmp, parts = instrument.damping, instrument.parts
+    pendulum = instrument.mass * instrument.offset**2 if parts.pendulum_inertia else 0.0
+    jx, jy, jz = parts.inner_gimbal
+    return [
+        dmp.tilt,
+        dmp.outer_viscous,
+        dmp.inner_rate_coefficient,
+        parts.outer_friction,
+        parts.inner_friction,
+        1.0 / parts.friction_rate,
+        jx + pendulum,
+        jy + pendulum,
+        jz,
+        parts.outer_gimbal,
+    ]
+
+
+def gyro_accelerations(
+    m: Any, kind: InstrumentKind, args: Sequence[Any], options: Sequence[Any]
+) -> tuple[Any, Any]:
+    """:math:`(\\ddot\\alpha, \\ddot\\beta)` from the generated function for ``kind``;
+    ``args`` are those of :func:`~gyrocompass.equations._generated.accelerations`,
+    ``options`` the :data:`INSTRUMENT_PARAMETERS` (unused when ``kind`` is plain)."""
+    if kind == "plain":
+        out = gen.accelerations(m, *args)
+    elif kind == "damped":
+        out = gen.damped_accelerations(m, *args, *options[:6])
+    else:
+        out = gen.instrument_accelerations(m, *args, *options[:10])
+    return out[0], out[1]
 
 
 @dataclass(frozen=True)
@@ -86,7 +149,11 @@ def parameters(
         for h in base.harmonics:
             if h.axis == axis:
                 p += [h.amplitude, h.angular_frequency, h.phase]
-    return p + derived_parameters(p)
+    return p + derived_parameters(p) + _options(inst)
+
+
+def _options(instrument: Gyrocompass) -> list[float]:
+    return [] if instrument_kind(instrument) == "plain" else instrument_parameters(instrument)
 
 
 def derived_parameters(p: Sequence[float]) -> list[float]:
@@ -143,7 +210,14 @@ def _add_given_acceleration(
     return acc[0], acc[1], acc[2]
 
 
-def rhs(m: Any, t: Any, y: Sequence[Any], p: Sequence[Any], layout: HarmonicLayout) -> list[Any]:
+def rhs(
+    m: Any,
+    t: Any,
+    y: Sequence[Any],
+    p: Sequence[Any],
+    layout: HarmonicLayout,
+    instrument: InstrumentKind = "plain",
+) -> list[Any]:
     """Right-hand side :math:`\\dot y = f(t, y; p)` of the full nonlinear system.
 
     The sixth state is the speed divided by the Earth's radius, :math:`v/R` (rad/s): a
@@ -161,9 +235,9 @@ def rhs(m: Any, t: Any, y: Sequence[Any], p: Sequence[Any], layout: HarmonicLayo
         m, phi, v_over_r, K, p[_P["earth_rate"]], v_dot, K_dot, p[_P["follow_latitude"]], *derived
     )
     a = _add_given_acceleration(m, t, K, list(kin[6:9]), p, layout)
-    acc = gen.accelerations(
-        m, al, be, ald, bed, *kin[:6], *a, p[_P["Je"]], p[_P["H"]], p[_P["ml"]], p[_P["g"]]
-    )
+    args = (al, be, ald, bed, *kin[:6], *a, p[_P["Je"]], p[_P["H"]], p[_P["ml"]], p[_P["g"]])
+    options = p[n + len(DERIVED_PARAMETERS) :]
+    acc = gyro_accelerations(m, instrument, args, options)
     return [ald, bed, acc[0], acc[1], kin[9], derived[1], K_dot]
 
 
@@ -189,14 +263,18 @@ def steady_parameters(scenario: Scenario) -> list[float]:
         scenario.earth.gravity,
         *kin.rates,
         *kin.acceleration,
+        *_options(inst),
     ]
 
 
-def rhs_steady(m: Any, t: Any, y: Sequence[Any], p: Sequence[Any]) -> list[Any]:
+def rhs_steady(
+    m: Any, t: Any, y: Sequence[Any], p: Sequence[Any], instrument: InstrumentKind = "plain"
+) -> list[Any]:
     """Right-hand side for a steadily moving base: constant
-    :math:`\boldsymbol\\omega_0` and :math:`\\mathbf a` as parameters, 4 states."""
+    :math:`\\boldsymbol\\omega_0` and :math:`\\mathbf a` as parameters, 4 states."""
     al, be, ald, bed = y
-    acc = gen.accelerations(m, al, be, ald, bed, *p[4:7], 0.0, 0.0, 0.0, *p[7:10], *p[:4])
+    args = (al, be, ald, bed, *p[4:7], 0.0, 0.0, 0.0, *p[7:10], *p[:4])
+    acc = gyro_accelerations(m, instrument, args, p[len(STEADY_PARAMETERS) :])
     return [ald, bed, acc[0], acc[1]]
 
 
@@ -208,12 +286,14 @@ class System:
 
     steady: bool
     layout: HarmonicLayout = HarmonicLayout()
+    instrument: InstrumentKind = "plain"
 
     @classmethod
     def of(cls, scenario: Scenario) -> System:
+        kind = instrument_kind(scenario.instrument)
         if is_steady(scenario):
-            return cls(True)
-        return cls(False, HarmonicLayout.of(scenario.base.harmonics))
+            return cls(True, instrument=kind)
+        return cls(False, HarmonicLayout.of(scenario.base.harmonics), kind)
 
     @property
     def states(self) -> tuple[str, ...]:
@@ -224,8 +304,8 @@ class System:
 
     def rhs(self, m: Any, t: Any, y: Sequence[Any], p: Sequence[Any]) -> list[Any]:
         if self.steady:
-            return rhs_steady(m, t, y, p)
-        return rhs(m, t, y, p, self.layout)
+            return rhs_steady(m, t, y, p, self.instrument)
+        return rhs(m, t, y, p, self.layout, self.instrument)
 
     def initial_state(self, scenario: Scenario) -> list[float]:
         y = initial_state(scenario)

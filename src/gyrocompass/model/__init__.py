@@ -2,18 +2,21 @@
 
 from gyrocompass.model._checks import InputError
 from gyrocompass.model.base import BaseMotion, Harmonic, Leg, Segment
+from gyrocompass.model.damping import Damping, NeglectedParts
 from gyrocompass.model.earth import Earth
 from gyrocompass.model.rotor import Gyrocompass, Rotor
 from gyrocompass.model.scenario import InitialState, Scenario, SimulationSettings
 
 __all__ = [
     "BaseMotion",
+    "Damping",
     "Earth",
     "Gyrocompass",
     "Harmonic",
     "InitialState",
     "InputError",
     "Leg",
+    "NeglectedParts",
     "Rotor",
     "Scenario",
     "Segment",

@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from gyrocompass.model._checks import InputError, finite, positive
+from gyrocompass.model.damping import Damping, NeglectedParts
 
 
 @dataclass(frozen=True)
@@ -122,17 +123,25 @@ class Gyrocompass:
         :math:`-z_1`, m.  Zero gives a free (astatic) gyroscope.
     pendulum_mass
         :math:`m`, kg; defaults to the rotor's mass.
+    damping
+        The damping designs (:class:`~gyrocompass.model.Damping`); none by default.
+    parts
+        The neglected parts switched on (:class:`~gyrocompass.model.NeglectedParts`);
+        none by default.
 
     Notes
     -----
     As in the paper, the pendulum contributes only through the forces it feels (eq. 5):
-    its own moment of inertia :math:`m l^2` is left out of :math:`T`.  For the paper's
-    example that is :math:`4.6\\cdot10^{-9}` kg·m², :math:`4\\cdot10^{-5}` of :math:`J_e`.
+    its own moment of inertia :math:`m l^2` is left out of :math:`T` unless
+    ``parts.pendulum_inertia`` is set.  For the paper's example that is
+    :math:`4.6\\cdot10^{-9}` kg·m², :math:`4\\cdot10^{-5}` of :math:`J_e`.
     """
 
     rotor: Rotor
     offset: float
     pendulum_mass: float | None = None
+    damping: Damping = field(default_factory=Damping)
+    parts: NeglectedParts = field(default_factory=NeglectedParts)
 
     def __post_init__(self) -> None:
         off = finite("pendulum.offset", self.offset)
@@ -148,6 +157,12 @@ class Gyrocompass:
                 "(no rotor mass to default to); got none"
             )
         object.__setattr__(self, "pendulum_mass", positive("pendulum.mass", mass, "kg"))
+        if not isinstance(self.damping, Damping) or not isinstance(self.parts, NeglectedParts):
+            raise InputError(
+                "instrument damping and parts must be gyrocompass.Damping and "
+                f"gyrocompass.NeglectedParts; got {type(self.damping).__name__}, "
+                f"{type(self.parts).__name__}"
+            )
 
     @property
     def mass(self) -> float:

@@ -153,7 +153,10 @@ def parameters(
 
 
 def _options(instrument: Gyrocompass) -> list[float]:
-    return [] if instrument_kind(instrument) == "plain" else instrument_parameters(instrument)
+    """The instrument parameters the generated function for its kind reads (heyoka
+    counts a system's parameters by the highest index used)."""
+    used = {"plain": 0, "damped": 6, "full": len(INSTRUMENT_PARAMETERS)}
+    return instrument_parameters(instrument)[: used[instrument_kind(instrument)]]
 
 
 def derived_parameters(p: Sequence[float]) -> list[float]:

@@ -1,0 +1,614 @@
+"""The marine performance standards for gyrocompasses, run as scenarios on an instrument.
+
+Each clause of a standard becomes a simulation (or an equilibrium computation) of the
+full nonlinear equations with the instrument of a scenario; its measured value is set
+against the clause's limit.  The limits and where they come from are in
+:data:`STANDARDS`; a clause whose exact text could not be confirmed says so in
+``source_note``, and the report repeats it.
+
+The heading error read off the instrument is :math:`\\alpha` less the corrections a
+navigator (or the compass's correctors) applies: the classical speed error
+:math:`\\delta` for the ship's speed, course and latitude and, for damping in tilt, the
+classical latitude error.  The positive sense is west of north, as :math:`\\alpha`.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from typing import Any, Literal
+
+import numpy as np
+from numpy.typing import NDArray
+
+from gyrocompass.analysis.equilibrium import classical_speed_error, equilibrium
+from gyrocompass.analysis.schuler import manoeuvre_start, undamped_period
+from gyrocompass.analysis.settling import classical_latitude_error, settling_time
+from gyrocompass.model import InitialState, InputError, Leg, Scenario
+from gyrocompass.solvers import Trajectory, simulate
+
+KNOT = 1852.0 / 3600.0
+HOUR = 3600.0
+# Sampling of the heading record: a divisor of the 20- and 30-min reading intervals.
+READING_STEP = 60.0
+# Settle-point readings (A.424(XI) 2.4 / ISO 22090-1 3.11): ten at 20-min intervals.
+READINGS, READING_INTERVAL = 10, 1200.0
+
+StandardKey = Literal["a424", "a821", "iso22090"]
+Progress = Callable[[float, float], None]
+
+
+@dataclass(frozen=True)
+class Limit:
+    """One clause's limit and where it comes from.
+
+    Attributes
+    ----------
+    value
+        The limit, deg (or s for a settling time), before the secant factor.
+    secant
+        True when the limit is ``value`` times :math:`\\sec\\varphi`.
+    clause
+        The clause's number in the standard.
+    confirmed
+        True if the clause's text was read in a copy of the standard; False if the value
+        is the one commonly cited but its text could not be confirmed.
+    note
+        Where it was read, or what is assumed.
+    """
+
+    value: float
+    secant: bool
+    clause: str
+    confirmed: bool
+    note: str
+
+    def at(self, latitude: float) -> float:
+        return self.value / math.cos(latitude) if self.secant else self.value
+
+
+@dataclass(frozen=True)
+class Standard:
+    """A performance standard: its test conditions and the limits of its clauses."""
+
+    key: StandardKey
+    title: str
+    max_latitude: float
+    speed: float
+    turn_rate: float
+    acceleration: float
+    conditions_note: str
+    settling: Limit
+    settle_point: Limit
+    settle_rms: Limit
+    repeatability: Limit
+    speed_change: Limit
+    course_change: Limit
+    residual: Limit
+    rolling: Limit
+
+
+_NSI = "read in the Netherlands Shipping Inspectorate's copy of A.821(19)"
+_ISO = "read in a published draft of ISO 22090-1"
+_A424_DEF = "definitions 2.3-2.5 read in Transport Canada's TP 3668 copy of A.424(XI)"
+_UNCONFIRMED = "commonly cited value; the clause's text could not be confirmed"
+
+STANDARDS: dict[str, Standard] = {
+    "a821": Standard(
+        key="a821",
+        title="IMO A.821(19), gyrocompasses for high-speed craft",
+        max_latitude=math.radians(70.0),
+        speed=70.0 * KNOT,
+        turn_rate=math.radians(20.0),
+        acceleration=2.0,
+        conditions_note=(
+            "70 kn, turns at 20 deg/s (4.2.3); the rate of the speed change is not stated "
+            "by A.821(19): 2 m/s^2 is taken, ISO 22090-1's maximum"
+        ),
+        settling=Limit(6 * HOUR, False, "4.1.1", True, _NSI),
+        settle_point=Limit(0.75, True, "4.1.2", True, _NSI),
+        settle_rms=Limit(0.25, True, "4.1.2", True, _NSI),
+        repeatability=Limit(0.25, True, "4.1.3", True, _NSI),
+        speed_change=Limit(2.0, False, "4.2.3", True, _NSI),
+        course_change=Limit(3.0, False, "4.2.3", True, _NSI),
+        residual=Limit(0.25, True, "4.2.3", True, _NSI),
+        rolling=Limit(6 * HOUR, False, "4.2.1", True, _NSI),
+    ),
+    "a424": Standard(
+        key="a424",
+        title="IMO A.424(XI), gyrocompasses",
+        max_latitude=math.radians(60.0),
+        speed=20.0 * KNOT,
+        turn_rate=math.radians(3.0),
+        acceleration=2.0,
+        conditions_note=(
+            "20 kn; A.424(XI) states no rate of turn or of speed change: 3 deg/s and "
+            "2 m/s^2 are taken (assumptions, not from the standard)"
+        ),
+        settling=Limit(
+            6 * HOUR,
+            False,
+            "3.1",
+            False,
+            "6 h at latitudes up to 60 deg, read in secondary summaries only; " + _A424_DEF,
+        ),
+        settle_point=Limit(
+            0.75,
+            True,
+            "3.2",
+            False,
+            "0.75 deg sec(lat) read in a survey citing A.424(XI) (class A), not in its text",
+        ),
+        settle_rms=Limit(0.25, True, "3.2", False, _UNCONFIRMED),
+        repeatability=Limit(0.25, True, "3.3", False, _UNCONFIRMED),
+        speed_change=Limit(2.0, False, "3.5", False, _UNCONFIRMED),
+        course_change=Limit(3.0, False, "3.5", False, _UNCONFIRMED),
+        residual=Limit(0.25, True, "3.5", False, _UNCONFIRMED),
+        rolling=Limit(6 * HOUR, False, "3.4", False, _UNCONFIRMED),
+    ),
+    "iso22090": Standard(
+        key="iso22090",
+        title="ISO 22090-1, transmitting heading devices: gyrocompasses",
+        max_latitude=math.radians(70.0),
+        speed=20.0 * KNOT,
+        turn_rate=math.radians(20.0),
+        acceleration=2.0,
+        conditions_note="20 kn, turns at 20 deg/s, horizontal acceleration 2 m/s^2 (5.3.3)",
+        settling=Limit(
+            6 * HOUR, False, "5.2.1", False, "5.2 (static) not confirmed; A.424(XI)'s 6 h taken"
+        ),
+        settle_point=Limit(
+            0.75, True, "5.2.2", False, "5.2 not confirmed; A.424(XI)'s 0.75 deg sec(lat) taken"
+        ),
+        settle_rms=Limit(0.25, True, "5.2.2", False, "5.2 not confirmed; A.424(XI)'s value"),
+        repeatability=Limit(0.25, True, "5.2.3", False, "5.2 not confirmed; A.424(XI)'s value"),
+        speed_change=Limit(3.0, False, "5.3.3", True, _ISO),
+        course_change=Limit(4.5, False, "5.3.3", True, _ISO),
+        residual=Limit(0.35, True, "5.3.3", True, _ISO),
+        rolling=Limit(6 * HOUR, False, "5.3.1", True, _ISO),
+    ),
+}
+
+
+def standard(key: str) -> Standard:
+    """The standard named ``key`` (a424, a821, iso22090)."""
+    if key not in STANDARDS:
+        raise InputError(f"--standard must be one of {', '.join(STANDARDS)}; got {key!r}")
+    return STANDARDS[key]
+
+
+Verdict = Literal["pass", "fail", "not evaluated"]
+
+
+@dataclass(frozen=True, eq=False)
+class ClauseResult:
+    """One clause run on the instrument.
+
+    Attributes
+    ----------
+    key, title
+        Identifier and a short description.
+    source
+        The standard and clause, e.g. ``"IMO A.821(19) 4.1.2"``; ``confirmed`` and
+        ``source_note`` say whether its text was read.
+    conditions
+        How it was simulated.
+    limit, measured, margin, unit
+        The limit, the measured value and ``limit - measured``, in ``unit`` (deg or h).
+    verdict
+        ``"pass"``, ``"fail"`` or ``"not evaluated"`` (with ``note`` saying why).
+    t, error
+        The heading-error record the clause was judged on (s, deg), for its plot.
+    band
+        The limit drawn on the plot, deg (None for a time limit).
+    marker
+        A time to mark on the plot (the settling time), s, or None.
+    wall_time
+        Seconds spent on the clause.
+    """
+
+    key: str
+    title: str
+    source: str
+    confirmed: bool
+    source_note: str
+    conditions: str
+    limit: float
+    measured: float
+    margin: float
+    unit: str
+    verdict: Verdict
+    note: str
+    t: NDArray[np.float64]
+    error: NDArray[np.float64]
+    band: float | None
+    marker: float | None
+    wall_time: float
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "key": self.key,
+            "title": self.title,
+            "source": self.source,
+            "source_confirmed": self.confirmed,
+            "source_note": self.source_note,
+            "conditions": self.conditions,
+            "limit": self.limit,
+            "measured": self.measured if math.isfinite(self.measured) else None,
+            "margin": self.margin if math.isfinite(self.margin) else None,
+            "unit": self.unit,
+            "verdict": self.verdict,
+            "note": self.note,
+            "wall_time_s": self.wall_time,
+        }
+
+
+@dataclass(frozen=True, eq=False)
+class Certification:
+    """Every clause of a standard run on one instrument."""
+
+    scenario: Scenario
+    standard: Standard
+    clauses: tuple[ClauseResult, ...]
+    wall_time: float
+
+    @property
+    def passed(self) -> bool:
+        """True if no clause failed (clauses not evaluated are listed, not failed)."""
+        return all(c.verdict != "fail" for c in self.clauses)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "scenario": self.scenario.name,
+            "standard": self.standard.key,
+            "standard_title": self.standard.title,
+            "passed": self.passed,
+            "wall_time_s": self.wall_time,
+            "clauses": [c.to_dict() for c in self.clauses],
+        }
+
+
+@dataclass(frozen=True)
+class Options:
+    """Choices of the test that the standards leave open.
+
+    Attributes
+    ----------
+    run_up_error
+        Heading error at switch-on, rad (the repeatability run starts from minus it).
+    latitude
+        Latitude of the manoeuvre and residual-error clauses, rad; None: the scenario's,
+        capped at the standard's top latitude.  The run-ups are at the top latitude.
+    """
+
+    run_up_error: float = math.radians(5.0)
+    latitude: float | None = None
+
+
+def heading_corrections(scenario: Scenario, trajectory: Trajectory) -> NDArray[np.float64]:
+    """:math:`\\delta(t)` + classical latitude error along ``trajectory``, rad."""
+    r, omega = scenario.earth.radius, scenario.earth.rate
+    v, k, phi = trajectory.speed, trajectory.course, trajectory.latitude
+    delta = np.arctan2(v * np.cos(k) / r, omega * np.cos(phi) + v * np.sin(k) / r)
+    mlg = scenario.instrument.pendulosity * scenario.earth.gravity
+    tilt = scenario.instrument.damping.tilt
+    latitude = -tilt / mlg * np.tan(phi) if mlg > 0.0 else np.zeros_like(phi)
+    return np.asarray(delta + latitude, dtype=np.float64)
+
+
+def _heading_error(scenario: Scenario, trajectory: Trajectory) -> NDArray[np.float64]:
+    return np.degrees(trajectory.alpha - heading_corrections(scenario, trajectory))
+
+
+def _result(
+    key: str,
+    title: str,
+    std: Standard,
+    limit: Limit,
+    latitude: float,
+    conditions: str,
+    measured: float,
+    **extra: Any,
+) -> ClauseResult:
+    value = limit.at(latitude)
+    unit = "deg"
+    if not limit.secant and limit.value >= HOUR:  # a time limit, reported in hours
+        value, unit = value / HOUR, "h"
+    verdict: Verdict = "pass" if measured <= value else "fail"
+    return ClauseResult(
+        key=key,
+        title=title,
+        source=f"{std.title.split(',')[0]} {limit.clause}",
+        confirmed=limit.confirmed,
+        source_note=limit.note,
+        conditions=conditions,
+        limit=value,
+        measured=measured,
+        margin=value - measured,
+        unit=unit,
+        verdict=extra.pop("verdict", verdict),
+        note=extra.pop("note", ""),
+        t=extra.pop("t", np.empty(0)),
+        error=extra.pop("error", np.empty(0)),
+        band=extra.pop("band", None),
+        marker=extra.pop("marker", None),
+        wall_time=extra.pop("wall_time", 0.0),
+    )
+
+
+@dataclass(frozen=True)
+class _RunUp:
+    t: NDArray[np.float64]
+    error: NDArray[np.float64]
+    settled_at: float
+    readings: NDArray[np.float64]
+
+
+def _run_up(
+    scenario: Scenario, deadline: float, alpha0: float, progress: Progress | None
+) -> _RunUp:
+    """Switch on at ``alpha0`` on a base at rest; integrate an hour at a time until the
+    ten settle-point readings after settling are in, or the deadline passes unsettled."""
+    current = replace(scenario, initial=InitialState(alpha=alpha0))
+    ts: list[NDArray[np.float64]] = []
+    errs: list[NDArray[np.float64]] = []
+    t0 = 0.0
+    need = (READINGS - 1) * READING_INTERVAL
+    settled_at = math.inf
+    while True:
+        def chunk_progress(t: float, _end: float, t0: float = t0) -> None:
+            if progress is not None:
+                progress(t0 + t, deadline + need)
+
+        run = simulate(current, duration=HOUR, output_step=READING_STEP, progress=chunk_progress)
+        if not run.completed:
+            raise InputError(f"the run-up simulation stopped: {run.message}")
+        first = 0 if not ts else 1
+        ts.append(t0 + run.t[first:])
+        errs.append(_heading_error(current, run)[first:])
+        t0 += HOUR
+        t, err = np.concatenate(ts), np.concatenate(errs)
+        if not math.isfinite(settled_at):
+            settled_at = settling_time(t, np.radians(err)).time
+        if math.isfinite(settled_at) and t0 >= settled_at + need:
+            break
+        if not math.isfinite(settled_at) and t0 >= deadline:
+            break
+        current = replace(current, initial=InitialState(*run.final_state))
+    readings = np.empty(0)
+    if math.isfinite(settled_at):
+        idx = np.searchsorted(t, settled_at + READING_INTERVAL * np.arange(READINGS) - 1e-6)
+        readings = err[idx]
+    return _RunUp(t, err, settled_at, readings)
+
+
+def _at_rest(scenario: Scenario, latitude: float) -> Scenario:
+    base = replace(scenario.base, latitude=latitude, speed=0.0, legs=(), harmonics=())
+    base = replace(base, acceleration=(0.0, 0.0, 0.0), follow_latitude=False)
+    return replace(scenario, base=base)
+
+
+def _static_clauses(
+    scenario: Scenario, std: Standard, options: Options, progress: Callable[[str], Progress]
+) -> list[ClauseResult]:
+    phi = math.copysign(std.max_latitude, scenario.base.latitude or 1.0)
+    rest = _at_rest(scenario, phi)
+    start = time.perf_counter()
+    run = _run_up(rest, std.settling.value, options.run_up_error, progress("settling"))
+    wall = time.perf_counter() - start
+    lat = f"{math.degrees(phi):g} deg"
+    cond = (
+        f"run-up from a heading error of {math.degrees(options.run_up_error):g} deg on a level "
+        f"base at rest at latitude {lat}; settled: three readings 30 min apart within 0.7 deg"
+    )
+    out = [
+        _result(
+            "settling",
+            "settling time (static)",
+            std,
+            std.settling,
+            phi,
+            cond,
+            run.settled_at / HOUR,
+            t=run.t,
+            error=run.error,
+            marker=run.settled_at if math.isfinite(run.settled_at) else None,
+            wall_time=wall,
+        )
+    ]
+    read_cond = f"mean of 10 readings at 20-min intervals after settling, latitude {lat}"
+    if len(run.readings) == 0:
+        note = "not settled within the run, so no readings"
+        for key, title, limit in (
+            ("settle_point", "settle point error", std.settle_point),
+            ("settle_rms", "RMS of the readings about their mean", std.settle_rms),
+            ("repeatability", "repeatability of the settle point", std.repeatability),
+        ):
+            out.append(
+                _result(key, title, std, limit, phi, read_cond, math.inf, verdict="fail", note=note)
+            )
+        return out
+    mean = float(np.mean(run.readings))
+    rms = float(np.sqrt(np.mean((run.readings - mean) ** 2)))
+    band = std.settle_point.at(phi)
+    out.append(
+        _result(
+            "settle_point",
+            "settle point error",
+            std,
+            std.settle_point,
+            phi,
+            read_cond,
+            abs(mean),
+            t=run.t,
+            error=run.error,
+            band=band,
+            marker=run.settled_at,
+        )
+    )
+    out.append(
+        _result("settle_rms", "RMS of the readings about their mean", std, std.settle_rms, phi,
+                read_cond, rms)
+    )
+    start = time.perf_counter()
+    other = _run_up(rest, std.settling.value, -options.run_up_error, progress("repeatability"))
+    wall = time.perf_counter() - start
+    cond = (
+        f"second run-up from {-math.degrees(options.run_up_error):g} deg; difference of the "
+        "two settle point headings"
+    )
+    if len(other.readings) == 0:
+        out.append(
+            _result("repeatability", "repeatability of the settle point", std, std.repeatability,
+                    phi, cond, math.inf, verdict="fail", note="second run-up did not settle",
+                    t=other.t, error=other.error, wall_time=wall)
+        )
+        return out
+    diff = abs(float(np.mean(other.readings)) - mean)
+    out.append(
+        _result("repeatability", "repeatability of the settle point", std, std.repeatability, phi,
+                cond, diff, t=other.t, error=other.error, marker=other.settled_at,
+                wall_time=wall)
+    )
+    return out
+
+
+def _manoeuvre(
+    scenario: Scenario,
+    std: Standard,
+    latitude: float,
+    leg: Leg,
+    start_speed: float,
+    start_course: float,
+    progress: Progress | None,
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Heading error over the manoeuvre and one undamped period after it."""
+    base = replace(
+        _at_rest(scenario, latitude).base, speed=start_speed, course=start_course
+    )
+    begin = manoeuvre_start(replace(scenario, base=base), leg)
+    t1 = begin.base.segments(1e12)[0].end
+    period = undamped_period(scenario.instrument, scenario.earth, latitude)
+    window = t1 + (period if math.isfinite(period) else 2 * HOUR)
+    step = max(1.0, min(READING_STEP, t1 / 20.0))
+    run = simulate(begin, duration=window, output_step=step, progress=progress)
+    if not run.completed:
+        raise InputError(f"the manoeuvre's simulation stopped: {run.message}")
+    return run.t, _heading_error(begin, run)
+
+
+def _dynamic_clauses(
+    scenario: Scenario, std: Standard, options: Options, progress: Callable[[str], Progress]
+) -> list[ClauseResult]:
+    phi = options.latitude if options.latitude is not None else scenario.base.latitude
+    phi = math.copysign(min(abs(phi), std.max_latitude), phi)
+    lat, kn = f"{math.degrees(phi):g} deg", std.speed / KNOT
+    out = []
+    start = time.perf_counter()
+    leg = Leg.speed_change(0.0, std.acceleration)
+    t, err = _manoeuvre(scenario, std, phi, leg, std.speed, 0.0, progress("speed_change"))
+    cond = (
+        f"stop from {kn:g} kn on course north at {std.acceleration:g} m/s^2 at latitude {lat}, "
+        "settled before; error after speed correction over the stop and one undamped period; "
+        + std.conditions_note
+    )
+    out.append(
+        _result("speed_change", "error after a rapid speed change", std, std.speed_change, phi,
+                cond, float(np.max(np.abs(err))), t=t, error=err, band=std.speed_change.value,
+                wall_time=time.perf_counter() - start)
+    )
+    start = time.perf_counter()
+    leg = Leg.turn(math.pi, std.turn_rate)
+    t, err = _manoeuvre(scenario, std, phi, leg, std.speed, 1e-9, progress("course_change"))
+    cond = (
+        f"180 deg turn from north to south at {math.degrees(std.turn_rate):g} deg/s and {kn:g} "
+        f"kn at latitude {lat}, settled before; error after speed correction; "
+        + std.conditions_note
+    )
+    out.append(
+        _result("course_change", "error after a 180 deg course change", std, std.course_change,
+                phi, cond, float(np.max(np.abs(err))), t=t, error=err,
+                band=std.course_change.value, wall_time=time.perf_counter() - start)
+    )
+    start = time.perf_counter()
+    courses = np.radians(np.arange(0.0, 360.0, 45.0))
+    residual = []
+    for k in courses:
+        moving = replace(scenario, base=replace(_at_rest(scenario, phi).base, speed=std.speed,
+                                                course=float(k)))
+        eq = equilibrium(moving)
+        corr = classical_speed_error(eq.rates) + (
+            classical_latitude_error(moving) if scenario.instrument.pendulosity > 0 else 0.0
+        )
+        residual.append(math.degrees(eq.alpha - corr))
+    res = np.asarray(residual)
+    out.append(
+        _result("residual", "residual steady-state error after speed and course correction",
+                std, std.residual, phi,
+                f"exact settle point less the classical speed and latitude corrections at "
+                f"{kn:g} kn, courses 0-315 deg in 45 deg steps, latitude {lat}",
+                float(np.max(np.abs(res))), t=np.degrees(courses), error=res,
+                band=std.residual.at(phi), wall_time=time.perf_counter() - start)
+    )
+    out.append(
+        _result("rolling", "settling while rolling and pitching", std, std.rolling, phi,
+                "simple harmonic roll and pitch, 6-15 s, 5 deg, 0.22 m/s^2", math.nan,
+                verdict="not evaluated",
+                note="the model has no roll or pitch of the base yet; this clause is not run")
+    )
+    return out
+
+
+def certify(
+    scenario: Scenario,
+    key: str = "a821",
+    *,
+    options: Options | None = None,
+    progress: Callable[[str], Progress] | None = None,
+) -> Certification:
+    """Run every clause of the standard ``key`` on ``scenario``'s instrument.
+
+    Parameters
+    ----------
+    scenario
+        The instrument (rotor, pendulum, damping, parts) and Earth; its latitude is that
+        of the manoeuvre clauses (capped at the standard's top latitude).
+    key
+        ``"a424"``, ``"a821"`` or ``"iso22090"``.
+    options
+        :class:`Options` (run-up heading error, latitude of the manoeuvres).
+    progress
+        ``progress(clause_key)`` returns the ``progress(t, t_end)`` callback of that
+        clause's simulations.
+
+    Returns
+    -------
+    Certification
+        Every clause's conditions, limit, measured value, margin and verdict.
+
+    Raises
+    ------
+    InputError
+        An unknown standard, or an instrument that has no settle point (for instance a
+        free gyroscope, ``pendulum.offset = 0``).
+    """
+    std = standard(key)
+    opts = options or Options()
+    if scenario.instrument.pendulosity <= 0.0:
+        raise InputError(
+            "certify needs a pendulous instrument (pendulum.offset > 0): a free gyroscope has "
+            "no north-seeking moment; got offset 0"
+        )
+    equilibrium(_at_rest(scenario, std.max_latitude))  # no settle point: fail before work
+
+    def quiet(_key: str) -> Progress | None:
+        return None
+
+    bars: Callable[[str], Any] = progress or quiet
+    start = time.perf_counter()
+    clauses = _static_clauses(scenario, std, opts, bars) + _dynamic_clauses(
+        scenario, std, opts, bars
+    )
+    return Certification(scenario, std, tuple(clauses), time.perf_counter() - start)

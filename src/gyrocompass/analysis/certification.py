@@ -358,6 +358,7 @@ def _run_up(
     need = (READINGS - 1) * READING_INTERVAL
     settled_at = math.inf
     while True:
+
         def chunk_progress(t: float, _end: float, t0: float = t0) -> None:
             if progress is not None:
                 progress(t0 + t, deadline + need)
@@ -449,8 +450,15 @@ def _static_clauses(
         )
     )
     out.append(
-        _result("settle_rms", "RMS of the readings about their mean", std, std.settle_rms, phi,
-                read_cond, rms)
+        _result(
+            "settle_rms",
+            "RMS of the readings about their mean",
+            std,
+            std.settle_rms,
+            phi,
+            read_cond,
+            rms,
+        )
     )
     start = time.perf_counter()
     other = _run_up(rest, std.settling.value, -options.run_up_error, progress("repeatability"))
@@ -461,16 +469,37 @@ def _static_clauses(
     )
     if len(other.readings) == 0:
         out.append(
-            _result("repeatability", "repeatability of the settle point", std, std.repeatability,
-                    phi, cond, math.inf, verdict="fail", note="second run-up did not settle",
-                    t=other.t, error=other.error, wall_time=wall)
+            _result(
+                "repeatability",
+                "repeatability of the settle point",
+                std,
+                std.repeatability,
+                phi,
+                cond,
+                math.inf,
+                verdict="fail",
+                note="second run-up did not settle",
+                t=other.t,
+                error=other.error,
+                wall_time=wall,
+            )
         )
         return out
     diff = abs(float(np.mean(other.readings)) - mean)
     out.append(
-        _result("repeatability", "repeatability of the settle point", std, std.repeatability, phi,
-                cond, diff, t=other.t, error=other.error, marker=other.settled_at,
-                wall_time=wall)
+        _result(
+            "repeatability",
+            "repeatability of the settle point",
+            std,
+            std.repeatability,
+            phi,
+            cond,
+            diff,
+            t=other.t,
+            error=other.error,
+            marker=other.settled_at,
+            wall_time=wall,
+        )
     )
     return out
 
@@ -485,9 +514,7 @@ def _manoeuvre(
     progress: Progress | None,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Heading error over the manoeuvre and one undamped period after it."""
-    base = replace(
-        _at_rest(scenario, latitude).base, speed=start_speed, course=start_course
-    )
+    base = replace(_at_rest(scenario, latitude).base, speed=start_speed, course=start_course)
     begin = manoeuvre_start(replace(scenario, base=base), leg)
     t1 = begin.base.segments(1e12)[0].end
     period = undamped_period(scenario.instrument, scenario.earth, latitude)
@@ -515,9 +542,19 @@ def _dynamic_clauses(
         + std.conditions_note
     )
     out.append(
-        _result("speed_change", "error after a rapid speed change", std, std.speed_change, phi,
-                cond, float(np.max(np.abs(err))), t=t, error=err, band=std.speed_change.value,
-                wall_time=time.perf_counter() - start)
+        _result(
+            "speed_change",
+            "error after a rapid speed change",
+            std,
+            std.speed_change,
+            phi,
+            cond,
+            float(np.max(np.abs(err))),
+            t=t,
+            error=err,
+            band=std.speed_change.value,
+            wall_time=time.perf_counter() - start,
+        )
     )
     start = time.perf_counter()
     leg = Leg.turn(math.pi, std.turn_rate)
@@ -528,16 +565,27 @@ def _dynamic_clauses(
         + std.conditions_note
     )
     out.append(
-        _result("course_change", "error after a 180 deg course change", std, std.course_change,
-                phi, cond, float(np.max(np.abs(err))), t=t, error=err,
-                band=std.course_change.value, wall_time=time.perf_counter() - start)
+        _result(
+            "course_change",
+            "error after a 180 deg course change",
+            std,
+            std.course_change,
+            phi,
+            cond,
+            float(np.max(np.abs(err))),
+            t=t,
+            error=err,
+            band=std.course_change.value,
+            wall_time=time.perf_counter() - start,
+        )
     )
     start = time.perf_counter()
     courses = np.radians(np.arange(0.0, 360.0, 45.0))
     residual = []
     for k in courses:
-        moving = replace(scenario, base=replace(_at_rest(scenario, phi).base, speed=std.speed,
-                                                course=float(k)))
+        moving = replace(
+            scenario, base=replace(_at_rest(scenario, phi).base, speed=std.speed, course=float(k))
+        )
         eq = equilibrium(moving)
         corr = classical_speed_error(eq.rates) + (
             classical_latitude_error(moving) if scenario.instrument.pendulosity > 0 else 0.0
@@ -545,18 +593,33 @@ def _dynamic_clauses(
         residual.append(math.degrees(eq.alpha - corr))
     res = np.asarray(residual)
     out.append(
-        _result("residual", "residual steady-state error after speed and course correction",
-                std, std.residual, phi,
-                f"exact settle point less the classical speed and latitude corrections at "
-                f"{kn:g} kn, courses 0-315 deg in 45 deg steps, latitude {lat}",
-                float(np.max(np.abs(res))), t=np.degrees(courses), error=res,
-                band=std.residual.at(phi), wall_time=time.perf_counter() - start)
+        _result(
+            "residual",
+            "residual steady-state error after speed and course correction",
+            std,
+            std.residual,
+            phi,
+            f"exact settle point less the classical speed and latitude corrections at "
+            f"{kn:g} kn, courses 0-315 deg in 45 deg steps, latitude {lat}",
+            float(np.max(np.abs(res))),
+            t=np.degrees(courses),
+            error=res,
+            band=std.residual.at(phi),
+            wall_time=time.perf_counter() - start,
+        )
     )
     out.append(
-        _result("rolling", "settling while rolling and pitching", std, std.rolling, phi,
-                "simple harmonic roll and pitch, 6-15 s, 5 deg, 0.22 m/s^2", math.nan,
-                verdict="not evaluated",
-                note="the model has no roll or pitch of the base yet; this clause is not run")
+        _result(
+            "rolling",
+            "settling while rolling and pitching",
+            std,
+            std.rolling,
+            phi,
+            "simple harmonic roll and pitch, 6-15 s, 5 deg, 0.22 m/s^2",
+            math.nan,
+            verdict="not evaluated",
+            note="the model has no roll or pitch of the base yet; this clause is not run",
+        )
     )
     return out
 

@@ -187,11 +187,7 @@ def _resal_form(
     assignments += [
         (
             qa,
-            -(
-                c_tilt * sb
-                + c_outer * d.alpha_dot
-                + f_outer * sp.tanh(k_f * d.alpha_dot)
-            ),
+            -(c_tilt * sb + c_outer * d.alpha_dot + f_outer * sp.tanh(k_f * d.alpha_dot)),
         ),
         (qb, qx - (c_inner * d.beta_dot + f_inner * sp.tanh(k_f * d.beta_dot))),
     ]

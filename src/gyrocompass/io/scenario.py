@@ -21,16 +21,19 @@ from gyrocompass.io.errors import ScenarioError
 from gyrocompass.io.units import Kind, format_quantity, parse_quantity
 from gyrocompass.model import (
     BaseMotion,
+    Damping,
     Earth,
     Gyrocompass,
     Harmonic,
     InitialState,
     InputError,
     Leg,
+    NeglectedParts,
     Rotor,
     Scenario,
     SimulationSettings,
 )
+from gyrocompass.model.damping import FRICTION_RATE
 
 _MISSING: Any = object()
 
@@ -260,6 +263,47 @@ def _base(t: _Table) -> BaseMotion:
         )
 
 
+def _damping(t: _Table | None) -> Damping:
+    if t is None:
+        return Damping()
+    values = {
+        "tilt": t.quantity("tilt", "torque_per_angle", 0.0),
+        "azimuth": t.quantity("azimuth", "torque_per_rate", 0.0),
+        "outer_viscous": t.quantity("outer_viscous", "torque_per_rate", 0.0),
+        "inner_viscous": t.quantity("inner_viscous", "torque_per_rate", 0.0),
+    }
+    t.done()
+    with _model(t.path):
+        return Damping(**values)
+
+
+def _parts(t: _Table | None) -> NeglectedParts:
+    if t is None:
+        return NeglectedParts()
+    pendulum = t.boolean("pendulum_inertia", False)
+    gimbal = t.raw("inner_gimbal", None)
+    moments = (0.0, 0.0, 0.0)
+    if gimbal is not None:
+        key = t.key("inner_gimbal")
+        if not isinstance(gimbal, list) or len(gimbal) != 3:
+            raise ScenarioError(
+                "expected a list of 3 moments of inertia [x1, y1, z1], "
+                f"e.g. ['1e-5 kg*m^2', '1e-5 kg*m^2', '1e-5 kg*m^2']; got {gimbal!r}",
+                key=key,
+            )
+        x, y, z = (parse_quantity(v, "inertia", key=f"{key}[{i}]") for i, v in enumerate(gimbal))
+        moments = (x, y, z)
+    values = {
+        "outer_gimbal": t.quantity("outer_gimbal", "inertia", 0.0),
+        "outer_friction": t.quantity("outer_friction", "torque", 0.0),
+        "inner_friction": t.quantity("inner_friction", "torque", 0.0),
+        "friction_rate": t.quantity("friction_rate", "angular_rate", FRICTION_RATE),
+    }
+    t.done()
+    with _model(t.path):
+        return NeglectedParts(pendulum, moments, **values)
+
+
 def _initial(t: _Table | None) -> InitialState:
     if t is None:
         return InitialState()
@@ -301,8 +345,10 @@ def _scenario(data: Mapping[str, Any], default_name: str) -> Scenario:
     offset = pendulum.quantity("offset", "length")
     pendulum_mass = pendulum.quantity("mass", "mass", None)
     pendulum.done()
+    damping = _damping(top.table("damping", required=False))
+    parts = _parts(top.table("parts", required=False))
     with _model("pendulum"):
-        instrument = Gyrocompass(rotor, offset, pendulum_mass)
+        instrument = Gyrocompass(rotor, offset, pendulum_mass, damping, parts)
     base_table = top.table("base", required=True)
     assert base_table is not None
     base = _base(base_table)
@@ -394,6 +440,9 @@ _SUFFIX: dict[str, str] = {
     "mass": "kg",
     "density": "kg_m3",
     "inertia": "kg_m2",
+    "torque": "N_m",
+    "torque_per_angle": "N_m_rad",
+    "torque_per_rate": "N_m_s_rad",
 }
 
 
@@ -433,6 +482,20 @@ def _inputs(s: Scenario) -> dict[str, Any]:
         "pendulum": {
             "offset": _Q("length", s.instrument.offset),
             "mass": _Q("mass", s.instrument.mass),
+        },
+        "damping": {
+            "tilt": _Q("torque_per_angle", s.instrument.damping.tilt),
+            "azimuth": _Q("torque_per_rate", s.instrument.damping.azimuth),
+            "outer_viscous": _Q("torque_per_rate", s.instrument.damping.outer_viscous),
+            "inner_viscous": _Q("torque_per_rate", s.instrument.damping.inner_viscous),
+        },
+        "parts": {
+            "pendulum_inertia": s.instrument.parts.pendulum_inertia,
+            "inner_gimbal": [_Q("inertia", j) for j in s.instrument.parts.inner_gimbal],
+            "outer_gimbal": _Q("inertia", s.instrument.parts.outer_gimbal),
+            "outer_friction": _Q("torque", s.instrument.parts.outer_friction),
+            "inner_friction": _Q("torque", s.instrument.parts.inner_friction),
+            "friction_rate": _Q("angular_rate", s.instrument.parts.friction_rate),
         },
         "base": {
             "latitude": _Q("angle", base.latitude),
@@ -528,7 +591,7 @@ def scenario_to_toml(scenario: Scenario) -> str:
     """
     tree = _inputs(scenario)
     lines = [f"name = {_toml_value(tree['name'])}", ""]
-    for section in ("earth", "rotor", "pendulum", "base"):
+    for section in ("earth", "rotor", "pendulum", "damping", "parts", "base"):
         lines += [*_toml_table(f"[{section}]", tree[section]), ""]
     for array in ("legs", "harmonics"):
         for item in tree["base"][array]:

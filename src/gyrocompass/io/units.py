@@ -26,6 +26,9 @@ Kind = Literal[
     "mass",
     "density",
     "inertia",
+    "torque",
+    "torque_per_angle",
+    "torque_per_rate",
 ]
 
 
@@ -51,6 +54,13 @@ KINDS: dict[str, QuantityKind] = {
     "mass": QuantityKind("a mass", "kg", "0.46 kg"),
     "density": QuantityKind("a density (mass/length^3)", "kg/m^3", "7800 kg/m^3"),
     "inertia": QuantityKind("a moment of inertia (mass*length^2)", "kg*m^2", "2.07e-4 kg m^2"),
+    "torque": QuantityKind("a torque (force*length)", "N*m", "1e-6 N*m"),
+    "torque_per_angle": QuantityKind(
+        "a torque per radian (force*length/angle)", "N*m/rad", "4e-4 N*m/rad"
+    ),
+    "torque_per_rate": QuantityKind(
+        "a torque per angular rate (force*length*time/angle)", "N*m*s/rad", "0.01 N*m*s/rad"
+    ),
 }
 
 # A quantity is a number first, then its unit: "km/h" alone is not accepted.

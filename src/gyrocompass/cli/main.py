@@ -42,6 +42,9 @@ COMMANDS: tuple[str, ...] = (
     "gyrocompass.cli.equations_cmd",
     "gyrocompass.cli.approximate",
     "gyrocompass.cli.paper",
+    "gyrocompass.cli.certify",
+    "gyrocompass.cli.design",
+    "gyrocompass.cli.errors",
 )
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130

@@ -1,0 +1,94 @@
+"""``gyrocompass certify``: the performance clauses of a marine gyrocompass standard run
+on a scenario's instrument."""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+from gyrocompass.cli import _common
+
+STANDARDS = ("a424", "a821", "iso22090")
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "certify",
+        help="run the performance clauses of IMO A.424/A.821 or ISO 22090-1",
+        description=(
+            "Run each performance clause of the standard (settling, settle point error, "
+            "repeatability, speed change, 180 deg course change, residual error) as a "
+            "simulation of the full equations with SCENARIO's instrument, and report its "
+            "conditions, limit, measured value, margin and verdict.  Exit 0 when no "
+            "clause fails, 1 when one fails, 2 on bad input."
+        ),
+    )
+    parser.add_argument("scenario", metavar="SCENARIO.toml", help="scenario file")
+    parser.add_argument(
+        "--standard", default="a821", help=f"one of {', '.join(STANDARDS)} (default a821)"
+    )
+    parser.add_argument("--report", metavar="DIR", help="write report.md, report.html, PNGs")
+    parser.add_argument(
+        "--run-up-error", default="5 deg", help="heading error at switch-on (default 5 deg)"
+    )
+    parser.add_argument(
+        "--latitude", help="latitude of the manoeuvre clauses (default: the scenario's)"
+    )
+    parser.add_argument("--json", action="store_true", help="print a JSON object on stdout")
+    parser.set_defaults(handler=run)
+
+
+def _line(c: object) -> str:
+    from gyrocompass.analysis.certification import ClauseResult
+
+    assert isinstance(c, ClauseResult)
+
+    def fmt(x: float) -> str:
+        return f"{x:.3g}" if math.isfinite(x) else ("-" if math.isnan(x) else "never")
+
+    flag = "" if c.confirmed else " [text not confirmed]"
+    return (
+        f"  {c.verdict.upper():<14} {c.title}: measured {fmt(c.measured)} {c.unit}, limit "
+        f"{fmt(c.limit)} {c.unit}, margin {fmt(c.margin)} {c.unit} ({c.source}{flag})"
+        + (f"; {c.note}" if c.note else "")
+    )
+
+
+def run(args: argparse.Namespace) -> int:
+    from gyrocompass.analysis.certification import Options, certify, standard
+
+    std = standard(args.standard)  # bad input: one line, before any work
+    run_up = _common.quantity(args.run_up_error, "angle", "--run-up-error")
+    latitude = _common.quantity(args.latitude, "angle", "--latitude")
+    assert run_up is not None
+    if not 0.0 < abs(run_up) < math.radians(80.0):
+        from gyrocompass.model import InputError
+
+        raise InputError(
+            f"--run-up-error must satisfy 0 < |error| < 80 deg; got {math.degrees(run_up):g} deg"
+        )
+    scenario = _common.load(args.scenario)
+    bars: list[_common.ProgressBar] = []
+
+    def progress(key: str) -> _common.ProgressBar:
+        for bar in bars:
+            bar.close()
+        bars.append(_common.ProgressBar(f"{std.key} {key}"))
+        return bars[-1]
+
+    cert = certify(scenario, std.key, options=Options(run_up, latitude), progress=progress)
+    for bar in bars:
+        bar.close()
+    if args.report:
+        from gyrocompass.plots.certification import write_report
+
+        files = write_report(cert, args.report)
+        _common.note(f"wrote {files.markdown} and {files.html}")
+    if args.json:
+        _common.print_json(cert.to_dict())
+    else:
+        verdict = "PASS" if cert.passed else "FAIL"
+        print(f"{scenario.name}: {std.title}: {verdict} ({cert.wall_time:.0f} s)")
+        for c in cert.clauses:
+            print(_line(c))
+    return 0 if cert.passed else 1

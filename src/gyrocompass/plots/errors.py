@@ -1,0 +1,52 @@
+"""The speed error table as a figure: exact steady deviation beside the classical formula."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from gyrocompass._files import atomic_write_bytes
+from gyrocompass.analysis.speed_error import SpeedErrorTable
+from gyrocompass.plots.certification import png_bytes
+
+KNOT = 1852.0 / 3600.0
+
+
+def speed_error_figure(table: SpeedErrorTable, course_index: int = 0) -> Figure:
+    """Deviation against speed for each latitude at one course: exact (solid), classical
+    (dashed), and their difference below."""
+    fig = Figure(figsize=(7.0, 5.5))
+    FigureCanvasAgg(fig)
+    top, bottom = fig.subplots(2, 1, sharex=True)
+    kn = table.speeds / KNOT
+    for i, phi in enumerate(table.latitudes):
+        colour = f"C{i % 10}"
+        label = f"{math.degrees(phi):g} deg"
+        top.plot(
+            kn, np.degrees(table.exact[i, :, course_index]), "-o", color=colour, ms=3, label=label
+        )
+        top.plot(kn, np.degrees(table.classical[i, :, course_index]), "--", color=colour)
+        bottom.plot(
+            kn, np.degrees(table.difference[i, :, course_index]) * 60.0, "-o", color=colour, ms=3
+        )
+    course = math.degrees(table.courses[course_index])
+    top.set_title(
+        f"speed error at course {course:g} deg (solid exact, dashed classical)", fontsize=10
+    )
+    top.set_ylabel("deviation (deg)")
+    bottom.set_ylabel("exact - classical (arcmin)")
+    bottom.set_xlabel("speed (kn)")
+    top.legend(title="latitude", fontsize=8)
+    for ax in (top, bottom):
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    return fig
+
+
+def plot_speed_errors(table: SpeedErrorTable, path: str | Path, course_index: int = 0) -> Path:
+    """Write :func:`speed_error_figure` as a PNG, atomically."""
+    return atomic_write_bytes(path, png_bytes(speed_error_figure(table, course_index)))

@@ -143,7 +143,7 @@ def _html(text: str, images: dict[str, bytes]) -> str:
         elif line.startswith("- "):
             body.append(f"<p>{html.escape(line[2:]).replace('**', '')}</p>")
         elif line.startswith("!["):
-            key = line[line.index("(") + 1 : -1]
+            key = line[line.rindex("](") + 2 : -1]
             data = base64.b64encode(images[key]).decode("ascii")
             body.append(f'<img alt="{html.escape(key)}" src="data:image/png;base64,{data}">')
         elif line:

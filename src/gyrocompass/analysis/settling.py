@@ -131,6 +131,10 @@ def settle_point(scenario: Scenario) -> SettlePoint:
     mo = modes(scenario)
     eq = mo.equilibrium
     lam = mo.eigenvalues[2]
+    # Real parts below the eigen-solver's rounding (as in modes) are no decay at all.
+    noise = 64.0 * np.finfo(float).eps * float(np.linalg.norm(mo.state_matrix, 2))
+    if abs(lam.real) <= noise:
+        lam = complex(0.0, lam.imag)
     zeta = -lam.real / abs(lam) if abs(lam) > 0.0 else 0.0
     if 0.0 <= zeta < 1.0:
         swing = math.exp(-math.pi * zeta / math.sqrt(1.0 - zeta * zeta))
@@ -142,7 +146,7 @@ def settle_point(scenario: Scenario) -> SettlePoint:
         speed_error=eq.classical_speed_error,
         latitude_error=eq.difference,
         classical_latitude_error=classical_latitude_error(scenario),
-        decay_rate=-mo.slow_growth,
+        decay_rate=-lam.real,
         damped_period=mo.slow_period,
         damping_ratio=zeta,
         swing_ratio=swing,

@@ -1,0 +1,40 @@
+"""Small instruments with a real gyrocompass's slow motion and a slow nutation.
+
+The rotor has J0 = Je = 1e-3 kg m^2 and spins at 10 rad/s: the nutation (H/Je = 10 rad/s,
+period 0.6 s) stays 500 times faster than the 84-min north-seeking oscillation, so the
+slow dynamics are those of a real instrument while an hour costs 6000 nutation periods
+instead of the paper's rotor's two million.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+from gyrocompass.analysis.schuler import schuler_design
+from gyrocompass.model import BaseMotion, Damping, Earth, Gyrocompass, Rotor, Scenario
+
+EARTH = Earth.preset("wgs84")
+LATITUDE = math.radians(45.0)
+ROTOR = Rotor(1e-3, 1e-3, 10.0, mass=1.0)
+
+
+def tuned() -> Gyrocompass:
+    """Schuler-tuned at 45 deg, undamped."""
+    return schuler_design(Gyrocompass(ROTOR, 1e-5), EARTH, LATITUDE).instrument
+
+
+def damped(ratio: float = 0.0125) -> Gyrocompass:
+    """Tuned and damped in tilt with c_t = ratio * m l g (settles in about 4.4 h)."""
+    inst = tuned()
+    return replace(inst, damping=Damping(tilt=ratio * inst.pendulosity * EARTH.gravity))
+
+
+def untuned() -> Gyrocompass:
+    """Undamped, with a quarter of the tuned pendulosity (period twice Schuler's)."""
+    inst = tuned()
+    return replace(inst, offset=inst.offset / 4.0)
+
+
+def at_rest(instrument: Gyrocompass, latitude: float = LATITUDE, **base: float) -> Scenario:
+    return Scenario(instrument, BaseMotion(latitude=latitude, **base), EARTH, name="small")

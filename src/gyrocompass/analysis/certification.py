@@ -175,7 +175,7 @@ STANDARDS: dict[str, Standard] = {
 def standard(key: str) -> Standard:
     """The standard named ``key`` (a424, a821, iso22090)."""
     if key not in STANDARDS:
-        raise InputError(f"--standard must be one of {', '.join(STANDARDS)}; got {key!r}")
+        raise InputError(f"--standard must be one of {', '.join(sorted(STANDARDS))}; got {key!r}")
     return STANDARDS[key]
 
 

@@ -1,0 +1,154 @@
+"""``certify`` and ``gyrocompass certify``: a design that meets the limits passes, one
+that does not fails; the report; one clear line for bad input."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import pytest
+
+from gyrocompass.analysis.certification import STANDARDS, Options, certify, standard
+from gyrocompass.cli.main import main
+from gyrocompass.model import InputError
+from gyrocompass.plots.certification import write_report
+from small_instruments import at_rest, damped, tuned, untuned
+
+TOML = """
+name = "small"
+[rotor]
+axial_inertia = "1e-3 kg*m^2"
+equatorial_inertia = "1e-3 kg*m^2"
+spin = "10 rad/s"
+mass = "1 kg"
+[pendulum]
+offset = "{offset}"
+[damping]
+tilt = "{tilt}"
+[base]
+latitude = "45 deg"
+"""
+
+
+def _file(tmp_path: Path, offset: str, tilt: str = "0 N*m/rad") -> Path:
+    path = tmp_path / "small.toml"
+    path.write_text(TOML.format(offset=offset, tilt=tilt), encoding="utf-8")
+    return path
+
+
+def test_every_standard_names_its_sources() -> None:
+    for key, std in STANDARDS.items():
+        assert std.key == key
+        for name in ("settling", "settle_point", "speed_change", "course_change", "residual"):
+            limit = getattr(std, name)
+            assert limit.clause and limit.note
+    # A.821(19) was read clause by clause; A.424(XI)'s limits were not all confirmed.
+    assert STANDARDS["a821"].speed_change.confirmed
+    assert not STANDARDS["a424"].residual.confirmed
+    assert STANDARDS["a821"].settle_point.at(math.radians(60.0)) == pytest.approx(1.5)
+
+
+def test_unknown_standard_is_one_line() -> None:
+    with pytest.raises(InputError, match="--standard must be one of a424, a821, iso22090"):
+        standard("a999")
+
+
+@pytest.mark.slow
+def test_suite_passes_a_tuned_damped_design_and_fails_an_untuned_undamped_one(
+    tmp_path: Path,
+) -> None:
+    # The tuned instrument damped in tilt (ratio 1.25 % of m l g) settles in ~4.4 h at
+    # 70 deg and is deflected to its new settle point by a manoeuvre; the untuned,
+    # undamped one never settles and swings by most of the speed error's change.
+    good = certify(at_rest(damped()), "a821")
+    verdicts = {c.key: c.verdict for c in good.clauses}
+    assert good.passed, verdicts
+    assert verdicts["rolling"] == "not evaluated"
+    settle = next(c for c in good.clauses if c.key == "settling")
+    assert 1.0 < settle.measured < 6.0 and settle.margin == pytest.approx(6.0 - settle.measured)
+    bad = certify(at_rest(untuned()), "a821")
+    failed = {c.key for c in bad.clauses if c.verdict == "fail"}
+    assert {"settling", "speed_change", "course_change"} <= failed
+    files = write_report(good, tmp_path / "report")
+    text = files.markdown.read_text(encoding="utf-8")
+    assert "| settling time (static) | IMO A.821(19) 4.1.1 |" in text
+    assert "![settling time (static)](settling.png)" in text
+    assert "data:image/png;base64," in files.html.read_text(encoding="utf-8")
+    assert {p.name for p in files.figures} >= {"settling.png", "speed_change.png"}
+
+
+def test_dynamic_clauses_fail_an_untuned_instrument_on_a_fast_craft() -> None:
+    # Quick form of the suite's verdicts: the manoeuvre clauses alone (minutes of voyage).
+    from gyrocompass.analysis.certification import _dynamic_clauses
+
+    def quiet(_key: str) -> None:
+        return None
+
+    std = standard("a821")
+    good = {c.key: c for c in _dynamic_clauses(at_rest(tuned()), std, Options(), quiet)}
+    bad = {c.key: c for c in _dynamic_clauses(at_rest(untuned()), std, Options(), quiet)}
+    for key in ("speed_change", "course_change", "residual"):
+        assert good[key].verdict == "pass", (key, good[key].measured)
+    assert bad["speed_change"].verdict == "fail"
+    assert bad["course_change"].verdict == "fail"
+    # An untuned instrument swings by ~3/4 of the 70-kn stop's speed-error change
+    # (delta = v/(R w cos 45) = 6.3 deg); a tuned one stays within a fraction of a degree.
+    assert bad["speed_change"].measured > 3.0
+    assert good["speed_change"].measured < 0.5
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["--standard", "a999"], "--standard must be one of a424, a821, iso22090; got 'a999'"),
+        (["--run-up-error", "5 kg"], "--run-up-error"),
+        (["--run-up-error", "0 deg"], "--run-up-error must satisfy 0 < |error| < 80 deg"),
+        (["--latitude", "north"], "--latitude"),
+    ],
+)
+def test_bad_certify_options_give_one_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], argv: list[str], message: str
+) -> None:
+    path = _file(tmp_path, "0.03 mm")
+    assert main(["certify", str(path), *argv]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("gyrocompass certify: error: ")
+    assert message in err[0]
+
+
+def test_certify_refuses_a_free_gyroscope(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["certify", str(_file(tmp_path, "0 mm"))]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "pendulum.offset > 0" in err[0]
+
+
+def test_certify_reports_a_bad_damping_key(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["certify", str(_file(tmp_path, "0.03 mm", "0.1 kg"))]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "damping.tilt" in err[0]
+
+
+def test_design_command(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = _file(tmp_path, "0.01 mm")
+    assert main(["design", str(path), "--schuler-latitude", "45deg", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["schuler_period_min"] == pytest.approx(84.4, abs=0.01)
+    assert out["offset_m"] == pytest.approx(tuned().offset, rel=1e-9)
+    assert main(["design", str(path), "--schuler-latitude", "95 deg"]) == 2
+    assert "--schuler-latitude" in capsys.readouterr().err
+
+
+def test_errors_command_json_and_plot(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = _file(tmp_path, "0.03 mm")
+    png = tmp_path / "speed.png"
+    argv = ["errors", str(path), "--latitudes", "0 60", "--speeds", "10 20", "--courses", "0"]
+    assert main([*argv, "--json", "--plot", str(png)]) == 0
+    rows = json.loads(capsys.readouterr().out)["speed_error"]
+    assert len(rows) == 4 and png.stat().st_size > 1000
+    # 20 kn north at 60 deg: tan(delta) = v/(R w cos 60), WGS-84 R and w: 2.536 deg.
+    r = next(r for r in rows if r["latitude_deg"] > 59.0 and r["speed_kn"] > 19.0)
+    v, rw = 20 * 1852 / 3600, 6371008.7714 * 7.292115e-5
+    assert r["classical_deg"] == pytest.approx(math.degrees(math.atan(v / (rw * 0.5))), rel=1e-12)
+    assert r["exact_deg"] == pytest.approx(r["classical_deg"], abs=0.05)
+    assert main([*argv[:2], "--speeds", "ten"]) == 2

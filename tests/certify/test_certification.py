@@ -117,13 +117,17 @@ def test_bad_certify_options_give_one_line(
     assert message in err[0]
 
 
-def test_certify_refuses_a_free_gyroscope(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_certify_refuses_a_free_gyroscope(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     assert main(["certify", str(_file(tmp_path, "0 mm"))]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "pendulum.offset > 0" in err[0]
 
 
-def test_certify_reports_a_bad_damping_key(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_certify_reports_a_bad_damping_key(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     assert main(["certify", str(_file(tmp_path, "0.03 mm", "0.1 kg"))]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "damping.tilt" in err[0]

@@ -57,7 +57,7 @@ def test_design_keeping_the_pendulosity_chooses_the_spin() -> None:
 
 
 def test_design_rejects_a_free_gyroscope_for_keep_pendulosity() -> None:
-    with pytest.raises(InputError, match="pendulum.offset > 0"):
+    with pytest.raises(InputError, match=r"pendulum\.offset > 0"):
         schuler_design(Gyrocompass(ROTOR, 0.0), EARTH, LATITUDE, keep="pendulosity")
 
 
@@ -100,7 +100,8 @@ def test_speed_error_table_is_classical_without_the_coriolis_term() -> None:
     assert abs(plain.difference).max() < 1e-12
     # Classical speed error: tan(delta) = v cos K/(R w cos phi + v sin K).
     v, k, phi = spd[1], crs[0], lat[2]
-    delta = math.atan(v * math.cos(k) / (EARTH.radius * EARTH.rate * math.cos(phi) + v * math.sin(k)))
+    rw = EARTH.radius * EARTH.rate
+    delta = math.atan(v * math.cos(k) / (rw * math.cos(phi) + v * math.sin(k)))
     assert plain.classical[2, 1, 0] == pytest.approx(delta, rel=1e-12)
     coriolis = speed_error_table(sc, lat, spd, crs)
     assert 0.0 < abs(coriolis.difference).max() < 1e-2 * abs(coriolis.classical).max()

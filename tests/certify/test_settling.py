@@ -65,7 +65,7 @@ def test_rate_damping_decays_without_latitude_error(damping: Damping) -> None:
 
 
 def test_latitude_error_needs_a_pendulum() -> None:
-    with pytest.raises(InputError, match="pendulum.offset > 0"):
+    with pytest.raises(InputError, match=r"pendulum\.offset > 0"):
         classical_latitude_error(at_rest(replace(tuned(), offset=0.0)))
 
 

@@ -51,9 +51,7 @@ def test_jacobi_integral_changes_at_the_power_of_the_damping(jacobi: sp.Expr, se
     h = _h(jacobi)
     rng = np.random.default_rng(seed)
     y = np.array([rng.uniform(-3, 3), rng.uniform(-1.2, 1.2), *rng.normal(size=2)])
-    acc = gen.instrument_accelerations(
-        math, *y, *W0, 0.0, 0.0, 0.0, *A0, *PARAMS, *DAMPING, *PARTS
-    )
+    acc = gen.instrument_accelerations(math, *y, *W0, 0.0, 0.0, 0.0, *A0, *PARAMS, *DAMPING, *PARTS)
     velocity = np.array([y[2], y[3], acc[0], acc[1]])
     z = y + 1j * STEP * velocity
     h_dot = np.imag(h(*z, *W0, *A0, *PARAMS, *PARTS)) / STEP

@@ -55,5 +55,5 @@ def test_kinds_and_parameters() -> None:
     assert instrument_kind(full) == "full"
     assert instrument_parameters(full)[6:] == pytest.approx([1.01, 2.01, 3.0, 0.0])
     assert full.parts.names() == ("pendulum inertia m l^2", "inner gimbal inertia")
-    with pytest.raises(InputError, match="gyrocompass.Damping"):
+    with pytest.raises(InputError, match=r"gyrocompass\.Damping"):
         Gyrocompass(ROTOR, 0.1, damping=1.0)  # type: ignore[arg-type]

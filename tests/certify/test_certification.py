@@ -9,7 +9,13 @@ from pathlib import Path
 
 import pytest
 
-from gyrocompass.analysis.certification import STANDARDS, Options, certify, standard
+from gyrocompass.analysis.certification import (
+    STANDARDS,
+    Options,
+    certify,
+    residual_clause,
+    standard,
+)
 from gyrocompass.cli.main import main
 from gyrocompass.model import InputError
 from gyrocompass.plots.certification import write_report
@@ -156,3 +162,16 @@ def test_errors_command_json_and_plot(tmp_path: Path, capsys: pytest.CaptureFixt
     assert r["classical_deg"] == pytest.approx(math.degrees(math.atan(v / (rw * 0.5))), rel=1e-12)
     assert r["exact_deg"] == pytest.approx(r["classical_deg"], abs=0.05)
     assert main([*argv[:2], "--speeds", "ten"]) == 2
+
+
+@pytest.mark.parametrize(("ratio", "verdict"), [(0.0125, "pass"), (0.03, "fail")])
+def test_residual_error_of_damping_in_tilt_grows_with_the_damping(
+    ratio: float, verdict: str
+) -> None:
+    # The latitude error follows w_0z/w_h, which 70 kn changes by up to ~10 % at 45 deg,
+    # while the classical corrector uses tan(phi): the residual is ~0.1 of the latitude
+    # error (0.72 deg at 1.25 %, 1.72 deg at 3 %) against 0.25 deg sec 45 = 0.354 deg.
+    res = residual_clause(at_rest(damped(ratio)), standard("a821"), math.radians(45.0))
+    assert res.verdict == verdict, res.measured
+    latitude_error = math.degrees(ratio)  # (c_t/mlg) tan 45 deg, in degrees
+    assert 0.05 < res.measured / latitude_error < 0.3

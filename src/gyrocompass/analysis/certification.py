@@ -526,6 +526,41 @@ def _manoeuvre(
     return run.t, _heading_error(begin, run)
 
 
+def residual_clause(scenario: Scenario, std: Standard, latitude: float) -> ClauseResult:
+    """The residual steady-state error after speed and course correction at the
+    standard's speed: the exact settle point less the classical speed and latitude
+    corrections, worst over courses 0-315 deg in 45 deg steps."""
+    phi = latitude
+    lat, kn = f"{math.degrees(phi):g} deg", std.speed / KNOT
+    start = time.perf_counter()
+    courses = np.radians(np.arange(0.0, 360.0, 45.0))
+    residual = []
+    for k in courses:
+        moving = replace(
+            scenario, base=replace(_at_rest(scenario, phi).base, speed=std.speed, course=float(k))
+        )
+        eq = equilibrium(moving)
+        corr = classical_speed_error(eq.rates) + (
+            classical_latitude_error(moving) if scenario.instrument.pendulosity > 0 else 0.0
+        )
+        residual.append(math.degrees(eq.alpha - corr))
+    res = np.asarray(residual)
+    return _result(
+        "residual",
+        "residual steady-state error after speed and course correction",
+        std,
+        std.residual,
+        phi,
+        f"exact settle point less the classical speed and latitude corrections at "
+        f"{kn:g} kn, courses 0-315 deg in 45 deg steps, latitude {lat}",
+        float(np.max(np.abs(res))),
+        t=np.degrees(courses),
+        error=res,
+        band=std.residual.at(phi),
+        wall_time=time.perf_counter() - start,
+    )
+
+
 def _dynamic_clauses(
     scenario: Scenario, std: Standard, options: Options, progress: Callable[[str], Progress]
 ) -> list[ClauseResult]:
@@ -579,35 +614,7 @@ def _dynamic_clauses(
             wall_time=time.perf_counter() - start,
         )
     )
-    start = time.perf_counter()
-    courses = np.radians(np.arange(0.0, 360.0, 45.0))
-    residual = []
-    for k in courses:
-        moving = replace(
-            scenario, base=replace(_at_rest(scenario, phi).base, speed=std.speed, course=float(k))
-        )
-        eq = equilibrium(moving)
-        corr = classical_speed_error(eq.rates) + (
-            classical_latitude_error(moving) if scenario.instrument.pendulosity > 0 else 0.0
-        )
-        residual.append(math.degrees(eq.alpha - corr))
-    res = np.asarray(residual)
-    out.append(
-        _result(
-            "residual",
-            "residual steady-state error after speed and course correction",
-            std,
-            std.residual,
-            phi,
-            f"exact settle point less the classical speed and latitude corrections at "
-            f"{kn:g} kn, courses 0-315 deg in 45 deg steps, latitude {lat}",
-            float(np.max(np.abs(res))),
-            t=np.degrees(courses),
-            error=res,
-            band=std.residual.at(phi),
-            wall_time=time.perf_counter() - start,
-        )
-    )
+    out.append(residual_clause(scenario, std, phi))
     out.append(
         _result(
             "rolling",

@@ -90,7 +90,7 @@ def markdown(cert: Certification, figures: dict[str, str]) -> str:
         "",
         f"Instrument: H = {inst.angular_momentum:.4g} N m s, m l = {inst.pendulosity:.4g} kg m, "
         f"damping {inst.damping}; neglected parts on: "
-        f"{', '.join(inst.parts.names()) or 'none'}.  Every clause is a run of the exact "
+        f"{', '.join(inst.parts.names()) or 'none'}.  Every evaluated clause is a run of the exact "
         "nonlinear equations (or their exact equilibrium) with this instrument.",
         "",
         "| clause | source | limit | measured | margin | verdict |",

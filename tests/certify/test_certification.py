@@ -175,3 +175,25 @@ def test_residual_error_of_damping_in_tilt_grows_with_the_damping(
     assert res.verdict == verdict, res.measured
     latitude_error = math.degrees(ratio)  # (c_t/mlg) tan 45 deg, in degrees
     assert 0.05 < res.measured / latitude_error < 0.3
+
+
+@pytest.mark.slow
+def test_an_interrupted_suite_keeps_the_clauses_done() -> None:
+    # Ctrl-C during the speed-change run: simulate() stops and reports it; the run-up
+    # clauses before it are kept, and the certification says where it stopped.
+    def progress(key: str):  # type: ignore[no-untyped-def]
+        def callback(t: float, t_end: float) -> None:
+            if key == "speed_change":
+                raise KeyboardInterrupt
+
+        return callback
+
+    cert = certify(at_rest(damped()), "a821", progress=progress)
+    assert not cert.passed
+    assert "interrupted" in cert.stopped and "settling" in cert.stopped
+    assert [c.key for c in cert.clauses] == [
+        "settling",
+        "settle_point",
+        "settle_rms",
+        "repeatability",
+    ]

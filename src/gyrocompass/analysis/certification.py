@@ -253,11 +253,13 @@ class Certification:
     standard: Standard
     clauses: tuple[ClauseResult, ...]
     wall_time: float
+    stopped: str = ""
 
     @property
     def passed(self) -> bool:
-        """True if no clause failed (clauses not evaluated are listed, not failed)."""
-        return all(c.verdict != "fail" for c in self.clauses)
+        """True if the suite ran to the end and no clause failed (clauses not evaluated
+        are listed, not failed)."""
+        return not self.stopped and all(c.verdict != "fail" for c in self.clauses)
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -266,6 +268,7 @@ class Certification:
             "standard_title": self.standard.title,
             "passed": self.passed,
             "wall_time_s": self.wall_time,
+            "stopped": self.stopped or None,
             "clauses": [c.to_dict() for c in self.clauses],
         }
 
@@ -338,6 +341,19 @@ def _result(
     )
 
 
+class SimulationStoppedError(RuntimeError):
+    """A clause's simulation was interrupted or failed; ``status`` says which."""
+
+    def __init__(self, status: str, message: str) -> None:
+        super().__init__(message)
+        self.status = status
+
+
+def _check(run: Trajectory, what: str) -> None:
+    if not run.completed:
+        raise SimulationStoppedError(run.status, f"the {what} simulation stopped: {run.message}")
+
+
 @dataclass(frozen=True)
 class _RunUp:
     t: NDArray[np.float64]
@@ -364,8 +380,7 @@ def _run_up(
                 progress(t0 + t, deadline + need)
 
         run = simulate(current, duration=HOUR, output_step=READING_STEP, progress=chunk_progress)
-        if not run.completed:
-            raise InputError(f"the run-up simulation stopped: {run.message}")
+        _check(run, "run-up")
         first = 0 if not ts else 1
         ts.append(t0 + run.t[first:])
         errs.append(_heading_error(current, run)[first:])
@@ -521,8 +536,7 @@ def _manoeuvre(
     window = t1 + (period if math.isfinite(period) else 2 * HOUR)
     step = max(1.0, min(READING_STEP, t1 / 20.0))
     run = simulate(begin, duration=window, output_step=step, progress=progress)
-    if not run.completed:
-        raise InputError(f"the manoeuvre's simulation stopped: {run.message}")
+    _check(run, "manoeuvre")
     return run.t, _heading_error(begin, run)
 
 
@@ -656,7 +670,9 @@ def certify(
     Returns
     -------
     Certification
-        Every clause's conditions, limit, measured value, margin and verdict.
+        Every clause's conditions, limit, measured value, margin and verdict.  If a
+        simulation is interrupted (Ctrl-C) or fails, the clauses completed before it are
+        kept and ``stopped`` says where and why.
 
     Raises
     ------
@@ -678,7 +694,13 @@ def certify(
 
     bars: Callable[[str], Any] = progress or quiet
     start = time.perf_counter()
-    clauses = _static_clauses(scenario, std, opts, bars) + _dynamic_clauses(
-        scenario, std, opts, bars
-    )
+    clauses: list[ClauseResult] = []
+    try:
+        clauses += _static_clauses(scenario, std, opts, bars)
+        clauses += _dynamic_clauses(scenario, std, opts, bars)
+    except SimulationStoppedError as exc:
+        # Keep the clauses completed; say where and why the suite stopped.
+        done = ", ".join(c.key for c in clauses) or "none"
+        stopped = f"{exc} (status {exc.status}); clauses completed before it: {done}"
+        return Certification(scenario, std, tuple(clauses), time.perf_counter() - start, stopped)
     return Certification(scenario, std, tuple(clauses), time.perf_counter() - start)

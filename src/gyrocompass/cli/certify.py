@@ -87,8 +87,11 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         _common.print_json(cert.to_dict())
     else:
-        verdict = "PASS" if cert.passed else "FAIL"
+        verdict = "STOPPED" if cert.stopped else ("PASS" if cert.passed else "FAIL")
         print(f"{scenario.name}: {std.title}: {verdict} ({cert.wall_time:.0f} s)")
         for c in cert.clauses:
             print(_line(c))
+    if cert.stopped:
+        _common.note(f"gyrocompass certify: {cert.stopped}")
+        return 130 if "interrupted" in cert.stopped else 1
     return 0 if cert.passed else 1

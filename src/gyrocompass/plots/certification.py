@@ -82,12 +82,13 @@ def markdown(cert: Certification, figures: dict[str, str]) -> str:
     lines = [
         f"# Certification of '{cert.scenario.name}' against {std.title}",
         "",
-        f"Result: **{'PASS' if cert.passed else 'FAIL'}** "
+        f"Result: **{'STOPPED' if cert.stopped else 'PASS' if cert.passed else 'FAIL'}** "
         f"({sum(c.verdict == 'pass' for c in cert.clauses)} pass, "
         f"{sum(c.verdict == 'fail' for c in cert.clauses)} fail, "
         f"{sum(c.verdict == 'not evaluated' for c in cert.clauses)} not evaluated; "
         f"{cert.wall_time:.0f} s).",
         "",
+        *([f"The suite stopped early: {cert.stopped}.", ""] if cert.stopped else []),
         f"Instrument: H = {inst.angular_momentum:.4g} N m s, m l = {inst.pendulosity:.4g} kg m, "
         f"damping {inst.damping}; neglected parts on: "
         f"{', '.join(inst.parts.names()) or 'none'}.  Every evaluated clause is a run of the exact "

@@ -9,12 +9,14 @@ from gyrocompass.analysis import Equilibrium, Modes, equilibrium, modes
 from gyrocompass.equations import base_kinematics
 from gyrocompass.model import (
     BaseMotion,
+    Damping,
     Earth,
     Gyrocompass,
     Harmonic,
     InitialState,
     InputError,
     Leg,
+    NeglectedParts,
     Rotor,
     Scenario,
     SimulationSettings,
@@ -25,6 +27,7 @@ __version__ = _version("gyrocompass")
 
 __all__ = [
     "BaseMotion",
+    "Damping",
     "Earth",
     "Equilibrium",
     "Gyrocompass",
@@ -33,6 +36,7 @@ __all__ = [
     "InputError",
     "Leg",
     "Modes",
+    "NeglectedParts",
     "Rotor",
     "Scenario",
     "SimulationSettings",

@@ -41,8 +41,10 @@ class Modes:
     slow_period
         :math:`2\\pi/\\omega_s`, s (``math.inf`` when :math:`\\omega_s = 0`).
     nutation_growth, slow_growth
-        Largest real part in each pair, 1/s: positive grows, negative decays.  The model
-        is conservative, so they are zero to rounding when the position is stable.
+        Largest real part in each pair, 1/s: positive grows, negative decays.  Without
+        damping the model is conservative, so they are zero to rounding when the position
+        is stable; the instrument's damping (:class:`~gyrocompass.model.Damping`) makes
+        them negative.
     stable
         True if no eigenvalue has a real part above the rounding level of :math:`A`.
     """
@@ -157,9 +159,9 @@ def modes(scenario: Scenario) -> Modes:
     :math:`\\omega_h = \\omega\\cos\\varphi` at rest) is low by the relative amount
     :math:`\\tfrac12 H\\omega_h/(m l g)` plus :math:`\\tfrac12\\tan^2\\beta^*`.  For a free
     gyroscope (:math:`l = 0`, :math:`\\omega \\to 0`) :math:`\\omega_n = H/J_e` at any
-    :math:`\\beta`.  The model is conservative (Routhian with a potential), so the
-    spectrum is symmetric under :math:`\\lambda \\to -\\lambda` and the real parts vanish
-    when the position is stable.
+    :math:`\\beta`.  Without damping the model is conservative (Routhian with a
+    potential), so the spectrum is symmetric under :math:`\\lambda \\to -\\lambda` and
+    the real parts vanish when the position is stable.
     """
     eq = equilibrium(scenario)
     cond = Conditions.of(scenario)

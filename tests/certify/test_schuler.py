@@ -112,3 +112,22 @@ def test_earth_without_rate_has_no_schuler_tuning() -> None:
     lab = Earth(rate=1e-12, radius=EARTH.radius, gravity=EARTH.gravity)
     with pytest.raises(InputError):
         schuler_design(paper_instrument(), lab, math.radians(89.5))
+
+
+def test_example_instruments_are_the_documented_designs() -> None:
+    # examples/certify.toml: the paper's rotor tuned at 45 deg (offset printed to 8
+    # digits) and damped in tilt at 1.25 % of m l g (printed to 4 digits);
+    # examples/certify-small.toml: exactly the small instrument the tests certify.
+    from pathlib import Path
+
+    from gyrocompass.io import load_scenario
+    from small_instruments import damped
+
+    root = Path(__file__).resolve().parents[2] / "examples"
+    real = load_scenario(root / "certify.toml").instrument
+    d = schuler_design(paper_instrument(), EARTH, LATITUDE)
+    assert real.offset == pytest.approx(d.offset, rel=1e-7)
+    assert real.damping.tilt == pytest.approx(0.0125 * d.pendulosity * EARTH.gravity, rel=1e-3)
+    small = load_scenario(root / "certify-small.toml")
+    assert small.instrument == damped()
+    assert small.base.latitude == LATITUDE and small.earth == EARTH

@@ -111,6 +111,7 @@ def test_dynamic_clauses_fail_an_untuned_instrument_on_a_fast_craft() -> None:
         (["--run-up-error", "5 kg"], "--run-up-error"),
         (["--run-up-error", "0 deg"], "--run-up-error must satisfy 0 < |error| < 80 deg"),
         (["--latitude", "north"], "--latitude"),
+        (["--latitude", "95 deg"], "--latitude must satisfy |latitude| < 89 deg; got 95"),
     ],
 )
 def test_bad_certify_options_give_one_line(

@@ -27,6 +27,8 @@ from gyrocompass.analysis.equilibrium import classical_speed_error, equilibrium
 from gyrocompass.analysis.schuler import manoeuvre_start, undamped_period
 from gyrocompass.analysis.settling import classical_latitude_error, settling_time
 from gyrocompass.model import InitialState, InputError, Leg, Scenario
+from gyrocompass.model.base import MAX_LATITUDE
+from gyrocompass.model.scenario import MAX_TILT
 from gyrocompass.solvers import Trajectory, simulate
 
 KNOT = 1852.0 / 3600.0
@@ -288,6 +290,17 @@ class Options:
 
     run_up_error: float = math.radians(5.0)
     latitude: float | None = None
+
+    def __post_init__(self) -> None:
+        if not 0.0 < abs(self.run_up_error) < MAX_TILT:
+            raise InputError(
+                "--run-up-error must satisfy 0 < |error| < 80 deg; "
+                f"got {math.degrees(self.run_up_error):g} deg"
+            )
+        if self.latitude is not None and not abs(self.latitude) < MAX_LATITUDE:
+            raise InputError(
+                f"--latitude must satisfy |latitude| < 89 deg; got {math.degrees(self.latitude):g}"
+            )
 
 
 def heading_corrections(scenario: Scenario, trajectory: Trajectory) -> NDArray[np.float64]:

@@ -61,12 +61,7 @@ def run(args: argparse.Namespace) -> int:
     run_up = _common.quantity(args.run_up_error, "angle", "--run-up-error")
     latitude = _common.quantity(args.latitude, "angle", "--latitude")
     assert run_up is not None
-    if not 0.0 < abs(run_up) < math.radians(80.0):
-        from gyrocompass.model import InputError
-
-        raise InputError(
-            f"--run-up-error must satisfy 0 < |error| < 80 deg; got {math.degrees(run_up):g} deg"
-        )
+    options = Options(run_up, latitude)  # validated before any work
     scenario = _common.load(args.scenario)
     bars: list[_common.ProgressBar] = []
 
@@ -76,7 +71,7 @@ def run(args: argparse.Namespace) -> int:
         bars.append(_common.ProgressBar(f"{std.key} {key}"))
         return bars[-1]
 
-    cert = certify(scenario, std.key, options=Options(run_up, latitude), progress=progress)
+    cert = certify(scenario, std.key, options=options, progress=progress)
     for bar in bars:
         bar.close()
     if args.report:

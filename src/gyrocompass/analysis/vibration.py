@@ -194,9 +194,8 @@ def _deck_quantities(scenario: Scenario, t: float) -> NDArray[np.float64]:
     layout = system.HarmonicLayout.of_base(base)
     p = system.periodic_parameters(scenario)
     n0 = len(system.PERIODIC_PARAMETERS)
-    lever = (
-        p[n0 + system.OSCILLATION_PARAMETERS * layout.n_oscillations :] if layout.lever else None
-    )
+    k = n0 + system.OSCILLATION_PARAMETERS * layout.n_oscillations
+    lever = p[k : k + 3] if layout.lever else None
     w, dw, a = system.deck_motion(
         math, t, p[n0 - 2], p[n0 - 1], None, p[4:7], None, p[7:10], p[3], p[n0:], lever, layout
     )

@@ -64,6 +64,15 @@ COMMANDS: dict[str, dict[str, str]] = {
     "gyrocompass.cli.sweep": {
         "sweep": "compute outputs over a grid or a random sample of scenarios (Parquet)",
     },
+    "gyrocompass.cli.certify": {
+        "certify": "run the performance clauses of IMO A.424/A.821 or ISO 22090-1",
+    },
+    "gyrocompass.cli.design": {
+        "design": "propose the spin or pendulosity that Schuler-tune an instrument",
+    },
+    "gyrocompass.cli.errors": {
+        "errors": "speed error table (exact vs classical) and manoeuvre deflections",
+    },
 }
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130

@@ -18,10 +18,10 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
-from typing import Any
+from typing import Any, Literal
 
 from gyrocompass.equations import _generated as gen
-from gyrocompass.model import BaseMotion, Harmonic, Oscillation, Scenario
+from gyrocompass.model import BaseMotion, Gyrocompass, Harmonic, Oscillation, Scenario
 
 STATE = ("alpha", "beta", "alpha_rate", "beta_rate", "latitude", "speed_over_radius", "course")
 PARAMETERS = (
@@ -49,6 +49,69 @@ DERIVED_PARAMETERS = (
     "coriolis_radius",
     "coriolis_2_omega_radius",
 )
+
+
+# The instrument's options (gyrocompass.model.Damping, NeglectedParts), appended to either
+# parameter vector when the instrument has any: see instrument_parameters.
+INSTRUMENT_PARAMETERS = (
+    "c_tilt",
+    "c_outer",
+    "c_inner",
+    "f_outer",
+    "f_inner",
+    "k_f",
+    "J_x",
+    "J_y",
+    "J_z",
+    "J_o",
+)
+InstrumentKind = Literal["plain", "damped", "full"]
+
+
+def instrument_kind(instrument: Gyrocompass) -> InstrumentKind:
+    """Which generated accelerations the instrument needs: ``"plain"`` (the paper's
+    model), ``"damped"`` (damping or friction torques: the Resal form with them) or
+    ``"full"`` (added inertias: the expanded form of ``derive_instrument``)."""
+    if instrument.parts.inertial:
+        return "full"
+    if instrument.damping.active or instrument.parts.friction:
+        return "damped"
+    return "plain"
+
+
+def instrument_parameters(instrument: Gyrocompass) -> list[float]:
+    """Values of :data:`INSTRUMENT_PARAMETERS` for ``instrument`` (runtime parameters,
+    so that one compiled integrator serves every damping design)."""
+    dmp, parts = instrument.damping, instrument.parts
+    pendulum = instrument.mass * instrument.offset**2 if parts.pendulum_inertia else 0.0
+    jx, jy, jz = parts.inner_gimbal
+    return [
+        dmp.tilt,
+        dmp.outer_viscous,
+        dmp.inner_rate_coefficient,
+        parts.outer_friction,
+        parts.inner_friction,
+        1.0 / parts.friction_rate,
+        jx + pendulum,
+        jy + pendulum,
+        jz,
+        parts.outer_gimbal,
+    ]
+
+
+def gyro_accelerations(
+    m: Any, kind: InstrumentKind, args: Sequence[Any], options: Sequence[Any]
+) -> tuple[Any, Any]:
+    """:math:`(\\ddot\\alpha, \\ddot\\beta)` from the generated function for ``kind``;
+    ``args`` are those of :func:`~gyrocompass.equations._generated.accelerations`,
+    ``options`` the :data:`INSTRUMENT_PARAMETERS` (unused when ``kind`` is plain)."""
+    if kind == "plain":
+        out = gen.accelerations(m, *args)
+    elif kind == "damped":
+        out = gen.damped_accelerations(m, *args, *options[:6])
+    else:
+        out = gen.instrument_accelerations(m, *args, *options[:10])
+    return out[0], out[1]
 
 
 @dataclass(frozen=True)
@@ -142,7 +205,14 @@ def parameters(
     ]
     if HarmonicLayout.of_base(base).lever:
         p += base.lever_arm
-    return p + derived_parameters(p)
+    return p + derived_parameters(p) + _options(inst)
+
+
+def _options(instrument: Gyrocompass) -> list[float]:
+    """The instrument parameters the generated function for its kind reads (heyoka
+    counts a system's parameters by the highest index used)."""
+    used = {"plain": 0, "damped": 6, "full": len(INSTRUMENT_PARAMETERS)}
+    return instrument_parameters(instrument)[: used[instrument_kind(instrument)]]
 
 
 def derived_parameters(p: Sequence[float]) -> list[float]:
@@ -386,7 +456,14 @@ def deck_motion(
     return [w0[i] + w_r[i] for i in range(3)], dw0, acc
 
 
-def rhs(m: Any, t: Any, y: Sequence[Any], p: Sequence[Any], layout: HarmonicLayout) -> list[Any]:
+def rhs(
+    m: Any,
+    t: Any,
+    y: Sequence[Any],
+    p: Sequence[Any],
+    layout: HarmonicLayout,
+    instrument: InstrumentKind = "plain",
+) -> list[Any]:
     """Right-hand side :math:`\\dot y = f(t, y; p)` of the full nonlinear system.
 
     The sixth state is the speed divided by the Earth's radius, :math:`v/R` (rad/s): a
@@ -412,9 +489,9 @@ def rhs(m: Any, t: Any, y: Sequence[Any], p: Sequence[Any], layout: HarmonicLayo
         w, dw, a = deck_motion(
             m, t, m.sin(K), m.cos(K), K_dot, w, dw, a, p[_P["g"]], p[k:], lever, layout
         )
-    acc = gen.accelerations(
-        m, al, be, ald, bed, *w, *dw, *a, p[_P["Je"]], p[_P["H"]], p[_P["ml"]], p[_P["g"]]
-    )
+    args = (al, be, ald, bed, *w, *dw, *a, p[_P["Je"]], p[_P["H"]], p[_P["ml"]], p[_P["g"]])
+    options = p[n + len(DERIVED_PARAMETERS) :]
+    acc = gyro_accelerations(m, instrument, args, options)
     return [ald, bed, acc[0], acc[1], kin[9], derived[1], K_dot]
 
 
@@ -437,6 +514,11 @@ def _ship_steady(scenario: Scenario) -> bool:
 
 def steady_parameters(scenario: Scenario) -> list[float]:
     """Parameter vector of :func:`rhs_steady` (see :data:`STEADY_PARAMETERS`)."""
+    return _steady_values(scenario) + _options(scenario.instrument)
+
+
+def _steady_values(scenario: Scenario) -> list[float]:
+    """The values of :data:`STEADY_PARAMETERS`."""
     kin = base_kinematics(scenario)
     inst = scenario.instrument
     return [
@@ -449,11 +531,14 @@ def steady_parameters(scenario: Scenario) -> list[float]:
     ]
 
 
-def rhs_steady(m: Any, t: Any, y: Sequence[Any], p: Sequence[Any]) -> list[Any]:
+def rhs_steady(
+    m: Any, t: Any, y: Sequence[Any], p: Sequence[Any], instrument: InstrumentKind = "plain"
+) -> list[Any]:
     """Right-hand side for a steadily moving base: constant
     :math:`\\boldsymbol\\omega_0` and :math:`\\mathbf a` as parameters, 4 states."""
     al, be, ald, bed = y
-    acc = gen.accelerations(m, al, be, ald, bed, *p[4:7], 0.0, 0.0, 0.0, *p[7:10], *p[:4])
+    args = (al, be, ald, bed, *p[4:7], 0.0, 0.0, 0.0, *p[7:10], *p[:4])
+    acc = gyro_accelerations(m, instrument, args, p[len(STEADY_PARAMETERS) :])
     return [ald, bed, acc[0], acc[1]]
 
 
@@ -465,16 +550,21 @@ PERIODIC_PARAMETERS = (*STEADY_PARAMETERS, "sin_course", "cos_course")
 def periodic_parameters(scenario: Scenario) -> list[float]:
     """Parameter vector of :func:`rhs_periodic`."""
     base = scenario.base
-    p = steady_parameters(replace(scenario, base=replace(base, harmonics=())))
+    p = _steady_values(replace(scenario, base=replace(base, harmonics=())))
     sin_k, cos_k = math.sin(base.course), math.cos(base.course)
     p += [sin_k, cos_k, *_harmonic_parameters(base)]
     if HarmonicLayout.of_base(base).lever:
         p += _turn_z(cos_k, sin_k, base.lever_arm)
-    return p
+    return p + _options(scenario.instrument)
 
 
 def rhs_periodic(
-    m: Any, t: Any, y: Sequence[Any], p: Sequence[Any], layout: HarmonicLayout
+    m: Any,
+    t: Any,
+    y: Sequence[Any],
+    p: Sequence[Any],
+    layout: HarmonicLayout,
+    instrument: InstrumentKind = "plain",
 ) -> list[Any]:
     """Right-hand side for a ship on a steady course and speed whose deck oscillates or
     whose suspension point is shaken: the base rates and the roll centre's acceleration
@@ -486,11 +576,12 @@ def rhs_periodic(
     w: Sequence[Any] = p[4:7]
     dw: Sequence[Any] = (0.0, 0.0, 0.0)
     a: Sequence[Any] = _add_harmonics(m, t, sin_k, cos_k, list(p[7:10]), p[n0:], layout)
+    n = n0 + layout.n_parameters
     if layout.deck:
         k = n0 + 3 * layout.n_harmonics
-        lever = p[k + OSCILLATION_PARAMETERS * layout.n_oscillations :] if layout.lever else None
+        lever = p[n - 3 : n] if layout.lever else None
         w, dw, a = deck_motion(m, t, sin_k, cos_k, None, w, None, a, p[3], p[k:], lever, layout)
-    acc = gen.accelerations(m, al, be, ald, bed, *w, *dw, *a, *p[:4])
+    acc = gyro_accelerations(m, instrument, (al, be, ald, bed, *w, *dw, *a, *p[:4]), p[n:])
     return [ald, bed, acc[0], acc[1]]
 
 
@@ -504,13 +595,15 @@ class System:
     steady: bool
     layout: HarmonicLayout = HarmonicLayout()
     periodic: bool = False
+    instrument: InstrumentKind = "plain"
 
     @classmethod
     def of(cls, scenario: Scenario) -> System:
+        kind = instrument_kind(scenario.instrument)
         if is_steady(scenario):
-            return cls(True)
+            return cls(True, instrument=kind)
         layout = HarmonicLayout.of_base(scenario.base)
-        return cls(False, layout, periodic=_ship_steady(scenario))
+        return cls(False, layout, periodic=_ship_steady(scenario), instrument=kind)
 
     @property
     def states(self) -> tuple[str, ...]:
@@ -521,10 +614,10 @@ class System:
 
     def rhs(self, m: Any, t: Any, y: Sequence[Any], p: Sequence[Any]) -> list[Any]:
         if self.steady:
-            return rhs_steady(m, t, y, p)
+            return rhs_steady(m, t, y, p, self.instrument)
         if self.periodic:
-            return rhs_periodic(m, t, y, p, self.layout)
-        return rhs(m, t, y, p, self.layout)
+            return rhs_periodic(m, t, y, p, self.layout, self.instrument)
+        return rhs(m, t, y, p, self.layout, self.instrument)
 
     def initial_state(self, scenario: Scenario) -> list[float]:
         return initial_state(scenario)[: len(self.states)]

@@ -8,7 +8,8 @@ from gyrocompass.model import InputError
 class ScenarioError(InputError):
     """A scenario file (or a command-line quantity) cannot be read.
 
-    The message is one line, ``"<source>: <key>: <what is wrong>"``, e.g.
+    The message is one line of at most a few hundred characters (``detail`` is cut to
+    :attr:`MAX_DETAIL`), ``"<source>: <key>: <what is wrong>"``, e.g.
     ``examples/x.toml: base.speed: expected a speed (length/time), got '100 kg'``;
     ``source`` and ``key`` are left out when unknown.
 
@@ -22,8 +23,14 @@ class ScenarioError(InputError):
         The file (or other origin) that was read, or None.
     """
 
+    #: Longest ``detail`` kept, characters: a quoted value is cut, never a screenful.
+    MAX_DETAIL = 400
+
     def __init__(self, detail: str, *, key: str | None = None, source: str | None = None) -> None:
-        self.detail = " ".join(detail.split())  # one line, whatever the cause said
+        one_line = " ".join(detail.split())  # one line, whatever the cause said
+        if len(one_line) > self.MAX_DETAIL:
+            one_line = one_line[: self.MAX_DETAIL - 3] + "..."
+        self.detail = one_line
         self.key = key
         self.source = source
         super().__init__(": ".join(p for p in (source, key, self.detail) if p))

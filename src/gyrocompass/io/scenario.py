@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import re
+import reprlib
 import tomllib
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
@@ -33,6 +34,36 @@ from gyrocompass.model import (
 )
 
 _MISSING: Any = object()
+
+#: Largest scenario file read, bytes (a scenario is a few kB; this bounds the memory a
+#: wrong file, such as /dev/zero, can take).
+MAX_FILE_BYTES = 1_000_000
+# Values quoted in error messages are cut to a readable size.
+_REPR = reprlib.Repr()  # (keyword arguments need Python 3.12)
+_REPR.maxlevel, _REPR.maxlist, _REPR.maxdict = 3, 6, 6
+_REPR.maxstring = _REPR.maxother = 80
+# Control characters (terminal escapes among them) have no place in a name.
+_CONTROL = re.compile(r"[\x00-\x1f\x7f-\x9f]")
+
+
+#: Longest quantity string read, characters ("20000 rpm" has 9; the unit parser's time
+#: grows fast with the length).
+MAX_QUANTITY_CHARS = 200
+
+
+def _quantity(value: Any, kind: Kind, key: str) -> float:
+    if isinstance(value, str) and len(value) > MAX_QUANTITY_CHARS:
+        raise ScenarioError(
+            f"expected a quantity of at most {MAX_QUANTITY_CHARS} characters; "
+            f"got {len(value):,}: {_shown(value)}",
+            key=key,
+        )
+    return parse_quantity(value, kind, key=key)
+
+
+def _shown(value: Any) -> str:
+    """``repr(value)`` cut to a readable length (long lists and strings end in ``...``)."""
+    return _REPR.repr(value)
 
 
 class _Table:
@@ -62,18 +93,18 @@ class _Table:
         value = self.raw(name, _MISSING if default is _MISSING else None)
         if value is None and name not in self.data:
             return default
-        return parse_quantity(value, kind, key=self.key(name))
+        return _quantity(value, kind, self.key(name))
 
     def boolean(self, name: str, default: bool) -> bool:
         value = self.raw(name, default)
         if not isinstance(value, bool):
-            raise ScenarioError(f"expected true or false; got {value!r}", key=self.key(name))
+            raise ScenarioError(f"expected true or false; got {_shown(value)}", key=self.key(name))
         return value
 
     def string(self, name: str, default: Any = _MISSING) -> Any:
         value = self.raw(name, default)
         if value is not default and not isinstance(value, str):
-            raise ScenarioError(f"expected a string; got {value!r}", key=self.key(name))
+            raise ScenarioError(f"expected a string; got {_shown(value)}", key=self.key(name))
         return value
 
     def number(self, name: str, default: Any = _MISSING) -> Any:
@@ -82,7 +113,7 @@ class _Table:
             return value
         if isinstance(value, bool) or not isinstance(value, int | float):
             raise ScenarioError(
-                f"expected a plain number (no unit, no quotes), e.g. 1e-14; got {value!r}",
+                f"expected a plain number (no unit, no quotes), e.g. 1e-14; got {_shown(value)}",
                 key=self.key(name),
             )
         return float(value)
@@ -93,7 +124,7 @@ class _Table:
             return None
         if not isinstance(value, Mapping):
             raise ScenarioError(
-                f"expected a table [{self.key(name)}]; got {value!r}", key=self.key(name)
+                f"expected a table [{self.key(name)}]; got {_shown(value)}", key=self.key(name)
             )
         return _Table(value, self.key(name))
 
@@ -101,7 +132,7 @@ class _Table:
         value = self.raw(name, [])
         if not isinstance(value, list) or not all(isinstance(v, Mapping) for v in value):
             raise ScenarioError(
-                f"expected an array of tables [[{self.key(name)}]]; got {value!r}",
+                f"expected an array of tables [[{self.key(name)}]]; got {_shown(value)}",
                 key=self.key(name),
             )
         return [_Table(v, f"{self.key(name)}[{i}]") for i, v in enumerate(value)]
@@ -203,7 +234,9 @@ def _leg(t: _Table) -> Leg:
     elif kind == "speed":
         fields = {"speed": ("speed", "speed"), "acceleration": ("acceleration", "acceleration")}
     else:
-        raise ScenarioError(f"expected one of steady, turn, speed; got {kind!r}", key=t.key("kind"))
+        raise ScenarioError(
+            f"expected one of steady, turn, speed; got {_shown(kind)}", key=t.key("kind")
+        )
     values = {attr: t.quantity(name, k) for name, (attr, k) in fields.items()}
     t.done()
     with _model(t.path, "leg"):
@@ -228,12 +261,10 @@ def _acceleration(t: _Table) -> tuple[float, float, float]:
     if not isinstance(value, list) or len(value) != 3:
         raise ScenarioError(
             "expected a list of 3 accelerations [east, north, up], "
-            f"e.g. ['1 m/s^2', '1 m/s^2', '0 m/s^2']; got {value!r}",
+            f"e.g. ['1 m/s^2', '1 m/s^2', '0 m/s^2']; got {_shown(value)}",
             key=key,
         )
-    east, north, up = (
-        parse_quantity(v, "acceleration", key=f"{key}[{i}]") for i, v in enumerate(value)
-    )
+    east, north, up = (_quantity(v, "acceleration", f"{key}[{i}]") for i, v in enumerate(value))
     return (east, north, up)
 
 
@@ -292,6 +323,11 @@ def _scenario(data: Mapping[str, Any], default_name: str) -> Scenario:
     name = top.string("name", default_name)
     if not name.strip():
         raise ScenarioError("expected a non-empty name; got ''", key="name")
+    if _CONTROL.search(name):
+        raise ScenarioError(
+            f"must not contain control characters (such as terminal escapes); got {_shown(name)}",
+            key="name",
+        )
     earth = _earth(top.table("earth", required=False))
     rotor_table = top.table("rotor", required=True)
     assert rotor_table is not None  # required=True
@@ -345,11 +381,16 @@ def parse_scenario(
                 table: Mapping[str, Any] = tomllib.loads(data)
             except tomllib.TOMLDecodeError as exc:
                 raise ScenarioError(f"malformed TOML: {exc}") from None
+            except RecursionError:
+                raise ScenarioError("malformed TOML: arrays or tables nested too deeply") from None
         elif isinstance(data, Mapping):
             table = data
         else:
             raise ScenarioError(f"expected TOML text or a table; got {type(data).__name__}")
-        return _scenario(table, default_name)
+        try:
+            return _scenario(table, default_name)
+        except RecursionError:
+            raise ScenarioError("a value is nested too deeply to be read") from None
     except ScenarioError as exc:
         raise exc.with_source(source) from None
 
@@ -360,11 +401,20 @@ def load_scenario(path: str | Path) -> Scenario:
     Raises
     ------
     ScenarioError
-        The file cannot be read, or :func:`parse_scenario` rejects it.
+        The file cannot be read, is larger than :data:`MAX_FILE_BYTES`, or
+        :func:`parse_scenario` rejects it.
     """
     p = Path(path)
     try:
-        text = p.read_text(encoding="utf-8")
+        with p.open("rb") as f:
+            data = f.read(MAX_FILE_BYTES + 1)
+        if len(data) > MAX_FILE_BYTES:
+            raise ScenarioError(
+                f"cannot read the file: larger than the {MAX_FILE_BYTES:,} bytes a scenario "
+                "file may have (a scenario is a few kB)",
+                source=str(path),
+            )
+        text = data.decode("utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
         raise ScenarioError(f"cannot read the file: {reason}", source=str(path)) from None

@@ -2,13 +2,15 @@
 
 Usage::
 
-    python3 tools/dev.py run      # set up, then reproduce the paper's example
+    python3 tools/dev.py run      # set up, then reproduce the paper's example (out/report)
     python3 tools/dev.py test     # set up, then run linters, type checks and the test suite
     python3 tools/dev.py setup    # set up only
 
 Only ``python3`` (3.11 or newer) is needed: the script makes ``.tools/`` (a virtual
 environment holding the pinned ``uv``), and ``uv`` installs the locked versions of
-``uv.lock`` into ``.venv/``.  Running it again reuses both.
+``uv.lock`` into ``.venv/``, compiled to bytecode at install (otherwise every process
+would compile the modules it imports from source, where the bytecode cannot be
+written).  Running it again reuses both.
 """
 
 from __future__ import annotations
@@ -44,7 +46,7 @@ def setup() -> Path:
     if not uv.exists():
         venv.EnvBuilder(with_pip=True, clear=True).create(TOOLS)
         _run(_bin(TOOLS, "python"), "-m", "pip", "install", "--quiet", f"uv=={UV_VERSION}")
-    _run(uv, "sync", "--frozen", "--quiet", "--python", sys.executable)
+    _run(uv, "sync", "--frozen", "--quiet", "--compile-bytecode", "--python", sys.executable)
     return uv
 
 
@@ -54,7 +56,8 @@ def main(argv: list[str]) -> None:
         sys.exit(f"tools/dev.py: unknown command {command!r}; use one of: run, test, setup")
     uv = setup()
     if command == "run":
-        _run(uv, "run", "--frozen", "gyrocompass", "paper", "--report", "out/paper")
+        # out/report, not out/paper: `simulate examples/paper.toml` writes into out/paper.
+        _run(uv, "run", "--frozen", "gyrocompass", "paper", "--report", "out/report")
     elif command == "test":
         _run(uv, "run", "--frozen", "ruff", "check", ".")
         _run(uv, "run", "--frozen", "ruff", "format", "--check", ".")

@@ -278,3 +278,43 @@ def test_a_report_is_written_whole_or_not_at_all(
 
 def test_report_files_are_those_written() -> None:
     assert paper_cmd.REPORT_FILES[0] == "report.md"
+
+
+def test_a_signal_while_writing_lets_the_files_finish(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import signal
+
+    from gyrocompass import plots
+
+    real = plots.plot_trajectory
+
+    def interrupted_plot(*args: Any, **kwargs: Any) -> Path:
+        signal.raise_signal(signal.SIGTERM)  # arrives while the plot is being drawn
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(plots, "plot_trajectory", interrupted_plot)
+    code, stdout, err = run(
+        capsys, "simulate", str(PAPER), "--duration", "2 ms", "--out", str(tmp_path), "--json"
+    )
+    assert code == 130
+    assert json.loads(stdout)["status"] == "completed"
+    assert "SIGTERM received while writing the results: finishing that first" in err
+    for name in ("trajectory.csv", "trajectory.png", "summary.json"):
+        assert (tmp_path / name).is_file()
+    assert signal.getsignal(signal.SIGTERM) == signal.SIG_DFL  # put back
+
+
+def test_ctrl_c_while_starting_is_one_line(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import importlib
+
+    from gyrocompass.cli import main as main_module
+
+    def interrupted(name: str) -> Any:
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(importlib, "import_module", interrupted)
+    assert main_module.main(["simulate", str(PAPER)]) == 130
+    assert capsys.readouterr().err == "gyrocompass: interrupted\n"

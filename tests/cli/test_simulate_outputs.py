@@ -83,6 +83,19 @@ def test_absurd_values_are_refused_naming_the_key(
     assert not (tmp_path / "o").exists()
 
 
+def test_a_run_too_long_blames_the_duration(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """1e12 s of the paper's example (126 simulated seconds per second measured, so
+    about 250 years): nothing wrong with the gyrocompass, the duration is refused."""
+    code, _, err = run(
+        capsys, "simulate", str(PAPER), "--duration", "1e12 s", "--out", str(tmp_path / "o")
+    )
+    assert code == 2
+    assert "error: --duration: the run is estimated to take " in one_error_line(err)
+    assert " years (nutation at 3.65e+03 rad/s" in err
+
+
 def test_a_thousand_harmonics_are_refused_before_compiling(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

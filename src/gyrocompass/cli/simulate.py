@@ -20,6 +20,8 @@ EXIT_LOST = 1  # an output could not be written
 MAX_SAMPLES = 10_000_000
 MAX_RUN_TIME, MAX_RUN_TIME_TEXT = 86_400.0, "24 h"
 MAX_COMPILE = 300.0
+#: Wall-clock seconds per simulated second above which a motion is too fast to follow.
+SLOW_PER_SECOND = 1000.0
 #: A run estimated longer than this, s, is announced with its estimate.
 LONG_RUN = 60.0
 #: Samples kept in memory for the plot (every k-th): the CSV gets them all.
@@ -199,8 +201,16 @@ def _check_cost(args: argparse.Namespace, scenario: Any, overrides: dict[str, An
         + ("" if est.measured else ", the integrator failing at once")
     )
     if limits and not total <= max_time:
+        # A sane scenario run for too long is the duration's fault; a motion so fast
+        # that a simulated second takes a quarter of an hour is the key's that sets it.
+        duration = overrides["duration"] or sim.duration
+        if est.integration_seconds / duration < SLOW_PER_SECOND:
+            key = "--duration" if overrides["duration"] is not None else "simulation.duration"
+        else:
+            key = fastest.key
+        where = key if key.startswith("--") else f"{source}: {key}"
         raise _common.InputError(
-            f"{source}: {fastest.key}: the run is estimated to take {_duration(total)} "
+            f"{where}: the run is estimated to take {_duration(total)} "
             f"({detail}), more than --max-run-time {_duration(max_time)}; check the value, "
             "shorten the duration, or raise --max-run-time"
         )

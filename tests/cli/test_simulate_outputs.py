@@ -83,6 +83,19 @@ def test_absurd_values_are_refused_naming_the_key(
     assert not (tmp_path / "o").exists()
 
 
+def test_a_run_too_long_blames_the_duration(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """1e12 s of the paper's example (126 simulated seconds per second measured, so
+    about 250 years): nothing wrong with the gyrocompass, the duration is refused."""
+    code, _, err = run(
+        capsys, "simulate", str(PAPER), "--duration", "1e12 s", "--out", str(tmp_path / "o")
+    )
+    assert code == 2
+    assert "error: --duration: the run is estimated to take " in one_error_line(err)
+    assert " years (nutation at 3.65e+03 rad/s" in err
+
+
 def test_a_thousand_harmonics_are_refused_before_compiling(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -279,3 +292,43 @@ def test_a_report_is_written_whole_or_not_at_all(
 
 def test_report_files_are_those_written() -> None:
     assert paper_cmd.REPORT_FILES[0] == "report.md"
+
+
+def test_a_signal_while_writing_lets_the_files_finish(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import signal
+
+    from gyrocompass import plots
+
+    real = plots.plot_trajectory
+
+    def interrupted_plot(*args: Any, **kwargs: Any) -> Path:
+        signal.raise_signal(signal.SIGTERM)  # arrives while the plot is being drawn
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(plots, "plot_trajectory", interrupted_plot)
+    code, stdout, err = run(
+        capsys, "simulate", str(PAPER), "--duration", "2 ms", "--out", str(tmp_path), "--json"
+    )
+    assert code == 130
+    assert json.loads(stdout)["status"] == "completed"
+    assert "SIGTERM received while writing the results: finishing that first" in err
+    for name in ("trajectory.csv", "trajectory.png", "summary.json"):
+        assert (tmp_path / name).is_file()
+    assert signal.getsignal(signal.SIGTERM) == signal.SIG_DFL  # put back
+
+
+def test_ctrl_c_while_starting_is_one_line(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import importlib
+
+    from gyrocompass.cli import main as main_module
+
+    def interrupted(name: str) -> Any:
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(importlib, "import_module", interrupted)
+    assert main_module.main(["simulate", str(PAPER)]) == 130
+    assert capsys.readouterr().err == "gyrocompass: interrupted\n"

@@ -14,6 +14,7 @@ from floquet_oracle import floquet
 from gyrocompass.analysis import modes
 from gyrocompass.analysis._linearise import Conditions, state_matrix
 from gyrocompass.analysis.drift import fit_drift
+from gyrocompass.analysis.stability import Excitation, slow_floquet
 from gyrocompass.analysis.vibration import (
     compare_with_exact,
     floquet_exponent,
@@ -95,6 +96,23 @@ def test_principal_nutation_tongue_against_floquet(heave) -> None:  # type: igno
     noise = 1e-6 * t.growth_rate
     assert floquet(sc, "heave", t.lower + 0.02 * t.width, 100.0).exponent > 100 * noise
     assert floquet(sc, "heave", t.upper + 0.02 * t.width, 100.0).exponent < noise
+
+
+def test_slow_tongue_against_the_reduced_floquet_analysis(heave) -> None:  # type: ignore[no-untyped-def]
+    # Heave modulates the pendulous moment: at 2 ws the north-seeking mode is excited
+    # parametrically.  One period is 4.7 h; slow_floquet (scaled J_e, extrapolated to the
+    # real J_e) is the exact analysis here, with its own error bound (0.6 % of the
+    # exponent).  The averaging must fall within that bound (measured: 2.3e-4 apart), and
+    # 20 % of a width beyond the predicted edge the motion must be stable.
+    sc = paper_scenario()
+    t = heave.resonance("principal 2ω[slow]").tongue(1.0)
+    assert t is not None
+    inside = slow_floquet(sc, Excitation("heave", 1.0, t.centre))
+    assert inside.verdict == "unstable"
+    assert abs(inside.largest_exponent - t.growth_rate) < inside.exponent_error
+    assert inside.exponent_error < 0.01 * t.growth_rate
+    outside = slow_floquet(sc, Excitation("heave", 1.0, t.upper + 0.2 * t.width))
+    assert outside.verdict == "stable"
 
 
 @pytest.mark.slow

@@ -302,3 +302,13 @@ def test_predicted_curves_on_the_chart(heave, tmp_path) -> None:  # type: ignore
     assert list(unstable) == [False, False, True, True, True, False, False]
     out = plot_stability_chart(chart, tmp_path / "chart.png", [BoundaryCurve(c.label, freq, amp)])
     assert out.stat().st_size > 0
+
+
+def test_a_damped_instrument_is_refused() -> None:
+    # Damping moves A0's eigenvalues off the imaginary axis: the averaging is undefined.
+    from gyrocompass.model import Damping
+
+    sc = paper_scenario()
+    damped = replace(sc, instrument=replace(sc.instrument, damping=Damping(tilt=1e-6)))
+    with pytest.raises(InputError, match="needs the conservative instrument"):
+        vibration_analysis(damped, "heave")

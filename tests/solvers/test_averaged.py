@@ -193,3 +193,29 @@ def test_rolling_and_pitching_deck(lab: bool) -> None:
     bound = 4 * eps**2 * response
     assert c.max_abs_dalpha < bound
     assert c.max_abs_dbeta < bound
+
+
+def test_a_damped_instrument_keeps_its_damping() -> None:
+    # The averaged model reduces the same System.rhs as the exact one, damping torques
+    # included.  The small certification instrument (10 rad/s nutation) is damped in tilt:
+    # over 600 s the damping moves the exact motion by ~1.6e-4 rad, while the averaged
+    # model stays within the nutation's amplitude (~6e-6 rad, as without damping) of the
+    # exact damped motion.
+    from pathlib import Path
+
+    from gyrocompass.io import load_scenario
+    from gyrocompass.model import Damping
+
+    damped = load_scenario(Path(__file__).parents[2] / "examples" / "certify-small.toml")
+    assert damped.instrument.damping.active
+    plain = replace(damped, instrument=replace(damped.instrument, damping=Damping()))
+    exact = simulate(damped, duration=600.0, output_step=1.0)
+    averaged = simulate(damped, duration=600.0, output_step=1.0, model="averaged")
+    undamped = simulate(plain, duration=600.0, output_step=1.0)
+    error = max(
+        np.max(np.abs(exact.alpha - averaged.alpha)), np.max(np.abs(exact.beta - averaged.beta))
+    )
+    effect = np.max(np.abs(exact.alpha - undamped.alpha))
+    assert averaged.model == "averaged"
+    assert error < 1e-5
+    assert effect > 10 * error

@@ -345,7 +345,21 @@ def vibration_analysis(
     Returns
     -------
     VibrationAnalysis
+
+    Raises
+    ------
+    InputError
+        For an instrument with damping, friction or added inertias: the averaging rests on
+        a conservative :math:`A_0` (imaginary eigenvalues), which these break; the
+        Floquet analysis (:func:`~gyrocompass.analysis.stability.floquet`) covers them.
     """
+    kind = system.instrument_kind(scenario.instrument)
+    if kind != "plain":
+        raise InputError(
+            "vibration_analysis needs the conservative instrument of the paper (no damping, "
+            f"friction or added inertias); got a {kind} instrument: use "
+            "gyrocompass.analysis.stability.floquet for it"
+        )
     quiet = replace(scenario, base=replace(scenario.base, harmonics=(), oscillations=()))
     p_hat = _unit_excitation(quiet, axis)
     lin = Linearisation.of(quiet)

@@ -51,7 +51,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from gyrocompass.equations import System
-from gyrocompass.equations.system import HarmonicLayout
+from gyrocompass.equations.system import HarmonicLayout, instrument_kind
 from gyrocompass.model import InputError, Scenario, SimulationSettings
 from gyrocompass.solvers._grid import output_grid
 from gyrocompass.solvers.trajectory import Status, Trajectory
@@ -79,7 +79,7 @@ class _Expressions:
     gyroscopic: list[Any]
 
 
-def _expressions(layout: HarmonicLayout, n_pars: int) -> _Expressions:
+def _expressions(system: System, n_pars: int) -> _Expressions:
     import heyoka as hy
 
     al, be, phi, r, k = hy.make_vars(*AVERAGED_STATE)
@@ -87,7 +87,7 @@ def _expressions(layout: HarmonicLayout, n_pars: int) -> _Expressions:
     # end, then substituted.
     ad, bd, clock = hy.make_vars("alpha_rate", "beta_rate", "clock")
     p = [hy.par[i] for i in range(n_pars)]
-    full = System(False, layout).rhs(hy, clock, [al, be, ad, bd, phi, r, k], p)
+    full = system.rhs(hy, clock, [al, be, ad, bd, phi, r, k], p)
     f = [full[2], full[3]]
     ship = [full[4], full[5], full[6]]
     rest = {"alpha_rate": hy.expression(0.0), "beta_rate": hy.expression(0.0)}
@@ -108,6 +108,13 @@ def _expressions(layout: HarmonicLayout, n_pars: int) -> _Expressions:
     return _Expressions([al, be, phi, r, k], [*rates, *ship], rates, b0)
 
 
+def _voyage_system(scenario: Scenario) -> System:
+    """The 7-state voyage system of ``scenario``'s base and instrument (its damping and
+    added parts included), which the averaged model reduces."""
+    layout = HarmonicLayout.of_base(scenario.base)
+    return System(False, layout, instrument=instrument_kind(scenario.instrument))
+
+
 def _solver(b: list[Any]) -> Callable[[list[Any]], list[Any]]:
     """``x -> B^{-1} x`` for the 2x2 matrix ``b`` (row-major), by Cramer's rule."""
     det = b[0] * b[3] - b[1] * b[2]
@@ -119,18 +126,18 @@ def _solver(b: list[Any]) -> Callable[[list[Any]], list[Any]]:
 
 
 @cache
-def _expressions_cached(layout: HarmonicLayout, n_pars: int) -> _Expressions:
-    return _expressions(layout, n_pars)
+def _expressions_cached(system: System, n_pars: int) -> _Expressions:
+    return _expressions(system, n_pars)
 
 
 @cache
-def _integrator(layout: HarmonicLayout, tolerance: float, n_pars: int) -> Any:
+def _integrator(system: System, tolerance: float, n_pars: int) -> Any:
     """JIT-compile the averaged system (cached per process).  Compact mode: the
     differentiated right-hand side is large, and the default mode's compile time grows
     with it far faster than its run time falls."""
     import heyoka as hy
 
-    ex = _expressions_cached(layout, n_pars)
+    ex = _expressions_cached(system, n_pars)
     return hy.taylor_adaptive(
         list(zip(ex.states, ex.rhs, strict=True)),
         [0.0] * len(ex.states),
@@ -141,19 +148,19 @@ def _integrator(layout: HarmonicLayout, tolerance: float, n_pars: int) -> Any:
 
 
 @cache
-def _fields_function(layout: HarmonicLayout, n_pars: int) -> Any:
+def _fields_function(system: System, n_pars: int) -> Any:
     """Compiled (u_alpha, u_beta, B0 row-major) of the averaged state (cached)."""
     import heyoka as hy
 
-    ex = _expressions_cached(layout, n_pars)
+    ex = _expressions_cached(system, n_pars)
     return hy.cfunc(ex.rates + ex.gyroscopic, ex.states, compact_mode=True)
 
 
 class _Fields:
     """Numeric slow rates :math:`u` and gyroscopic matrix :math:`B_0` at one point."""
 
-    def __init__(self, layout: HarmonicLayout, n_pars: int) -> None:
-        self._cf = _fields_function(layout, n_pars)
+    def __init__(self, system: System, n_pars: int) -> None:
+        self._cf = _fields_function(system, n_pars)
 
     def __call__(
         self, state: NDArray[np.float64], pars: list[float], t: float
@@ -270,10 +277,9 @@ def choose_model(scenario: Scenario, model: str = "auto") -> ModelChoice:
             f"got {settings.solver!r}"
         )
     step = settings.step()
-    layout = HarmonicLayout.of_base(scenario.base)
-    system = System(False, layout)
+    system = _voyage_system(scenario)
     pars = system.parameters(scenario)
-    fields = _Fields(layout, len(pars))
+    fields = _Fields(system, len(pars))
     y0 = system.initial_state(scenario)
     u, b = fields(_averaged_state(y0), pars, 0.0)
     det = float(np.linalg.det(b))
@@ -335,12 +341,12 @@ def guiding_centre(
     tuple of float
         :math:`(\\alpha_c, \\beta_c)`, rad, to first order in the nutation's amplitude.
     """
-    system = System(False, HarmonicLayout.of_base(scenario.base))
+    system = _voyage_system(scenario)
     pars = system.parameters(scenario)
     y = system.initial_state(scenario)
     if state is not None:
         y[:4] = list(state)
-    fields = _Fields(system.layout, len(pars))
+    fields = _Fields(system, len(pars))
     centre = _centre(fields, np.asarray(y, dtype=float), pars, 0.0)
     return float(centre[0]), float(centre[1])
 
@@ -405,12 +411,11 @@ def simulate_averaged(
         choice = choose_model(scenario, "averaged")
     t_end = settings.duration
     grid = output_grid(settings, times)
-    layout = HarmonicLayout.of_base(scenario.base)
-    system = System(False, layout)
+    system = _voyage_system(scenario)
     n_pars = system.n_parameters(scenario)
     start = time.perf_counter()
-    ta = copy.deepcopy(_integrator(layout, settings.tolerance, n_pars))
-    fields = _Fields(layout, n_pars)
+    ta = copy.deepcopy(_integrator(system, settings.tolerance, n_pars))
+    fields = _Fields(system, n_pars)
     setup = time.perf_counter() - start
 
     plan = [

@@ -64,6 +64,20 @@ def test_claims_judged_against_the_exact_solution(
 
 
 @pytest.mark.slow
+def test_principal_tongues_confirmed_by_the_exact_exponents(claims: dict[str, Claim]) -> None:
+    # Each principal tongue's growth at its centre, predicted by averaging, is set beside
+    # the exact exponent (Floquet over one period at 2 w_n; the reduced analysis at 2 w_s):
+    # within 10 % (measured: 1e-8 at 2 w_n, 2e-4 to 5e-2 at 2 w_s on the three axes).
+    c = claim(claims, "the base motion can make the gyrocompass lose stability")
+    checked = [e for e in c.evidence if "growth at the centre of principal" in e.quantity]
+    assert len(checked) == 6  # nutation and north-seeking, heave, sway and surge
+    for e in checked:
+        assert e.exact is not None and e.approximate is not None
+        assert e.exact == pytest.approx(e.approximate, rel=0.1)
+    assert "confirms the principal tongues (nutation and north-seeking)" in c.note
+
+
+@pytest.mark.slow
 def test_combination_frequencies_are_those_of_the_modes(claims: dict[str, Claim]) -> None:
     c = claim(claims, "the example's combination frequencies")
     m = modes(paper_scenario())

@@ -23,6 +23,7 @@ from gyrocompass.analysis import averaging as av
 from gyrocompass.analysis.drift import exact_drift
 from gyrocompass.analysis.equilibrium import equilibrium
 from gyrocompass.analysis.modes import modes
+from gyrocompass.analysis.stability import Excitation, slow_floquet
 from gyrocompass.analysis.vibration import floquet_exponent, vibration_analysis
 from gyrocompass.model import InitialState, Scenario
 from gyrocompass.paper.reproduce import DRIFT_RUN, NUTATION_RATE, Reproduction
@@ -363,6 +364,10 @@ def _stability(sc: Scenario, exact: bool) -> Claim:
             if exact and r.label == "principal 2ω[nutation]":
                 ex = floquet_exponent(sc, axis)(t.centre, VIBRATION)
                 unstable_exact.append(ex > 0.5 * t.growth_rate)
+            elif exact and r.label == "principal 2ω[slow]":
+                # One excitation period is hours: the reduced (scaled-inertia) analysis.
+                ex = slow_floquet(sc, Excitation(axis, VIBRATION, t.centre)).largest_exponent
+                unstable_exact.append(ex > 0.5 * t.growth_rate)
             unstable_pred.append(t.growth_rate > 0.0)
             evidence.append(
                 Evidence(
@@ -404,7 +409,7 @@ def _stability(sc: Scenario, exact: bool) -> Claim:
         checked = (
             "the exact Floquet exponent "
             + ("confirms" if confirmed[0] else "does not confirm")
-            + " the principal nutation tongues and "
+            + " the principal tongues (nutation and north-seeking) and "
             + ("confirms" if confirmed[1] else "does not confirm")
             + f" the sum combination tongue (sway, {COMBINATION_CHECK:g} m/s²)"
         )

@@ -1,6 +1,8 @@
 """The committed table of the printed equations' differences is what the symbolic
 comparison gives today."""
 
+import pytest
+
 from gyrocompass.paper import codegen
 
 
@@ -9,3 +11,20 @@ def test_generated_module_is_up_to_date() -> None:
     assert committed == codegen.generate_source(), (
         "paper/_generated.py is stale: run `python -m gyrocompass.paper.codegen`"
     )
+
+
+def test_generated_terms_equal_the_symbolic_ones_at_another_point() -> None:
+    # The generated coefficients of (22)-(23) against the symbolic expressions they were
+    # printed from, at a start away from the example's (both angles non-zero): the same
+    # numbers to rounding (1e-12 relative: CSE reorders the sums).
+    import math
+
+    from gyrocompass.paper import _generated, terms
+    from gyrocompass.paper.example import paper_scenario
+
+    vals = terms._numbers(terms._at_point(paper_scenario(), 0.7, -0.4))
+    derived = terms.derived_terms()
+    numbers = _generated.second_order_terms(math, *vals.values())
+    assert [t[:3] for t in derived] == list(_generated.SECOND_ORDER_TERMS)
+    for (*_, cf), value in zip(derived, numbers, strict=True):
+        assert value == pytest.approx(float(cf.subs(vals)), rel=1e-12, abs=1e-30)

@@ -1,5 +1,6 @@
 """Generate :mod:`gyrocompass.paper._generated`: the terms in which the paper's printed
-equations (6), (9)-(11) differ from the derived ones, as numbers.
+equations (6), (9)-(11) differ from the derived ones, as numbers, and the derived
+(22)-(23) term by term, as functions of the parameters.
 
 :func:`gyrocompass.equations.paper.compare_with_paper` finds them symbolically (the
 derivation, the decomposition into structures and a numerical second route take SymPy
@@ -15,7 +16,10 @@ from __future__ import annotations
 from pathlib import Path
 
 from gyrocompass._files import atomic_write_text
+from gyrocompass.analysis.approximation import PARAMETERS
+from gyrocompass.equations.codegen import _function
 from gyrocompass.equations.paper import compare_with_paper
+from gyrocompass.paper.terms import derived_terms, equation_24_is_16
 
 GENERATED = Path(__file__).with_name("_generated.py")
 
@@ -44,7 +48,28 @@ def generate_source() -> str:
         "# ruff: noqa\n# fmt: off\n\n"
     )
     body = "".join(f"    {row!r},\n" for row in rows)
-    return head + "EQUATION_DIFFERENCES = (\n" + body + ")\n"
+    terms = derived_terms()
+    keys = "".join(f"    {(eq, side, mon)!r},\n" for eq, side, mon, _ in terms)
+    function = _function(
+        "second_order_terms",
+        PARAMETERS,
+        [cf for *_, cf in terms],
+        "The derived coefficients of SECOND_ORDER_TERMS; arguments: "
+        "analysis.approximation.PARAMETERS.",
+    )
+    return (
+        head
+        + "EQUATION_DIFFERENCES = (\n"
+        + body
+        + ")\n\n# (24) - (16) simplifies to zero: the second approximation's operator.\n"
+        + f"EQUATION_24_IS_16 = {equation_24_is_16()!r}\n"
+        + "\n# The derived (22)-(23) term by term: (equation, side, monomial exponents).\n"
+        + "SECOND_ORDER_TERMS = (\n"
+        + keys
+        + ")\n\n\n"
+        + function.rstrip("\n")
+        + "\n"
+    )
 
 
 def write(path: Path = GENERATED) -> None:

@@ -16,8 +16,6 @@ import math
 from dataclasses import dataclass, replace
 from typing import Any, Literal
 
-import sympy as sp
-
 from gyrocompass.analysis import approximation as ap
 from gyrocompass.analysis import averaging as av
 from gyrocompass.analysis.drift import exact_drift
@@ -26,6 +24,7 @@ from gyrocompass.analysis.modes import modes
 from gyrocompass.analysis.stability import Excitation, slow_floquet
 from gyrocompass.analysis.vibration import floquet_exponent, vibration_analysis
 from gyrocompass.model import InitialState, Scenario
+from gyrocompass.paper import _generated as generated
 from gyrocompass.paper.reproduce import DRIFT_RUN, NUTATION_RATE, Reproduction
 
 ClaimVerdict = Literal["holds", "holds in part", "does not hold"]
@@ -425,9 +424,8 @@ def _stability(sc: Scenario, exact: bool) -> Claim:
 
 
 def _boundaries_in_paper(sc: Scenario) -> Claim:
-    ex = av.second_approximation_expressions()
-    fe = ap.first_approximation_expressions()
-    same = sp.simplify(ex.characteristic.as_expr() - fe.characteristic.as_expr()) == 0
+    # A symbolic identity, proved when paper/_generated.py is written (SymPy seconds).
+    same = generated.EQUATION_24_IS_16
     va = vibration_analysis(sc, "sway")
     t = va.resonance("principal 2ω[nutation]").tongue(VIBRATION)
     assert t is not None

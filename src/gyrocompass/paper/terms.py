@@ -5,6 +5,7 @@ derived second approximation, and for the printed numerical :math:`A_1 \\dots B_
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import replace
 from typing import Any
@@ -15,6 +16,7 @@ from gyrocompass.analysis import approximation as ap
 from gyrocompass.analysis import averaging as av
 from gyrocompass.analysis import paper_formulas as pf
 from gyrocompass.model import InitialState, Scenario
+from gyrocompass.paper import _generated as generated
 from gyrocompass.paper.table import Row
 
 #: The expansion point of the term-by-term rows: both angles non-zero, so that no term
@@ -43,33 +45,61 @@ def _at_point(sc: Scenario, alpha0: float, beta0: float) -> Scenario:
     return replace(sc, initial=InitialState(alpha0, beta0, 0.0, 0.0))
 
 
+#: The second-approximation quantities of the left sides of (22)-(23).
+_SECOND = (pf.al2, pf.be2, pf.ald2, pf.bed2, pf.aldd2, pf.bedd2)
+_SIDES = (("right side", ap.SMALL), ("left side", _SECOND))
+_NAMES = {
+    "right side": ("α1", "β1", "α̇1", "β̇1", "α̈1", "β̈1"),
+    "left side": ("α2", "β2", "α̇2", "β̇2", "α̈2", "β̈2"),
+}
+
+
+def derived_terms() -> list[tuple[str, str, tuple[int, ...], sp.Expr]]:
+    """The derived (22)-(23), term by term: (equation, side, monomial exponents in the
+    side's small quantities, coefficient as an expression in
+    :data:`~gyrocompass.analysis.approximation.PARAMETERS`).  Symbolic (SymPy seconds):
+    :mod:`gyrocompass.paper.codegen` writes it into :mod:`gyrocompass.paper._generated`."""
+    ex = av.second_approximation_expressions()
+    lhs = (
+        ex.mass * sp.Matrix([pf.aldd2, pf.bedd2])
+        + ex.velocity * sp.Matrix([pf.ald2, pf.bed2])
+        + ex.stiffness * sp.Matrix([pf.al2, pf.be2])
+    )
+    out = []
+    for i, eq in enumerate(("(22)", "(23)")):
+        for (side, small), expr in zip(_SIDES, (ex.rhs[i], lhs[i]), strict=True):
+            poly = sp.Poly(sp.expand(expr), *small)
+            out += [(eq, side, mon, cf) for mon, cf in sorted(poly.as_dict().items())]
+    return out
+
+
+def equation_24_is_16() -> bool:
+    """Whether the operator of the derived (22)-(23), whose determinant is (24), is that
+    of the first approximation (16): ``(24) - (16)`` simplifies to zero."""
+    second = av.second_approximation_expressions().characteristic.as_expr()
+    first = ap.first_approximation_expressions().characteristic.as_expr()
+    return bool(sp.simplify(second - first) == 0)
+
+
 def second_approximation_rows(sc: Scenario) -> list[Row]:
     """The printed (22)–(23) against the derived second approximation, term by term, at
     :data:`TERM_POINT`: the coefficient of each second-order product on the right and of
-    each second-approximation quantity on the left."""
+    each second-approximation quantity on the left.  The derived coefficients come from
+    :mod:`gyrocompass.paper._generated` (:func:`derived_terms`, evaluated for ``sc``)."""
     point = _at_point(sc, *TERM_POINT)
     vals = _numbers(point)
-    ex = av.second_approximation_expressions()
     printed_coeffs = pf.printed_coefficients(point)
     coeff_vals = {getattr(pf, f"{n}s"): getattr(printed_coeffs, n) for n in ap.COEFFICIENT_NAMES}
-    small_names = ("α1", "β1", "α̇1", "β̇1", "α̈1", "β̈1")
-    second_names = ("α2", "β2", "α̇2", "β̇2", "α̈2", "β̈2")
-    second = (pf.al2, pf.be2, pf.ald2, pf.bed2, pf.aldd2, pf.bedd2)
-    q = sp.Matrix([pf.al2, pf.be2])
-    derived_lhs = (
-        ex.mass * sp.Matrix([pf.aldd2, pf.bedd2])
-        + ex.velocity * sp.Matrix([pf.ald2, pf.bed2])
-        + ex.stiffness * q
-    )
+    derived: dict[tuple[str, str], dict[Any, float]] = {}
+    numbers = generated.second_order_terms(math, *vals.values())
+    for (eq, side, mon), value in zip(generated.SECOND_ORDER_TERMS, numbers, strict=True):
+        derived.setdefault((eq, side), {})[mon] = float(value)
     rows: list[Row] = []
     for i, eq in enumerate(("(22)", "(23)")):
-        sides = (
-            ("right side", ex.rhs[i], pf.RHS_22_23[i], ap.SMALL, small_names),
-            ("left side", derived_lhs[i], pf.LHS_22_23[i], second, second_names),
-        )
-        for side, derived, printed, small, names in sides:
+        printed_sides = (pf.RHS_22_23[i], pf.LHS_22_23[i])
+        for (side, small), printed in zip(_SIDES, printed_sides, strict=True):
             printed_num = ap.from_paper_notation(sp.sympify(printed).subs(coeff_vals))
-            d = _monomials(derived, vals, small)
+            d = derived.get((eq, side), {})
             p = _monomials(printed_num, vals, small)
             for mon in sorted(set(d) | set(p), reverse=True):
                 dv_, pv = d.get(mon, 0.0), p.get(mon, 0.0)
@@ -85,7 +115,7 @@ def second_approximation_rows(sc: Scenario) -> list[Row]:
                 )
                 rows.append(
                     Row(
-                        f"{eq} {side}: coefficient of {_monomial_name(mon, names)}",
+                        f"{eq} {side}: coefficient of {_monomial_name(mon, _NAMES[side])}",
                         eq,
                         f"{pv:.6g}",
                         dv_,

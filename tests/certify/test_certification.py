@@ -5,8 +5,10 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import replace
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from gyrocompass.analysis.certification import (
@@ -70,7 +72,15 @@ def test_suite_passes_a_tuned_damped_design_and_fails_an_untuned_undamped_one(
     good = certify(at_rest(damped()), "a821")
     verdicts = {c.key: c.verdict for c in good.clauses}
     assert good.passed, verdicts
-    assert verdicts["rolling"] == "not evaluated"
+    # Rolling at 6-15 s is 0.04-0.1 of this rotor's 10 rad/s nutation: outside the
+    # averaged model's rule, so auto runs the exact model there and says so.
+    rolling = next(c for c in good.clauses if c.key == "rolling")
+    assert rolling.verdict == "pass" and rolling.model == "exact"
+    # At rest the fastest rate is the precession's (well inside the rule); a 20 deg/s
+    # turn is 0.035 of the nutation (outside it).
+    models = {c.key: c.model for c in good.clauses}
+    assert models["settling"] == "averaged" and models["course_change"] == "exact"
+    assert models["residual"] == "equilibrium"
     settle = next(c for c in good.clauses if c.key == "settling")
     assert 1.0 < settle.measured < 6.0 and settle.margin == pytest.approx(6.0 - settle.measured)
     bad = certify(at_rest(untuned()), "a821")
@@ -197,4 +207,35 @@ def test_an_interrupted_suite_keeps_the_clauses_done() -> None:
         "settle_point",
         "settle_rms",
         "repeatability",
+        "rolling",
     ]
+
+
+MODELS = ("exact", "averaged")
+
+
+@pytest.mark.slow
+def test_averaged_and_exact_models_agree_on_settling_while_rolling() -> None:
+    # examples/certify-small.toml's rotor at the same angular momentum (so the same
+    # north-seeking motion) spun at 100 rad/s instead of 10: its nutation (100 rad/s) is
+    # then 240 times the 15-s roll, inside the averaged model's rule (at most 1/100);
+    # at 10 rad/s it is not (0.04), and the two models differ by degrees.
+    from gyrocompass.analysis.certification import _run_up, rolling_base
+    from gyrocompass.io import load_scenario
+    from gyrocompass.solvers.averaged import choose_model
+
+    small = load_scenario(Path(__file__).parents[2] / "examples" / "certify-small.toml")
+    rotor = small.instrument.rotor
+    rotor = replace(rotor, axial_inertia=1e-4, equatorial_inertia=1e-4, spin_rate=100.0)
+    fast = replace(small, instrument=replace(small.instrument, rotor=rotor))
+    rolling = rolling_base(fast, math.radians(70.0), 15.0)
+    assert choose_model(rolling).valid
+    runs = {m: _run_up(rolling, 6 * 3600.0, math.radians(5.0), None, m) for m in MODELS}
+    exact, averaged = runs["exact"], runs["averaged"]
+    # Settled at the same reading (the record is sampled each minute).
+    assert averaged.settled_at == pytest.approx(exact.settled_at, abs=60.0)
+    assert exact.settled_at < 6 * 3600.0
+    # The settle point (mean of the ten readings, measured 1.80 deg exact, 1.71 deg
+    # averaged) agrees within 0.15 deg: under 7 % of the 2.19-deg limit at 70 deg, so the
+    # model cannot turn a verdict with more margin than that.
+    assert np.mean(averaged.readings) == pytest.approx(np.mean(exact.readings), abs=0.15)

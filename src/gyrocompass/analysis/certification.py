@@ -26,10 +26,11 @@ from numpy.typing import NDArray
 from gyrocompass.analysis.equilibrium import classical_speed_error, equilibrium
 from gyrocompass.analysis.schuler import manoeuvre_start, undamped_period
 from gyrocompass.analysis.settling import classical_latitude_error, settling_time
-from gyrocompass.model import InitialState, InputError, Leg, Scenario
+from gyrocompass.model import InitialState, InputError, Leg, Oscillation, Scenario
 from gyrocompass.model.base import MAX_LATITUDE
 from gyrocompass.model.scenario import MAX_TILT
 from gyrocompass.solvers import Trajectory, simulate
+from gyrocompass.solvers.averaged import MODELS
 
 KNOT = 1852.0 / 3600.0
 HOUR = 3600.0
@@ -37,6 +38,14 @@ HOUR = 3600.0
 READING_STEP = 60.0
 # Settle-point readings (A.424(XI) 2.4 / ISO 22090-1 3.11): ten at 20-min intervals.
 READINGS, READING_INTERVAL = 10, 1200.0
+# Settling while rolling and pitching (A.821(19) 4.2.1, ISO 22090-1 5.3.1): simple
+# harmonic roll and pitch of any period 6-15 s, 5 deg amplitude, 0.22 m/s^2 maximum
+# horizontal acceleration.  The two ends and the middle of the range are run.
+ROLL_PERIODS = (6.0, 10.5, 15.0)
+ROLL_AMPLITUDE = math.radians(5.0)
+ROLL_ACCELERATION = 0.22
+# The heading of the rolling run-up: intercardinal, where roll and pitch rectify.
+ROLL_HEADING = math.radians(45.0)
 
 StandardKey = Literal["a424", "a821", "iso22090"]
 Progress = Callable[[float, float], None]
@@ -209,6 +218,10 @@ class ClauseResult:
         A time to mark on the plot (the settling time), s, or None.
     wall_time
         Seconds spent on the clause.
+    model
+        The model its simulations used: ``"exact"``, ``"averaged"``, ``"exact and
+        averaged"`` (its runs differed), or ``"equilibrium"`` (no simulation: the exact
+        settle point); ``"none"`` for a clause not run.
     """
 
     key: str
@@ -228,6 +241,7 @@ class ClauseResult:
     band: float | None
     marker: float | None
     wall_time: float
+    model: str = "none"
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -244,6 +258,7 @@ class ClauseResult:
             "verdict": self.verdict,
             "note": self.note,
             "wall_time_s": self.wall_time,
+            "model": self.model,
         }
 
 
@@ -286,10 +301,15 @@ class Options:
     latitude
         Latitude of the manoeuvre and residual-error clauses, rad; None: the scenario's,
         capped at the standard's top latitude.  The run-ups are at the top latitude.
+    model
+        ``"auto"`` (the averaged model where its validity rule holds, see
+        :func:`gyrocompass.solvers.averaged.choose_model`), ``"exact"`` or
+        ``"averaged"``, for every simulation of the suite.
     """
 
     run_up_error: float = math.radians(5.0)
     latitude: float | None = None
+    model: str = "auto"
 
     def __post_init__(self) -> None:
         if not 0.0 < abs(self.run_up_error) < MAX_TILT:
@@ -301,6 +321,8 @@ class Options:
             raise InputError(
                 f"--latitude must satisfy |latitude| < 89 deg; got {math.degrees(self.latitude):g}"
             )
+        if self.model not in MODELS:
+            raise InputError(f"--model must be one of {', '.join(MODELS)}; got {self.model!r}")
 
 
 def heading_corrections(scenario: Scenario, trajectory: Trajectory) -> NDArray[np.float64]:
@@ -351,6 +373,7 @@ def _result(
         band=extra.pop("band", None),
         marker=extra.pop("marker", None),
         wall_time=extra.pop("wall_time", 0.0),
+        model=extra.pop("model", "none"),
     )
 
 
@@ -373,14 +396,20 @@ class _RunUp:
     error: NDArray[np.float64]
     settled_at: float
     readings: NDArray[np.float64]
+    model: str
+
+
+def _models(used: set[str]) -> str:
+    return " and ".join(sorted(used, key=("exact", "averaged").index))
 
 
 def _run_up(
-    scenario: Scenario, deadline: float, alpha0: float, progress: Progress | None
+    scenario: Scenario, deadline: float, alpha0: float, progress: Progress | None, model: str
 ) -> _RunUp:
-    """Switch on at ``alpha0`` on a base at rest; integrate an hour at a time until the
-    ten settle-point readings after settling are in, or the deadline passes unsettled."""
+    """Switch on at ``alpha0`` on the scenario's base; integrate an hour at a time until
+    the ten settle-point readings after settling are in, or the deadline passes unsettled."""
     current = replace(scenario, initial=InitialState(alpha=alpha0))
+    used: set[str] = set()
     ts: list[NDArray[np.float64]] = []
     errs: list[NDArray[np.float64]] = []
     t0 = 0.0
@@ -392,8 +421,11 @@ def _run_up(
             if progress is not None:
                 progress(t0 + t, deadline + need)
 
-        run = simulate(current, duration=HOUR, output_step=READING_STEP, progress=chunk_progress)
+        run = simulate(
+            current, duration=HOUR, output_step=READING_STEP, progress=chunk_progress, model=model
+        )
         _check(run, "run-up")
+        used.add(run.model)
         first = 0 if not ts else 1
         ts.append(t0 + run.t[first:])
         errs.append(_heading_error(current, run)[first:])
@@ -405,12 +437,20 @@ def _run_up(
             break
         if not math.isfinite(settled_at) and t0 >= deadline:
             break
-        current = replace(current, initial=InitialState(*run.final_state))
+        # The base's oscillations go on from where this hour left them.
+        base = replace(
+            current.base,
+            oscillations=tuple(
+                replace(o, phase=o.phase + o.angular_frequency * HOUR)
+                for o in current.base.oscillations
+            ),
+        )
+        current = replace(current, base=base, initial=InitialState(*run.final_state))
     readings = np.empty(0)
     if math.isfinite(settled_at):
         idx = np.searchsorted(t, settled_at + READING_INTERVAL * np.arange(READINGS) - 1e-6)
         readings = err[idx]
-    return _RunUp(t, err, settled_at, readings)
+    return _RunUp(t, err, settled_at, readings, _models(used))
 
 
 def _at_rest(scenario: Scenario, latitude: float) -> Scenario:
@@ -425,7 +465,9 @@ def _static_clauses(
     phi = math.copysign(std.max_latitude, scenario.base.latitude or 1.0)
     rest = _at_rest(scenario, phi)
     start = time.perf_counter()
-    run = _run_up(rest, std.settling.value, options.run_up_error, progress("settling"))
+    run = _run_up(
+        rest, std.settling.value, options.run_up_error, progress("settling"), options.model
+    )
     wall = time.perf_counter() - start
     lat = f"{math.degrees(phi):g} deg"
     cond = (
@@ -445,6 +487,7 @@ def _static_clauses(
             error=run.error,
             marker=run.settled_at if math.isfinite(run.settled_at) else None,
             wall_time=wall,
+            model=run.model,
         )
     ]
     read_cond = f"mean of 10 readings at 20-min intervals after settling, latitude {lat}"
@@ -456,7 +499,18 @@ def _static_clauses(
             ("repeatability", "repeatability of the settle point", std.repeatability),
         ):
             out.append(
-                _result(key, title, std, limit, phi, read_cond, math.inf, verdict="fail", note=note)
+                _result(
+                    key,
+                    title,
+                    std,
+                    limit,
+                    phi,
+                    read_cond,
+                    math.inf,
+                    verdict="fail",
+                    note=note,
+                    model=run.model,
+                )
             )
         return out
     mean = float(np.mean(run.readings))
@@ -475,6 +529,7 @@ def _static_clauses(
             error=run.error,
             band=band,
             marker=run.settled_at,
+            model=run.model,
         )
     )
     out.append(
@@ -486,10 +541,13 @@ def _static_clauses(
             phi,
             read_cond,
             rms,
+            model=run.model,
         )
     )
     start = time.perf_counter()
-    other = _run_up(rest, std.settling.value, -options.run_up_error, progress("repeatability"))
+    other = _run_up(
+        rest, std.settling.value, -options.run_up_error, progress("repeatability"), options.model
+    )
     wall = time.perf_counter() - start
     cond = (
         f"second run-up from {-math.degrees(options.run_up_error):g} deg; difference of the "
@@ -510,6 +568,7 @@ def _static_clauses(
                 t=other.t,
                 error=other.error,
                 wall_time=wall,
+                model=other.model,
             )
         )
         return out
@@ -527,6 +586,7 @@ def _static_clauses(
             error=other.error,
             marker=other.settled_at,
             wall_time=wall,
+            model=other.model,
         )
     )
     return out
@@ -540,7 +600,8 @@ def _manoeuvre(
     start_speed: float,
     start_course: float,
     progress: Progress | None,
-) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    model: str,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], str]:
     """Heading error over the manoeuvre and one undamped period after it."""
     base = replace(_at_rest(scenario, latitude).base, speed=start_speed, course=start_course)
     begin = manoeuvre_start(replace(scenario, base=base), leg)
@@ -548,9 +609,9 @@ def _manoeuvre(
     period = undamped_period(scenario.instrument, scenario.earth, latitude)
     window = t1 + (period if math.isfinite(period) else 2 * HOUR)
     step = max(1.0, min(READING_STEP, t1 / 20.0))
-    run = simulate(begin, duration=window, output_step=step, progress=progress)
+    run = simulate(begin, duration=window, output_step=step, progress=progress, model=model)
     _check(run, "manoeuvre")
-    return run.t, _heading_error(begin, run)
+    return run.t, _heading_error(begin, run), run.model
 
 
 def residual_clause(scenario: Scenario, std: Standard, latitude: float) -> ClauseResult:
@@ -585,6 +646,69 @@ def residual_clause(scenario: Scenario, std: Standard, latitude: float) -> Claus
         error=res,
         band=std.residual.at(phi),
         wall_time=time.perf_counter() - start,
+        model="equilibrium",
+    )
+
+
+def rolling_base(scenario: Scenario, latitude: float, period: float) -> Scenario:
+    """The base of the rolling clause: at rest at ``latitude`` on heading 45 deg, rolling
+    and pitching in phase, 5 deg each, with the compass at the height above the roll
+    centre that makes its maximum horizontal acceleration 0.22 m/s^2.
+
+    In phase, the deck swings about the diagonal axis by :math:`\\sqrt2 A`, and a point at
+    height :math:`h` accelerates horizontally by :math:`\\sqrt2 A\\nu^2 h` at most
+    (:math:`\\nu = 2\\pi/T`), so :math:`h = 0.22/(\\sqrt2 A \\nu^2)`: 2.3 m at 6 s,
+    14.4 m at 15 s.
+    """
+    nu = 2.0 * math.pi / period
+    height = ROLL_ACCELERATION / (math.sqrt(2.0) * ROLL_AMPLITUDE * nu**2)
+    deck = tuple(Oscillation(axis, ROLL_AMPLITUDE, period) for axis in ("roll", "pitch"))
+    base = replace(_at_rest(scenario, latitude).base, course=ROLL_HEADING)
+    base = replace(base, oscillations=deck, lever_arm=(0.0, 0.0, height))
+    return replace(scenario, base=base)
+
+
+def rolling_clause(
+    scenario: Scenario, std: Standard, options: Options, progress: Progress | None
+) -> ClauseResult:
+    """Settling while rolling and pitching: the static run-up (same latitude, same
+    heading error at switch-on) on the rolling base of :func:`rolling_base`, at each
+    period of :data:`ROLL_PERIODS`; the measured value is the longest settling time.
+    The heading read is the instantaneous one (sampled each minute), roll included."""
+    phi = math.copysign(std.max_latitude, scenario.base.latitude or 1.0)
+    start = time.perf_counter()
+    runs = []
+    for period in ROLL_PERIODS:
+        rolling = rolling_base(scenario, phi, period)
+        runs.append(
+            (
+                _run_up(rolling, std.rolling.value, options.run_up_error, progress, options.model),
+                period,
+            )
+        )
+    worst, period = max(runs, key=lambda r: r[0].settled_at)
+    times = ", ".join(f"{T:g} s: {r.settled_at / HOUR:.3g} h" for r, T in runs)
+    cond = (
+        f"run-up from a heading error of {math.degrees(options.run_up_error):g} deg at latitude "
+        f"{math.degrees(phi):g} deg on heading 45 deg, roll and pitch in phase, "
+        f"{math.degrees(ROLL_AMPLITUDE):g} deg at periods "
+        f"{', '.join(f'{T:g}' for T in ROLL_PERIODS)} s (the ends and the middle of 6-15 s), "
+        f"compass above the roll centre for {ROLL_ACCELERATION:g} m/s^2 maximum horizontal "
+        f"acceleration; settling times {times}; plotted: {period:g} s"
+    )
+    return _result(
+        "rolling",
+        "settling while rolling and pitching",
+        std,
+        std.rolling,
+        phi,
+        cond,
+        worst.settled_at / HOUR,
+        t=worst.t,
+        error=worst.error,
+        marker=worst.settled_at if math.isfinite(worst.settled_at) else None,
+        wall_time=time.perf_counter() - start,
+        model=_models({m for r, _ in runs for m in r.model.split(" and ")}),
     )
 
 
@@ -597,7 +721,9 @@ def _dynamic_clauses(
     out = []
     start = time.perf_counter()
     leg = Leg.speed_change(0.0, std.acceleration)
-    t, err = _manoeuvre(scenario, std, phi, leg, std.speed, 0.0, progress("speed_change"))
+    t, err, used = _manoeuvre(
+        scenario, std, phi, leg, std.speed, 0.0, progress("speed_change"), options.model
+    )
     cond = (
         f"stop from {kn:g} kn on course north at {std.acceleration:g} m/s^2 at latitude {lat}, "
         "settled before; error after speed correction over the stop and one undamped period; "
@@ -616,11 +742,14 @@ def _dynamic_clauses(
             error=err,
             band=std.speed_change.value,
             wall_time=time.perf_counter() - start,
+            model=used,
         )
     )
     start = time.perf_counter()
     leg = Leg.turn(math.pi, std.turn_rate)
-    t, err = _manoeuvre(scenario, std, phi, leg, std.speed, 1e-9, progress("course_change"))
+    t, err, used = _manoeuvre(
+        scenario, std, phi, leg, std.speed, 1e-9, progress("course_change"), options.model
+    )
     cond = (
         f"180 deg turn from north to south at {math.degrees(std.turn_rate):g} deg/s and {kn:g} "
         f"kn at latitude {lat}, settled before; error after speed correction; "
@@ -639,22 +768,10 @@ def _dynamic_clauses(
             error=err,
             band=std.course_change.value,
             wall_time=time.perf_counter() - start,
+            model=used,
         )
     )
     out.append(residual_clause(scenario, std, phi))
-    out.append(
-        _result(
-            "rolling",
-            "settling while rolling and pitching",
-            std,
-            std.rolling,
-            phi,
-            "simple harmonic roll and pitch, 6-15 s, 5 deg, 0.22 m/s^2",
-            math.nan,
-            verdict="not evaluated",
-            note="the model has no roll or pitch of the base yet; this clause is not run",
-        )
-    )
     return out
 
 
@@ -710,6 +827,7 @@ def certify(
     clauses: list[ClauseResult] = []
     try:
         clauses += _static_clauses(scenario, std, opts, bars)
+        clauses.append(rolling_clause(scenario, std, opts, bars("rolling")))
         clauses += _dynamic_clauses(scenario, std, opts, bars)
     except SimulationStoppedError as exc:
         # Keep the clauses completed; say where and why the suite stopped.

@@ -17,8 +17,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="run the performance clauses of IMO A.424/A.821 or ISO 22090-1",
         description=(
             "Run each performance clause of the standard (settling, settle point error, "
-            "repeatability, speed change, 180 deg course change, residual error) as a "
-            "simulation of the full equations with SCENARIO's instrument, and report its "
+            "repeatability, settling while rolling and pitching, speed change, 180 deg "
+            "course change, residual error) as a simulation with SCENARIO's instrument "
+            "(the averaged model where its rule holds, see --model), and report its "
             "conditions, limit, measured value, margin and verdict.  Exit 0 when no "
             "clause fails, 1 when one fails, 2 on bad input."
         ),
@@ -33,6 +34,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     parser.add_argument(
         "--latitude", help="latitude of the manoeuvre clauses (default: the scenario's)"
+    )
+    parser.add_argument(
+        "--model",
+        default="auto",
+        help="auto (default: the averaged model where its rule holds), exact or averaged",
     )
     parser.add_argument("--json", action="store_true", help="print a JSON object on stdout")
     parser.set_defaults(handler=run)
@@ -49,8 +55,8 @@ def _line(c: object) -> str:
     flag = "" if c.confirmed else " [text not confirmed]"
     return (
         f"  {c.verdict.upper():<14} {c.title}: measured {fmt(c.measured)} {c.unit}, limit "
-        f"{fmt(c.limit)} {c.unit}, margin {fmt(c.margin)} {c.unit} ({c.source}{flag})"
-        + (f"; {c.note}" if c.note else "")
+        f"{fmt(c.limit)} {c.unit}, margin {fmt(c.margin)} {c.unit} ({c.source}{flag}; "
+        f"{c.model} model)" + (f"; {c.note}" if c.note else "")
     )
 
 
@@ -61,7 +67,7 @@ def run(args: argparse.Namespace) -> int:
     run_up = _common.quantity(args.run_up_error, "angle", "--run-up-error")
     latitude = _common.quantity(args.latitude, "angle", "--latitude")
     assert run_up is not None
-    options = Options(run_up, latitude)  # validated before any work
+    options = Options(run_up, latitude, args.model)  # validated before any work
     scenario = _common.load(args.scenario)
     bars: list[_common.ProgressBar] = []
 

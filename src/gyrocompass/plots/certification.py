@@ -91,16 +91,17 @@ def markdown(cert: Certification, figures: dict[str, str]) -> str:
         *([f"The suite stopped early: {cert.stopped}.", ""] if cert.stopped else []),
         f"Instrument: H = {inst.angular_momentum:.4g} N m s, m l = {inst.pendulosity:.4g} kg m, "
         f"damping {inst.damping}; neglected parts on: "
-        f"{', '.join(inst.parts.names()) or 'none'}.  Every evaluated clause is a run of the exact "
-        "nonlinear equations (or their exact equilibrium) with this instrument.",
+        f"{', '.join(inst.parts.names()) or 'none'}.  Every evaluated clause is a run of the "
+        "nonlinear equations with this instrument, exact or nutation-averaged (the model "
+        "column), or their exact equilibrium.",
         "",
-        "| clause | source | limit | measured | margin | verdict |",
-        "|---|---|---|---|---|---|",
+        "| clause | source | limit | measured | margin | verdict | model |",
+        "|---|---|---|---|---|---|---|",
     ]
     for c in cert.clauses:
         lines.append(
             f"| {c.title} | {_source(c)} | {_value(c.limit, c.unit)} | "
-            f"{_value(c.measured, c.unit)} | {_value(c.margin, c.unit)} | {c.verdict} |"
+            f"{_value(c.measured, c.unit)} | {_value(c.margin, c.unit)} | {c.verdict} | {c.model} |"
         )
     lines.append("")
     for c in cert.clauses:
@@ -108,7 +109,7 @@ def markdown(cert: Certification, figures: dict[str, str]) -> str:
             f"## {c.title}",
             "",
             f"- Source: {_source(c)}: {c.source_note}.",
-            f"- Conditions: {c.conditions}.",
+            f"- Conditions: {c.conditions}; {c.model} model.",
             f"- Limit {_value(c.limit, c.unit)}, measured {_value(c.measured, c.unit)}, "
             f"margin {_value(c.margin, c.unit)}: **{c.verdict}**."
             + (f" {c.note}." if c.note else ""),

@@ -71,11 +71,16 @@ def test_suite_passes_a_tuned_damped_design_and_fails_an_untuned_undamped_one(
     # undamped one never settles and swings by most of the speed error's change.
     good = certify(at_rest(damped()), "a821")
     verdicts = {c.key: c.verdict for c in good.clauses}
-    assert good.passed, verdicts
+    assert all(v == "pass" for k, v in verdicts.items() if k != "rolling"), verdicts
     # Rolling at 6-15 s is 0.04-0.1 of this rotor's 10 rad/s nutation: outside the
-    # averaged model's rule, so auto runs the exact model there and says so.
+    # averaged model's rule, so auto runs the exact model there and says so.  The
+    # single pendulous rotor on an intercardinal heading is thrown out of its
+    # settle-point band (at 6 s the swing grows to +-20 deg after 4 h): the clause
+    # fails although three readings fell within 0.7 deg at 1.8 h.
     rolling = next(c for c in good.clauses if c.key == "rolling")
-    assert rolling.verdict == "pass" and rolling.model == "exact"
+    assert rolling.verdict == "fail" and rolling.model == "exact"
+    assert "left the" in rolling.note and math.isfinite(rolling.measured)
+    assert not good.passed
     # At rest the fastest rate is the precession's (well inside the rule); a 20 deg/s
     # turn is 0.035 of the nutation (outside it).
     models = {c.key: c.model for c in good.clauses}

@@ -686,7 +686,13 @@ def rolling_clause(
                 period,
             )
         )
-    worst, period = max(runs, key=lambda r: r[0].settled_at)
+    band = std.settle_point.at(phi)
+
+    def held(run: _RunUp) -> bool:
+        return len(run.readings) == READINGS and bool(np.all(np.abs(run.readings) <= band))
+
+    # A run that settles but then leaves the settle-point band did not settle.
+    worst, period = max(runs, key=lambda r: (not held(r[0]), r[0].settled_at))
     times = ", ".join(f"{T:g} s: {r.settled_at / HOUR:.3g} h" for r, T in runs)
     cond = (
         f"run-up from a heading error of {math.degrees(options.run_up_error):g} deg at latitude "
@@ -694,8 +700,16 @@ def rolling_clause(
         f"{math.degrees(ROLL_AMPLITUDE):g} deg at periods "
         f"{', '.join(f'{T:g}' for T in ROLL_PERIODS)} s (the ends and the middle of 6-15 s), "
         f"compass above the roll centre for {ROLL_ACCELERATION:g} m/s^2 maximum horizontal "
-        f"acceleration; settling times {times}; plotted: {period:g} s"
+        f"acceleration; settled, and the ten 20-min readings after it within the settle "
+        f"point limit {band:.3g} deg; settling times {times}; plotted: {period:g} s"
     )
+    extra: dict[str, Any] = {}
+    if math.isfinite(worst.settled_at) and not held(worst):
+        extra = {
+            "verdict": "fail",
+            "note": f"at {period:g} s the readings after settling "
+            f"left the {band:.3g}-deg settle-point band",
+        }
     return _result(
         "rolling",
         "settling while rolling and pitching",
@@ -708,7 +722,9 @@ def rolling_clause(
         error=worst.error,
         marker=worst.settled_at if math.isfinite(worst.settled_at) else None,
         wall_time=time.perf_counter() - start,
+        band=band,
         model=_models({m for r, _ in runs for m in r.model.split(" and ")}),
+        **extra,
     )
 
 

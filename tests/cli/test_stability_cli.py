@@ -71,6 +71,8 @@ def test_chart_writes_csv_npz_json_png(tmp_path: Path, capsys: pytest.CaptureFix
     assert meta["inputs"]["axis"] == "heave" and len(meta["inputs"]["frequencies_rad_s"]) == 3
     assert summary["regions"][0]["resonance"] == "2wn/1"
     assert len((tmp_path / "stability.csv").read_text().splitlines()) == 1 + 6
+    # The averaging's tongue is drawn over the Floquet cells.
+    assert summary["predicted_boundaries"] == ["principal 2ω[nutation]"]
 
 
 @pytest.mark.parametrize(

@@ -157,6 +157,24 @@ def _point(scenario: Any, args: argparse.Namespace, nu: float, amp: float) -> in
     return 0
 
 
+def _predicted(scenario: Any, axis: str, freqs: Any, amps: Any) -> list[Any]:
+    """The first-order averaging boundaries (Krylov-Bogolyubov) inside the chart, to draw
+    over it; none, with a note, where the averaging is undefined (a damped instrument,
+    a base without a steady position)."""
+    from gyrocompass import InputError
+    from gyrocompass.analysis.vibration import predicted_boundaries, vibration_analysis
+    from gyrocompass.plots import BoundaryCurve
+
+    try:
+        analysis = vibration_analysis(scenario, axis)
+    except InputError as exc:
+        _common.note(f"gyrocompass stability: no averaging boundaries drawn: {exc}")
+        return []
+    positive = [a for a in amps if a > 0.0]
+    bounds = predicted_boundaries(analysis, positive, frequency_range=(freqs[0], freqs[-1]))
+    return [BoundaryCurve(b.label, *b.outline()) for b in bounds]
+
+
 def run(args: argparse.Namespace) -> int:
     """Parse and check every input, then compute, write and report."""
     from gyrocompass import InputError
@@ -205,8 +223,13 @@ def run(args: argparse.Namespace) -> int:
     if not args.no_plots:
         from gyrocompass import plots
 
-        files["plot"] = plots.plot_stability_chart(chart, out / PLOT_NAME, title=scenario.name)
+        curves = _predicted(scenario, args.axis, freqs, amps)
+        files["plot"] = plots.plot_stability_chart(
+            chart, out / PLOT_NAME, title=scenario.name, predicted=curves
+        )
     summary = chart.summary()
+    if not args.no_plots:
+        summary["predicted_boundaries"] = [c.label for c in curves]
     summary["files"] = {k: str(v) for k, v in files.items()}
     if args.json:
         _common.print_json(summary)

@@ -381,3 +381,13 @@ def test_docs_mention_every_key() -> None:
     keys |= {"preset", "height", "density", "duration", "acceleration", "speed", "kind"}
     missing = sorted(k for k in keys if f"`{k}`" not in text)
     assert not missing, f"undocumented keys: {missing}"
+
+
+def test_inner_gimbal_is_read_like_every_vector() -> None:
+    # [parts].inner_gimbal goes through the loader's one reader of 3-vectors: units
+    # converted, and a wrong length is one line that names the key.
+    base = PAPER.read_text()
+    good = parse_scenario(base + '\n[parts]\ninner_gimbal = ["1 g*cm^2", "2 g*cm^2", "0 kg*m^2"]\n')
+    assert good.instrument.parts.inner_gimbal == pytest.approx((1e-7, 2e-7, 0.0))
+    with pytest.raises(ScenarioError, match=r"parts.inner_gimbal.*expected a list of 3 moments"):
+        parse_scenario(base + '\n[parts]\ninner_gimbal = ["1 g*cm^2"]\n')

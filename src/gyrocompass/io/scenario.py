@@ -342,18 +342,14 @@ def _parts(t: _Table | None) -> NeglectedParts:
     if t is None:
         return NeglectedParts()
     pendulum = t.boolean("pendulum_inertia", False)
-    gimbal = t.raw("inner_gimbal", None)
-    moments = (0.0, 0.0, 0.0)
-    if gimbal is not None:
-        key = t.key("inner_gimbal")
-        if not isinstance(gimbal, list) or len(gimbal) != 3:
-            raise ScenarioError(
-                "expected a list of 3 moments of inertia [x1, y1, z1], "
-                f"e.g. ['1e-5 kg*m^2', '1e-5 kg*m^2', '1e-5 kg*m^2']; got {gimbal!r}",
-                key=key,
-            )
-        x, y, z = (parse_quantity(v, "inertia", key=f"{key}[{i}]") for i, v in enumerate(gimbal))
-        moments = (x, y, z)
+    x, y, z = _vector(
+        t,
+        "inner_gimbal",
+        "inertia",
+        "moments of inertia [x1, y1, z1]",
+        "['1e-5 kg*m^2', '1e-5 kg*m^2', '1e-5 kg*m^2']",
+    )
+    moments = (x, y, z)
     values = {
         "outer_gimbal": t.quantity("outer_gimbal", "inertia", 0.0),
         "outer_friction": t.quantity("outer_friction", "torque", 0.0),

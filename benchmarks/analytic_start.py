@@ -50,9 +50,8 @@ DERIVED = (
     "from gyrocompass.cli.main import main\n"
     "raise SystemExit(main(sys.argv[1:]))\n"
 )
-GENERATED = (
-    "import sys\nfrom gyrocompass.cli.main import main\nraise SystemExit(main(sys.argv[1:]))\n"
-)
+# The installed script's entry point (its start-up settings included).
+GENERATED = "from gyrocompass.cli.console import main\nraise SystemExit(main())\n"
 
 
 def _run(

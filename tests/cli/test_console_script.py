@@ -103,3 +103,34 @@ def test_the_installed_script_starts_with_the_entry_module() -> None:
         text = script.read_text()
         ours = [ln for ln in text.splitlines() if "gyrocompass" in ln and "import" in ln]
         assert ours == ["from gyrocompass.cli.console import main"]
+
+
+def _blas_threads(env: dict[str, str]) -> list[int]:
+    """The thread counts of the BLAS libraries NumPy and SciPy load, in a process that
+    starts as the installed script does."""
+    code = (
+        "import gyrocompass.cli.console, json\n"
+        "import numpy, scipy.linalg\n"
+        "from threadpoolctl import threadpool_info\n"
+        "print(json.dumps([i['num_threads'] for i in threadpool_info() "
+        "if i['user_api'] == 'blas']))\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True,
+        timeout=60,
+    )  # fmt: skip
+    counts: list[int] = json.loads(done.stdout)
+    return counts
+
+
+def test_console_runs_blas_on_one_thread_unless_told_otherwise() -> None:
+    # The entry module sets the BLAS thread count before NumPy loads its BLAS: one thread,
+    # unless the environment asks for another number, which is kept.
+    env = {
+        k: v
+        for k, v in os.environ.items()
+        if k not in {"OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "OMP_NUM_THREADS"}
+    }
+    assert set(_blas_threads(env)) == {1}
+    # (OpenBLAS takes no more threads than there are cores.)
+    assert set(_blas_threads({**env, "OPENBLAS_NUM_THREADS": "2"})) == {min(2, os.cpu_count() or 1)}

@@ -7,13 +7,27 @@ middle of that import and print a traceback.  This module is the first of the co
 line the script imports; it installs at once a handler that ends the process with exit
 status 130 and one line, and :func:`gyrocompass.cli.main.main` puts Python's handler
 back as its first step, from where it catches the interruption itself.
+
+It also runs the linear algebra on one BLAS thread, unless the environment says
+otherwise.  Every matrix the commands factorise is small (a few hundred rows at most):
+BLAS threads cannot speed it up, and between calls they spin, taking a core from the
+commands' own threads (on two cores, 0.4 s of CPU from ``approximate`` and 0.5-1.2 s
+from ``paper``; ``benchmarks/analytic_start.py``).  It has to be set before NumPy loads
+its BLAS, so here, before anything else is imported.
 """
 
 from __future__ import annotations
 
+import os
 import signal
 import sys
 from types import FrameType
+
+#: The BLAS libraries' thread-count variables (OpenBLAS, which NumPy's and SciPy's wheels
+#: carry, and MKL), each set to 1 where the environment leaves it unset.
+BLAS_THREADS = ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+for _name in BLAS_THREADS:
+    os.environ.setdefault(_name, "1")
 
 
 def interrupted_at_start(signum: int, frame: FrameType | None) -> None:

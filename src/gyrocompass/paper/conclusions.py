@@ -19,6 +19,8 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, replace
 from typing import Any, Literal
 
+from threadpoolctl import threadpool_limits
+
 from gyrocompass.analysis import approximation as ap
 from gyrocompass.analysis import averaging as av
 from gyrocompass.analysis.drift import exact_drift
@@ -510,7 +512,11 @@ def conclusions(rep: Reproduction, *, exact: bool = True) -> tuple[Claim, ...]:
     """
     sc = rep.scenario
     workers = min(len(STABILITY_AXES) + 1, os.cpu_count() or 1)
-    with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="claims") as pool:
+    # The matrices are small: BLAS threads would only spin beside the claims' own.
+    with (
+        threadpool_limits(limits=1, user_api="blas"),
+        ThreadPoolExecutor(max_workers=workers, thread_name_prefix="claims") as pool,
+    ):
         # The Floquet checks, most of the time, go first and run beside the others.
         stability = _stability_checks(sc, exact, pool)
         claims = (

@@ -134,3 +134,26 @@ def test_console_runs_blas_on_one_thread_unless_told_otherwise() -> None:
     assert set(_blas_threads(env)) == {1}
     # (OpenBLAS takes no more threads than there are cores.)
     assert set(_blas_threads({**env, "OPENBLAS_NUM_THREADS": "2"})) == {min(2, os.cpu_count() or 1)}
+
+
+def test_console_leaves_the_run_s_objects_to_the_exit(tmp_path: Path) -> None:
+    # After a command returns, whatever its exit status, the entry point freezes the
+    # objects the run made, so that the interpreter's teardown does not walk them.
+    code = (
+        "import gc, sys\n"
+        "from gyrocompass.cli import console\n"
+        "sys.argv = ['gyrocompass', *sys.argv[1:]]\n"
+        "code = console.main()\n"
+        "print(code, gc.get_freeze_count() > 10000)\n"
+    )
+    env = {**os.environ, "PYTHONWARNINGS": "error"}
+    done = subprocess.run(
+        [sys.executable, "-c", code, "approximate", PAPER, "--json"],
+        capture_output=True, text=True, env=env, check=True, timeout=120,
+    )  # fmt: skip
+    assert done.stdout.splitlines()[-1] == "0 True"
+    bad = subprocess.run(
+        [sys.executable, "-c", code, "approximate", str(tmp_path / "none.toml")],
+        capture_output=True, text=True, env=env, check=True, timeout=120,
+    )  # fmt: skip
+    assert bad.stdout.splitlines()[-1] == "2 True"

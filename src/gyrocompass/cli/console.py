@@ -18,6 +18,7 @@ its BLAS, so here, before anything else is imported.
 
 from __future__ import annotations
 
+import gc
 import os
 import signal
 import sys
@@ -49,4 +50,11 @@ def main() -> int:
     """Run the command line (:func:`gyrocompass.cli.main.main`) on ``sys.argv``."""
     from gyrocompass.cli.main import main as run
 
-    return run()
+    code = run()
+    # The command is done and has closed its files.  The interpreter's teardown would
+    # now have the garbage collector walk every object the run made (some 170 000 after
+    # `paper`: SymPy, matplotlib, the analyses' caches), 0.3 s, to free memory the
+    # process returns at exit anyway.  Frozen, they are skipped; the exit handlers and
+    # the modules' teardown still run.
+    gc.freeze()
+    return code

@@ -3,8 +3,10 @@ directories checked, locked and cleaned, write failures that keep the rest."""
 
 from __future__ import annotations
 
+import contextlib
 import errno
 import json
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -275,9 +277,14 @@ def test_a_report_is_written_whole_or_not_at_all(
         (directory / "report.md").write_text("half of a new report")
         raise failure(errno.ENOSPC, "No space left on device") if failure is OSError else failure
 
-    monkeypatch.setattr(paper_pkg, "reproduce_paper", _Rows)
-    monkeypatch.setattr(paper_pkg, "conclusions", lambda rep: [])
-    monkeypatch.setattr(paper_pkg, "draw_figures", lambda rep, directory: {})
+    @contextlib.contextmanager
+    def no_claims(scenario: Any) -> Iterator[Callable[[Any], list[Any]]]:
+        yield lambda rep: []
+
+    monkeypatch.setattr(paper_pkg, "reproduce_paper", lambda scenario: _Rows())
+    monkeypatch.setattr(paper_pkg, "started_conclusions", no_claims)
+    monkeypatch.setattr(paper_pkg, "draw_approximation_figures", lambda sc, directory: {})
+    monkeypatch.setattr(paper_pkg, "draw_drift_figure", lambda rep, directory: {})
     monkeypatch.setattr(paper_pkg, "write_report", half_written)
     code = main(["paper", "--report", str(tmp_path), "--json"])
     out, err = capsys.readouterr()

@@ -3,9 +3,11 @@ term by term and A1...B3 at beta0 != 0."""
 
 from __future__ import annotations
 
+import json
 import math
 from dataclasses import replace
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -13,9 +15,11 @@ import pytest
 from gyrocompass.analysis import modes
 from gyrocompass.analysis._linearise import Conditions
 from gyrocompass.analysis.equilibrium import equilibrium
+from gyrocompass.cli.main import main
+from gyrocompass.cli.paper import REPORT_FILES
 from gyrocompass.equations import _generated as gen
 from gyrocompass.io import to_json
-from gyrocompass.paper import conclusions, reproduce_paper
+from gyrocompass.paper import conclusions, reproduce_paper, started_conclusions
 from gyrocompass.paper.conclusions import NOTICEABLE, Claim
 from gyrocompass.paper.example import paper_scenario
 from gyrocompass.paper.reproduce import Reproduction
@@ -143,3 +147,32 @@ def test_docs_table_of_claims_matches_the_verdicts(claims: dict[str, Claim]) -> 
     rows = [line.split("|") for line in section.splitlines() if line.startswith("| ")]
     verdicts = [cells[3].strip() for cells in rows[1:]]  # the header row first
     assert verdicts == [c.verdict for c in claims.values()]
+
+
+def test_started_conclusions_are_those_of_the_reproduction_given() -> None:
+    # The analyses start on one scenario; the claims are made from the reproduction of
+    # that scenario only.
+    sc = paper_scenario()
+    other = SimpleNamespace(scenario=replace(sc, name="another"))
+    with (
+        pytest.raises(ValueError, match="the reproduction is of the scenario 'another'"),
+        started_conclusions(sc, exact=False) as claims_of,
+    ):
+        claims_of(other)  # type: ignore[arg-type]
+
+
+@pytest.mark.slow
+def test_paper_command_reports_the_claims_of_the_api(
+    tmp_path: Path, claims: dict[str, Claim], capsys: pytest.CaptureFixture[str]
+) -> None:
+    # The command overlaps the reproduction, the claims' checks and the figures in
+    # threads; what it prints and writes is what the API computes one step at a time.
+    assert main(["paper", "--json", "--report", str(tmp_path)]) == 0
+    printed = json.loads(capsys.readouterr().out)
+    assert printed["claims"] == json.loads(to_json([c.to_dict() for c in claims.values()]))
+    names = sorted(p.name for p in tmp_path.iterdir() if not p.name.startswith("."))
+    assert names == sorted(REPORT_FILES)
+    report = (tmp_path / "report.md").read_text(encoding="utf-8")
+    for name in REPORT_FILES[1:]:
+        assert f"]({name})" in report
+        assert (tmp_path / name).read_bytes().startswith(b"\x89PNG")

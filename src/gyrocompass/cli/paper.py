@@ -73,21 +73,35 @@ def _claims(claims: list[dict[str, object]]) -> str:
     return "\n".join(lines)
 
 
-def _claims_and_figures(rep: Any, staging: Path | None) -> tuple[Any, Any]:
-    """The claims, computed while a thread draws the figures into ``staging`` (when a
-    report is asked for): ``(claims, drawn)`` with ``drawn`` the drawing's future.  An
-    interruption waits for the drawing (a second or so) before it goes on, so that no
-    thread writes into a staging directory being removed."""
-    from gyrocompass.paper import conclusions, draw_figures
+def _reproduction_and_claims(staging: Path | None) -> tuple[Any, Any, list[Any]]:
+    """The reproduction and the claims, computed while threads draw the figures into
+    ``staging`` (when a report is asked for) and run the claims' Floquet checks:
+    ``(reproduction, claims, drawn)`` with ``drawn`` the drawings' futures, in the
+    report's order.  An interruption waits for the drawings (a second or so) before it
+    goes on, so that no thread writes into a staging directory being removed."""
+    from gyrocompass.paper import (
+        draw_approximation_figures,
+        draw_drift_figure,
+        paper_scenario,
+        reproduce_paper,
+        started_conclusions,
+    )
 
-    if staging is None:
-        return conclusions(rep), None
+    sc = paper_scenario()
+    drawn: list[Any] = []
     with ThreadPoolExecutor(max_workers=1, thread_name_prefix="figures") as pool:
-        drawn = pool.submit(draw_figures, rep, staging)
         try:
-            return conclusions(rep), drawn
+            # The figures of the approximations and the Floquet checks need the scenario
+            # alone: they start before the reproduction and run beside it.
+            if staging is not None:
+                drawn.append(pool.submit(draw_approximation_figures, sc, staging))
+            with started_conclusions(sc) as claims_of:
+                rep = reproduce_paper(sc)
+                if staging is not None:
+                    drawn.append(pool.submit(draw_drift_figure, rep, staging))
+                return rep, claims_of(rep), drawn
         finally:
-            wait([drawn])
+            wait(drawn)
 
 
 def _report(rep: Any, claims: Any, drawn: Any, staging: Path, directory: Path) -> list[Path]:
@@ -99,7 +113,8 @@ def _report(rep: Any, claims: Any, drawn: Any, staging: Path, directory: Path) -
     from gyrocompass.paper import write_report
 
     try:
-        files = write_report(rep, staging, claims, figures=drawn.result())
+        figures = {caption: name for done in drawn for caption, name in done.result().items()}
+        files = write_report(rep, staging, claims, figures=figures)
         written = []
         # Moving is quick: a signal now waits until every file is in place.
         with signals_deferred(STOP_SIGNALS, "moving the report into place") as seen:
@@ -132,7 +147,6 @@ def _write(rep: Any, claims: Any, drawn: Any, staging: Path, directory: Path) ->
 def run(args: argparse.Namespace) -> int:
     from gyrocompass.cli import _common
     from gyrocompass.io.export import to_json
-    from gyrocompass.paper import reproduce_paper
 
     lock = None
     if args.report:
@@ -142,10 +156,9 @@ def run(args: argparse.Namespace) -> int:
     staging = None
     try:
         with _common.signals_interrupt(_common.STOP_SIGNALS, abort=True):
-            rep = reproduce_paper()
             if lock is not None:
                 staging = Path(tempfile.mkdtemp(prefix=".report-", dir=args.report))
-            claims, drawn = _claims_and_figures(rep, staging)
+            rep, claims, drawn = _reproduction_and_claims(staging)
             if staging is not None:
                 code = _write(rep, claims, drawn, staging, Path(args.report))
     except (KeyboardInterrupt, _common.Aborted) as exc:

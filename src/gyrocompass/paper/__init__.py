@@ -1,8 +1,14 @@
 """The paper's numerical example: inputs, the row-by-row reproduction, the report."""
 
-from gyrocompass.paper.conclusions import Claim, Evidence, conclusions
+from gyrocompass.paper.conclusions import Claim, Evidence, conclusions, started_conclusions
 from gyrocompass.paper.example import paper_scenario
-from gyrocompass.paper.report import ReportFiles, draw_figures, write_report
+from gyrocompass.paper.report import (
+    ReportFiles,
+    draw_approximation_figures,
+    draw_drift_figure,
+    draw_figures,
+    write_report,
+)
 from gyrocompass.paper.reproduce import Reproduction, reproduce_paper
 from gyrocompass.paper.table import Row
 
@@ -13,8 +19,11 @@ __all__ = [
     "Reproduction",
     "Row",
     "conclusions",
+    "draw_approximation_figures",
+    "draw_drift_figure",
     "draw_figures",
     "paper_scenario",
     "reproduce_paper",
+    "started_conclusions",
     "write_report",
 ]

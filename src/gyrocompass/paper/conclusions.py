@@ -14,8 +14,9 @@ from __future__ import annotations
 
 import math
 import os
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ThreadPoolExecutor
+from contextlib import contextmanager
 from dataclasses import dataclass, replace
 from typing import Any, Literal
 
@@ -498,6 +499,59 @@ def _boundaries_in_paper(sc: Scenario) -> Claim:
     )
 
 
+@contextmanager
+def started_conclusions(
+    scenario: Scenario, *, exact: bool = True
+) -> Iterator[Callable[[Reproduction], tuple[Claim, ...]]]:
+    """Start the claims' long analyses on ``scenario`` in threads, and yield the function
+    that makes every claim from the reproduction of that same scenario.
+
+    The stability claim's Floquet checks (most of the claims' time) need the scenario
+    alone, so they can run while :func:`~gyrocompass.paper.reproduce_paper` does::
+
+        with started_conclusions(scenario) as claims_of:
+            rep = reproduce_paper(scenario)
+            claims = claims_of(rep)
+
+    :func:`conclusions` is this in one step.  Leaving the block waits for the analyses.
+
+    Raises
+    ------
+    ValueError
+        If the reproduction given is of another scenario.
+    """
+    workers = min(len(STABILITY_AXES) + 1, os.cpu_count() or 1)
+    # The matrices are small: BLAS threads would only spin beside the claims' own.
+    with (
+        threadpool_limits(limits=1, user_api="blas"),
+        ThreadPoolExecutor(max_workers=workers, thread_name_prefix="claims") as pool,
+    ):
+        stability = _stability_checks(scenario, exact, pool)
+
+        def claims_of(rep: Reproduction) -> tuple[Claim, ...]:
+            if rep.scenario != scenario:
+                raise ValueError(
+                    f"the reproduction is of the scenario {rep.scenario.name!r}, not of the "
+                    f"one whose analyses were started ({scenario.name!r} with other values)"
+                )
+            sc = scenario
+            return (
+                _north(sc),
+                _any_turn(sc),
+                _no_deviation(sc, rep),
+                _small_rates(rep),
+                _outer_exceeds(rep),
+                _magnus_plus_base(sc, rep),
+                _constant_part(sc, rep),
+                _combination_frequencies(sc),
+                _inner_frame(sc, rep),
+                stability(),
+                _boundaries_in_paper(sc),
+            )
+
+        yield claims_of
+
+
 def conclusions(rep: Reproduction, *, exact: bool = True) -> tuple[Claim, ...]:
     """Every claim of the paper's text, with evidence and verdict.
 
@@ -510,26 +564,5 @@ def conclusions(rep: Reproduction, *, exact: bool = True) -> tuple[Claim, ...]:
         (:func:`gyrocompass.analysis.stability.floquet`) at the centre of each principal
         nutation tongue; without it that claim rests on the averaging alone and says so.
     """
-    sc = rep.scenario
-    workers = min(len(STABILITY_AXES) + 1, os.cpu_count() or 1)
-    # The matrices are small: BLAS threads would only spin beside the claims' own.
-    with (
-        threadpool_limits(limits=1, user_api="blas"),
-        ThreadPoolExecutor(max_workers=workers, thread_name_prefix="claims") as pool,
-    ):
-        # The Floquet checks, most of the time, go first and run beside the others.
-        stability = _stability_checks(sc, exact, pool)
-        claims = (
-            _north(sc),
-            _any_turn(sc),
-            _no_deviation(sc, rep),
-            _small_rates(rep),
-            _outer_exceeds(rep),
-            _magnus_plus_base(sc, rep),
-            _constant_part(sc, rep),
-            _combination_frequencies(sc),
-            _inner_frame(sc, rep),
-            stability(),
-            _boundaries_in_paper(sc),
-        )
-    return claims
+    with started_conclusions(rep.scenario, exact=exact) as claims_of:
+        return claims_of(rep)

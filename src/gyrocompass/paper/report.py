@@ -105,9 +105,8 @@ class ReportFiles:
 FIGURE_RATE = 1.0
 
 
-def _approximation_figure(rep: Reproduction, path: Path, beta0: float) -> str:
+def _approximation_figure(base: Scenario, path: Path, beta0: float) -> str:
     """First and second approximations against an exact run with α̇0 = FIGURE_RATE."""
-    base = rep.scenario
     sc = Scenario(
         base.instrument,
         base.base,
@@ -167,22 +166,42 @@ def _drift_figure(rep: Reproduction, path: Path) -> str:
     return path.name
 
 
-def draw_figures(rep: Reproduction, directory: Path) -> dict[str, str]:
-    """Draw the report's figures into ``directory``; returns caption -> file name.
+def draw_approximation_figures(scenario: Scenario, directory: Path) -> dict[str, str]:
+    """Draw the figures of the approximations against the exact solution into
+    ``directory``; returns caption -> file name.
 
-    It needs nothing of the claims: it can run in a thread while
-    :func:`~gyrocompass.paper.conclusions` runs in another (heyoka releases the
-    interpreter while it integrates, so the claims' Floquet runs go on meanwhile)."""
+    They need the scenario alone, not its reproduction: they can be drawn in a thread
+    while :func:`~gyrocompass.paper.reproduce_paper` and the claims run (heyoka releases
+    the interpreter while it integrates)."""
     directory.mkdir(parents=True, exist_ok=True)
     return {
         "The first and second approximations against the exact α(t), β(t) at the paper's "
         "α0 = β0 = 0 (the second-order terms vanish with sin β0: both errors are third "
-        "order)": _approximation_figure(rep, directory / "approximations.png", 0.0),
+        "order)": _approximation_figure(scenario, directory / "approximations.png", 0.0),
         "The same with β0 = 0.3 rad, where the second approximation removes the "
         "second-order error": _approximation_figure(
-            rep, directory / "approximations_tilted.png", 0.3
+            scenario, directory / "approximations_tilted.png", 0.3
         ),
-        "Measured against predicted mean drift rates": _drift_figure(rep, directory / "drift.png"),
+    }
+
+
+def draw_drift_figure(rep: Reproduction, directory: Path) -> dict[str, str]:
+    """Draw the figure of the measured against the predicted drift rates (the
+    reproduction's rows and exact runs) into ``directory``; returns caption -> file
+    name."""
+    directory.mkdir(parents=True, exist_ok=True)
+    return {
+        "Measured against predicted mean drift rates": _drift_figure(rep, directory / "drift.png")
+    }
+
+
+def draw_figures(rep: Reproduction, directory: Path) -> dict[str, str]:
+    """Draw every figure of the report into ``directory``
+    (:func:`draw_approximation_figures`, then :func:`draw_drift_figure`); returns
+    caption -> file name, in the report's order."""
+    return {
+        **draw_approximation_figures(rep.scenario, directory),
+        **draw_drift_figure(rep, directory),
     }
 
 

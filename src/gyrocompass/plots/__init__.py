@@ -1,18 +1,65 @@
-"""Figures (matplotlib, Agg canvas, PNG). Plots only draw results; they compute no physics."""
+"""Figures (matplotlib, Agg canvas, PNG). Plots only draw results; they compute no physics.
 
-from gyrocompass.plots.comparison import Curve, DriftCase, plot_approximations, plot_drifts
-from gyrocompass.plots.stability import BoundaryCurve, plot_stability_chart, stability_figure
-from gyrocompass.plots.trajectory import (
-    SAMPLES_PER_PERIOD,
-    AngleScale,
-    ZoomWindow,
-    angle_scale,
-    nutation_period,
-    plot_trajectory,
-    save_png,
-    trajectory_figure,
-    zoom_window,
-)
+The names are imported on first use, so that a command that draws one kind of figure
+loads that module alone (a trajectory's figure loads no analysis, the stability chart's
+does).
+"""
+
+from __future__ import annotations
+
+from importlib import import_module
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from gyrocompass.plots.comparison import Curve, DriftCase, plot_approximations, plot_drifts
+    from gyrocompass.plots.stability import (
+        BoundaryCurve,
+        plot_stability_chart,
+        stability_figure,
+    )
+    from gyrocompass.plots.trajectory import (
+        SAMPLES_PER_PERIOD,
+        AngleScale,
+        ZoomWindow,
+        angle_scale,
+        nutation_period,
+        plot_trajectory,
+        save_png,
+        trajectory_figure,
+        zoom_window,
+    )
+
+_LAZY = {
+    "Curve": "gyrocompass.plots.comparison",
+    "DriftCase": "gyrocompass.plots.comparison",
+    "plot_approximations": "gyrocompass.plots.comparison",
+    "plot_drifts": "gyrocompass.plots.comparison",
+    "BoundaryCurve": "gyrocompass.plots.stability",
+    "plot_stability_chart": "gyrocompass.plots.stability",
+    "stability_figure": "gyrocompass.plots.stability",
+    "SAMPLES_PER_PERIOD": "gyrocompass.plots.trajectory",
+    "AngleScale": "gyrocompass.plots.trajectory",
+    "ZoomWindow": "gyrocompass.plots.trajectory",
+    "angle_scale": "gyrocompass.plots.trajectory",
+    "nutation_period": "gyrocompass.plots.trajectory",
+    "plot_trajectory": "gyrocompass.plots.trajectory",
+    "save_png": "gyrocompass.plots.trajectory",
+    "trajectory_figure": "gyrocompass.plots.trajectory",
+    "zoom_window": "gyrocompass.plots.trajectory",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        value = getattr(import_module(_LAZY[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'gyrocompass.plots' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *_LAZY])
+
 
 __all__ = [
     "SAMPLES_PER_PERIOD",

@@ -65,3 +65,28 @@ def test_bad_rolling_options_are_one_line(
     err = capsys.readouterr().err.strip()
     assert message in err
     assert len(err.splitlines()) == 1 or "usage" in err
+
+
+def test_rolling_measure_simulates_each_point(capsys: pytest.CaptureFixture[str]) -> None:
+    # --measure adds a simulation of each point: 8 h of rolling from the settle point,
+    # the mean azimuth over the last hour.  It is a second, independent route to the
+    # error (an integration of the equations against the harmonic balance's periodic
+    # motion): they agree within 0.5 % (the mean over a window that still holds some of
+    # the swing the rolling starts; tests/analysis/test_rolling.py bounds the same).
+    argv = ["errors", str(SMALL), "--latitudes", "70", "--speeds", "0", "--courses", "45"]
+    argv += ["--rolling", "--roll", "1 deg", "--periods", "15", "--latitude", "70 deg"]
+    argv += ["--acceleration", "0.044 m/s^2", "--measure"]
+    assert main([*argv, "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    (row,) = out["rolling_error"]
+    (measured,) = out["rolling_error_measured"]
+    assert (measured["period_s"], measured["course_deg"]) == (15.0, 45.0)
+    assert measured["duration_s"] == 8 * 3600.0 and measured["window_s"] == 3600.0
+    assert measured["model"].startswith("exact")  # the 10 rad/s nutation: auto's choice
+    assert measured["settle_point_deg"] == pytest.approx(row["settle_point_deg"], rel=1e-12)
+    assert measured["error_deg"] == pytest.approx(row["error_deg"], rel=5e-3)
+    # The table prints the measured column beside the others.
+    assert main(argv) == 0
+    lines = capsys.readouterr().out.splitlines()
+    header = next(i for i, line in enumerate(lines) if "measured" in line)
+    assert lines[header + 1].split()[-1] == f"{measured['error_deg']:.4f}"

@@ -71,8 +71,18 @@ def test_too_many_samples_are_refused_before_anything(
             'amplitude = "1e30 m/s^2"\nperiod = "1 s"',
             "base.harmonics[0].amplitude",
         ),
+        (
+            "coriolis = false",
+            'coriolis = false\n[damping]\ninner_viscous = "1e30 N*m*s/rad"',
+            "damping.inner_viscous",
+        ),
+        (
+            "coriolis = false",
+            'coriolis = false\n[damping]\nballistic = "1e-4 N*m/rad"\nballistic_lag = "1e-12 s"',
+            "damping.ballistic_lag",
+        ),
     ],
-    ids=["spin", "offset", "amplitude"],
+    ids=["spin", "offset", "amplitude", "viscous", "fluid-lag"],
 )
 def test_absurd_values_are_refused_naming_the_key(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], old: str, new: str, key: str

@@ -4,12 +4,16 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from pathlib import Path
 
 import pytest
 
-from gyrocompass.model import Harmonic, Scenario
+from gyrocompass.io import load_scenario
+from gyrocompass.model import Damping, Harmonic, Scenario
 from gyrocompass.solvers import simulate
 from gyrocompass.solvers.estimate import compile_seconds, estimate_run, rates
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
 def test_sample_count_is_that_of_the_run(paper_scenario: Scenario) -> None:
@@ -89,3 +93,48 @@ def test_compilation_estimate_grows_with_the_harmonics(paper_scenario: Scenario)
     assert compile_seconds(many, "taylor") > 3600  # measured: 38 s for 100
     assert compile_seconds(many, "dop853") == 0.0
     assert compile_seconds(paper_scenario, "taylor") < 2.0
+
+
+def _damped(sc: Scenario, **laws: float) -> Scenario:
+    return replace(sc, instrument=replace(sc.instrument, damping=Damping(**laws)))
+
+
+@pytest.mark.parametrize(
+    ("laws", "key"),
+    [
+        ({"inner_viscous": 1e30}, "damping.inner_viscous"),
+        ({"azimuth": 1e30}, "damping.azimuth"),
+        ({"tilt": 1e30}, "damping.tilt"),
+        ({"ballistic": 1e30, "ballistic_lag": 10.0}, "damping.ballistic"),
+        ({"ballistic": 1e-4, "ballistic_lag": 1e-12}, "damping.ballistic_lag"),
+    ],
+    ids=["inner_viscous", "azimuth", "tilt", "ballistic", "ballistic_lag"],
+)
+def test_absurd_damping_gives_absurd_estimates(
+    paper_scenario: Scenario, laws: dict[str, float], key: str
+) -> None:
+    """The damping's own rates: a viscous law's decay c/J_e, a torque per angle's
+    pendulum sqrt(k/J_e), the liquid's relaxation 1/tau.  Absurd values make a 10 s run
+    take over ten days and blame their key (before, the integrator failed at t = 0, or
+    the nutation was blamed)."""
+    est = estimate_run(_damped(paper_scenario, **laws), duration=10.0)
+    assert est.fastest.key == key
+    assert est.integration_seconds > 864_000
+
+
+def test_the_examples_dampers_leave_the_nutation_fastest() -> None:
+    # The example instruments' dampers are slow beside their nutation: it still sets
+    # the steps, at the fast root of J_e w^2 - H w - m l g = 0 within 1e-4 (damping in
+    # tilt adds c_t = 0.0125 m l g to the stiffness, which moves the root by that times
+    # m l g J_e / H^2 relative: 1e-7 and 4e-5 for the two examples).
+    for name in ("certify.toml", "certify-small.toml"):
+        sc = load_scenario(EXAMPLES / name)
+        assert sc.instrument.damping.active and sc.base.acceleration == (0.0, 0.0, 0.0)
+        fastest = max(rates(sc), key=lambda r: r.rate)
+        inst = sc.instrument
+        half = inst.angular_momentum / (2.0 * inst.equatorial_inertia)
+        root = half + math.sqrt(
+            half**2 + inst.pendulosity * sc.earth.gravity / inst.equatorial_inertia
+        )
+        assert fastest.key == "rotor.spin"
+        assert fastest.rate == pytest.approx(root, rel=1e-4)

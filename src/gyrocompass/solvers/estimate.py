@@ -75,16 +75,22 @@ class RunEstimate:
 
 
 def rates(scenario: Scenario) -> list[RateSource]:
-    """The rates of motion that set the integrator's steps, each with its key.
+    r"""The rates of motion that set the integrator's steps, each with its key.
 
     The free motion of a pendulous gyroscope has the two frequencies of
-    :math:`J_e\\omega^2 - H\\omega - m l g' = 0` (``g'`` = gravity plus the base's
-    accelerations); the fast one, :math:`H/2J_e + \\sqrt{(H/2J_e)^2 + m l g'/J_e}`, is
-    the nutation (set by the spin) or the pendulum (set by the offset, gravity or an
-    acceleration), whichever term dominates.  The base's harmonics and the initial rates
-    add theirs.
+    :math:`J_e\omega^2 - H\omega - k = 0`, with :math:`k` its torques per angle: the
+    pendulum's :math:`m l g'` (``g'`` = gravity plus the base's accelerations), and
+    those of the damping, damping in tilt :math:`c_t` and the liquid ballistic
+    :math:`k_b(1 + |\varepsilon|)`.  The fast one,
+    :math:`H/2J_e + \sqrt{(H/2J_e)^2 + k/J_e}`, is the nutation (set by the spin) or a
+    pendulum (set by the offset, gravity or an acceleration, or by the damping's
+    stiffness), whichever term dominates.  Viscous damping :math:`c` decays at up to
+    :math:`c/J_e` (the inertia about either gimbal axis is at least :math:`J_e`), the
+    ballistic's liquid relaxes at :math:`1/\tau`; the base's harmonics and the initial
+    rates add theirs.
     """
     inst, base, earth = scenario.instrument, scenario.base, scenario.earth
+    damping = inst.damping
     je, h, ml = inst.equatorial_inertia, abs(inst.angular_momentum), abs(inst.pendulosity)
     accel = [("earth.gravity", abs(earth.gravity))]
     accel += [(f"base.acceleration[{i}]", abs(a)) for i, a in enumerate(base.acceleration)]
@@ -93,16 +99,31 @@ def rates(scenario: Scenario) -> list[RateSource]:
     ]
     g_key, g_max = max(accel, key=lambda ka: ka[1])
     g_eff = sum(a for _, a in accel)
+    # The pendulum's rate grows with m l and with g': blame the larger excess.
+    pendulum_key = "pendulum.offset" if g_max <= 10.0 * abs(earth.gravity) + 1.0 else g_key
+    stiffness = [
+        (pendulum_key, ml * g_eff),
+        ("damping.tilt", abs(damping.tilt)),
+        ("damping.ballistic", damping.ballistic * (1.0 + abs(damping.ballistic_offset))),
+    ]
     half_nut = h / (2.0 * je)
-    pend2 = ml * g_eff / je
+    pend2 = sum(k for _, k in stiffness) / je
     fast = half_nut + math.sqrt(half_nut**2 + pend2)
     if half_nut**2 >= pend2:
         nature = RateSource(fast, "rotor.spin", "nutation")
     else:
-        # The pendulum's rate grows with m l and with g': blame the larger excess.
-        key = "pendulum.offset" if g_max <= 10.0 * abs(earth.gravity) + 1.0 else g_key
-        nature = RateSource(fast, key, "pendulum")
+        nature = RateSource(fast, max(stiffness, key=lambda kk: kk[1])[0], "pendulum")
     out = [nature]
+    out += [
+        RateSource(abs(c) / je, f"damping.{name}", "viscous damping")
+        for name, c in (
+            ("azimuth", damping.azimuth),
+            ("outer_viscous", damping.outer_viscous),
+            ("inner_viscous", damping.inner_viscous),
+        )
+    ]
+    if damping.ballistic > 0.0:
+        out.append(RateSource(1.0 / damping.ballistic_lag, "damping.ballistic_lag", "fluid lag"))
     out += [
         RateSource(hm.angular_frequency, f"base.harmonics[{i}].period", "harmonic")
         for i, hm in enumerate(base.harmonics)

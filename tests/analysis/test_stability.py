@@ -33,6 +33,7 @@ from gyrocompass.analysis.stability.chart import (
     chart_grid,
     stability_chart,
 )
+from gyrocompass.analysis.stability.cost import FLOWS, floquet_cost
 from gyrocompass.paper import example
 
 
@@ -327,4 +328,27 @@ def test_principal_tongue_width_is_four_growth_rates() -> None:
     assert abs((high - low) / (4.0 * lam) - 1.0) < 0.02
     assert low == pytest.approx(7296.60274, abs=1e-5) and high == pytest.approx(
         7296.60380, abs=1e-5
+    )
+
+
+def test_floquet_cost_against_the_analysis() -> None:
+    # The estimate counts FLOWS integrations of the period at STEPS_PER_PERIOD steps per
+    # period of the fastest motion; the analysis at the paper's principal nutation
+    # tongue takes its own steps per integration: within a factor 2 of the estimate's
+    # share (the steps per period depend on the tolerance and the motion).
+    sc = example.paper_scenario()
+    ex = Excitation("heave", 5.0, 2.0 * modes(sc).nutation_angular_frequency)
+    cost = floquet_cost(sc, ex)
+    res = floquet(sc, ex)
+    # At 2 w_n the excitation is the fastest motion.
+    assert cost.fastest.what == "harmonic" and cost.period == pytest.approx(ex.period)
+    assert cost.fastest.rate == pytest.approx(ex.angular_frequency)
+    assert 0.5 < (cost.steps / FLOWS) / res.steps < 2.0
+    # The scaled-inertia analysis: the scaled nutation, slower by the inertia scale.
+    ws = modes(sc).slow_angular_frequency
+    slow = floquet_cost(sc, Excitation("heave", 1.0, 2.0 * ws), slow=True)
+    reduced = slow_floquet(sc, Excitation("heave", 1.0, 2.0 * ws))
+    assert slow.fastest.what == "nutation of the scaled instrument"
+    assert slow.fastest.rate == pytest.approx(
+        modes(sc).nutation_angular_frequency / reduced.inertia_scale, rel=1e-3
     )

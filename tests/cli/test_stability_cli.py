@@ -106,3 +106,47 @@ def test_bad_inputs_one_line(
     err = capsys.readouterr().err.strip()
     assert code == 2 and fragment in err and len(err.splitlines()) == 1
     assert not (tmp_path / "x").exists()  # nothing written before the inputs are checked
+
+
+@pytest.mark.parametrize(
+    ("args", "fragment"),
+    [
+        # One period spans 1e33 nutation periods: decades, and the hint to use --slow.
+        (
+            ["--frequency", "1e-30 rad/s", "--amplitude", "1 m/s^2"],
+            "--frequency: the analysis is estimated to take",
+        ),
+        # The pendulum under 1e30 m/s^2 swings at 6e14 rad/s.
+        (
+            ["--frequency", "100 rad/s", "--amplitude", "1e30 m/s^2"],
+            "--amplitude: the analysis is estimated to take",
+        ),
+        # 1e10 points of 9e4 Taylor steps each (this grid once ran out of memory).
+        (
+            ["--frequency", "1..2 rad/s", "--amplitude", "0..1 m/s^2", "--grid", "100000x100000"],
+            "--grid: the analysis is estimated to take",
+        ),
+        # The scaled instrument's nutation still runs 1e30 times over one period.
+        (
+            ["--frequency", "1e-30 rad/s", "--amplitude", "1 m/s^2", "--slow"],
+            "--frequency: the analysis is estimated to take",
+        ),
+    ],
+    ids=["slow-frequency", "amplitude", "grid", "slow-analysis"],
+)
+def test_analyses_out_of_reach_are_refused_before_any_work(
+    args: list[str], fragment: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    code = main(["stability", str(PAPER), "--out", str(tmp_path / "x"), *args])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and len(err.splitlines()) == 1, err
+    assert fragment in err and "more than --max-run-time 24 h" in err
+    assert not (tmp_path / "x").exists()
+
+
+def test_a_failed_analysis_is_one_line(capsys: pytest.CaptureFixture[str]) -> None:
+    # At 1e30 rad/s the excitation's Taylor coefficients overflow at the first step.
+    code = main(["stability", str(PAPER), "--frequency", "1e30 rad/s", "--amplitude", "1 m/s^2"])
+    err = capsys.readouterr().err.strip()
+    assert code == 1 and len(err.splitlines()) == 1
+    assert "the Floquet analysis of heave 1 at nu = 1e+30 rad/s failed: heyoka stopped" in err

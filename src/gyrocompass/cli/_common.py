@@ -3,6 +3,7 @@ directories, progress."""
 
 from __future__ import annotations
 
+import math
 import re
 import signal
 import sys
@@ -43,6 +44,20 @@ def quantity(text: str | None, kind: Kind, option: str) -> float | None:
         return parse_quantity(text, kind, key=option)
     except ScenarioError as exc:
         raise ScenarioError(exc.detail, key=option) from None
+
+
+#: The default --max-run-time of the commands that estimate their cost first, s.
+MAX_RUN_TIME, MAX_RUN_TIME_TEXT = 86_400.0, "24 h"
+
+
+def wall_time(seconds: float) -> str:
+    """A wall-clock duration in the unit a person reads best."""
+    if not math.isfinite(seconds):
+        return "forever"
+    for unit, size in (("years", 3.15576e7), ("days", 86400.0), ("h", 3600.0), ("min", 60.0)):
+        if seconds >= 2 * size:
+            return f"{seconds / size:.3g} {unit}"
+    return f"{seconds:.2g} s"
 
 
 def print_json(data: Mapping[str, Any], stream: TextIO | None = None) -> None:

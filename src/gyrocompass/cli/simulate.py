@@ -19,7 +19,6 @@ EXIT_LOST = 1  # an output could not be written
 
 #: Default limits, checked against the estimate before the run (``--no-limits`` lifts them).
 MAX_SAMPLES = 10_000_000
-MAX_RUN_TIME, MAX_RUN_TIME_TEXT = 86_400.0, "24 h"
 MAX_COMPILE = 300.0
 #: Wall-clock seconds per simulated second above which a motion is too fast to follow.
 SLOW_PER_SECOND = 1000.0
@@ -86,7 +85,7 @@ def register(subparsers: Any) -> None:
     parser.add_argument(
         "--max-run-time",
         metavar="QUANTITY",
-        help=f"refuse a run estimated to take longer (default {MAX_RUN_TIME_TEXT})",
+        help=f"refuse a run estimated to take longer (default {_common.MAX_RUN_TIME_TEXT})",
     )
     parser.add_argument(
         "--no-limits",
@@ -164,16 +163,6 @@ def _check_overrides(settings: Any, overrides: dict[str, Any]) -> Any:
         raise
 
 
-def _duration(seconds: float) -> str:
-    """A wall-clock duration in the unit a person reads best."""
-    if not math.isfinite(seconds):
-        return "forever"
-    for unit, size in (("years", 3.15576e7), ("days", 86400.0), ("h", 3600.0), ("min", 60.0)):
-        if seconds >= 2 * size:
-            return f"{seconds / size:.3g} {unit}"
-    return f"{seconds:.2g} s"
-
-
 def _size(n_bytes: float) -> str:
     for unit, size in (("TB", 1e12), ("GB", 1e9), ("MB", 1e6), ("kB", 1e3)):
         if n_bytes >= size:
@@ -194,7 +183,7 @@ def _check_cost(
         raise _common.InputError(
             f"--max-samples must be a positive integer; got {args.max_samples}"
         )
-    max_time = _common.quantity(args.max_run_time, "time", "--max-run-time") or MAX_RUN_TIME
+    max_time = _common.quantity(args.max_run_time, "time", "--max-run-time") or _common.MAX_RUN_TIME
     limits = not args.no_limits
     source = args.scenario
     sim = scenario.simulation
@@ -215,8 +204,8 @@ def _check_cost(
         n = len(scenario.base.harmonics)
         raise _common.InputError(
             f"{source}: base.harmonics: {n} harmonics would take about "
-            f"{_duration(est.compile_seconds)} to compile for the taylor solver (limit "
-            f"{_duration(MAX_COMPILE)}); use fewer, --solver dop853, or --no-limits"
+            f"{_common.wall_time(est.compile_seconds)} to compile for the taylor solver (limit "
+            f"{_common.wall_time(MAX_COMPILE)}); use fewer, --solver dop853, or --no-limits"
         )
     est = estimate_run(scenario, **overrides)
     total = est.compile_seconds + est.integration_seconds
@@ -235,13 +224,13 @@ def _check_cost(
             key = fastest.key
         where = key if key.startswith("--") else f"{source}: {key}"
         raise _common.InputError(
-            f"{where}: the run is estimated to take {_duration(total)} "
-            f"({detail}), more than --max-run-time {_duration(max_time)}; check the value, "
+            f"{where}: the run is estimated to take {_common.wall_time(total)} "
+            f"({detail}), more than --max-run-time {_common.wall_time(max_time)}; check the value, "
             "shorten the duration, or raise --max-run-time"
         )
     if total > LONG_RUN:
         _common.note(
-            f"gyrocompass simulate: this run will take about {_duration(total)} ({detail}) "
+            f"gyrocompass simulate: this run will take about {_common.wall_time(total)} ({detail}) "
             f"and write {est.n_samples:,} samples (~{_size(est.n_samples * CSV_ROW_BYTES)})"
         )
     return est

@@ -61,6 +61,11 @@ def register(subparsers: Any) -> None:
         help="excitations far below the nutation: scaled-inertia analysis (docs/stability.md)",
     )
     parser.add_argument("--workers", type=int, metavar="N", help="processes (default: all cores)")
+    parser.add_argument(
+        "--max-run-time",
+        metavar="QUANTITY",
+        help=f"refuse an analysis estimated to take longer (default {_common.MAX_RUN_TIME_TEXT})",
+    )
     parser.add_argument("--out", metavar="DIR", help="output directory (default: out/<name>)")
     parser.add_argument("--json", action="store_true", help="print the JSON summary (only it)")
     parser.add_argument("--no-plots", action="store_true", help="do not draw stability.png")
@@ -110,21 +115,75 @@ def _grid(text: str | None) -> tuple[int, int]:
     return n, m
 
 
+def _check_cost(
+    scenario: Any,
+    args: argparse.Namespace,
+    frequencies: tuple[float, ...],
+    amplitude: float,
+    points: int,
+) -> None:
+    """Refuse, before any work, an analysis estimated to take longer than
+    --max-run-time (one line naming what makes it slow): its costliest point (the
+    extreme frequencies at the largest amplitude) times the points over the workers."""
+    import os
+
+    from gyrocompass import InputError
+    from gyrocompass.analysis.stability import Excitation
+    from gyrocompass.analysis.stability.cost import floquet_cost
+
+    limit = _common.quantity(args.max_run_time, "time", "--max-run-time") or _common.MAX_RUN_TIME
+    costs = [
+        floquet_cost(scenario, Excitation(args.axis, amplitude, nu), slow=args.slow)
+        for nu in frequencies
+    ]
+    worst = max(costs, key=lambda c: c.seconds)
+    workers = min(args.workers or os.cpu_count() or 1, points)
+    total = worst.seconds * points / workers
+    if total <= limit:
+        return
+    fast = worst.fastest
+    detail = (
+        f"{fast.what} at {fast.rate:.3g} rad/s over an excitation period of {worst.period:.3g} "
+        f"s, about {worst.steps:.2g} Taylor steps a point"
+    )
+    if worst.seconds <= limit:
+        where, hint = "--grid", "use fewer points or more --workers"
+    elif fast.key.startswith("base.harmonics[0].amplitude"):
+        where, hint = "--amplitude", "check the value"
+    elif fast.key.startswith("base.") or fast.what.startswith("nutation"):
+        where = "--frequency"
+        hint = "check the value" + ("" if args.slow else ", or use --slow far below the nutation")
+    else:
+        where, hint = f"{args.scenario}: {fast.key}", "check the value"
+    raise InputError(
+        f"{where}: the analysis is estimated to take {_common.wall_time(total)} ({detail}), "
+        f"more than --max-run-time {_common.wall_time(limit)}; {hint}, or raise "
+        "--max-run-time"
+    )
+
+
 def _point(scenario: Any, args: argparse.Namespace, nu: float, amp: float) -> int:
-    from gyrocompass.analysis.stability import Excitation, floquet, slow_floquet
+    from gyrocompass.analysis.stability import Excitation, FloquetError, floquet, slow_floquet
 
     extra: dict[str, Any] = {}
-    if args.slow:
-        reduced = slow_floquet(scenario, Excitation(args.axis, amp, nu))
-        res = reduced.scaled
-        extra = {
-            "inertia_scale": reduced.inertia_scale,
-            "extrapolated_exponent_1_s": reduced.largest_exponent,
-            "exponent_error_1_s": reduced.exponent_error,
-            "verdict": reduced.verdict,
-        }
-    else:
-        res = floquet(scenario, Excitation(args.axis, amp, nu))
+    try:
+        if args.slow:
+            reduced = slow_floquet(scenario, Excitation(args.axis, amp, nu))
+            res = reduced.scaled
+            extra = {
+                "inertia_scale": reduced.inertia_scale,
+                "extrapolated_exponent_1_s": reduced.largest_exponent,
+                "exponent_error_1_s": reduced.exponent_error,
+                "verdict": reduced.verdict,
+            }
+        else:
+            res = floquet(scenario, Excitation(args.axis, amp, nu))
+    except FloquetError as exc:
+        _common.note(
+            f"gyrocompass stability: the Floquet analysis of {args.axis} {amp:.6g} at nu = "
+            f"{nu:.6g} rad/s failed: {exc}"
+        )
+        return 1
     data = {
         "axis": args.axis,
         "angular_frequency_rad_s": nu,
@@ -191,11 +250,14 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--workers must be a positive integer; got {args.workers}")
     refine = _common.quantity(args.refine, "angular_rate", "--refine")
     if f_hi is None or a_hi is None:
+        _check_cost(scenario, args, (f_lo,), a_lo, 1)
         return _point(scenario, args, f_lo, a_lo)
 
     n, m = _grid(args.grid)
     freqs = chart_grid(f_lo, f_hi, n, "--frequency")
     amps = chart_grid(a_lo, a_hi, m, "--amplitude")
+    largest = a_hi if abs(a_hi) >= abs(a_lo) else a_lo
+    _check_cost(scenario, args, (f_lo, f_hi), largest, n * m)
     out = Path(args.out) if args.out else _common.output_dir(scenario.name)
     try:
         out.mkdir(parents=True, exist_ok=True)

@@ -86,8 +86,8 @@ def rates(scenario: Scenario) -> list[RateSource]:
     pendulum (set by the offset, gravity or an acceleration, or by the damping's
     stiffness), whichever term dominates.  Viscous damping :math:`c` decays at up to
     :math:`c/J_e` (the inertia about either gimbal axis is at least :math:`J_e`), the
-    ballistic's liquid relaxes at :math:`1/\tau`; the base's harmonics and the initial
-    rates add theirs.
+    ballistic's liquid relaxes at :math:`1/\tau`; the base's harmonics, its deck
+    oscillations and the initial rates add theirs.
     """
     inst, base, earth = scenario.instrument, scenario.base, scenario.earth
     damping = inst.damping
@@ -127,6 +127,10 @@ def rates(scenario: Scenario) -> list[RateSource]:
     out += [
         RateSource(hm.angular_frequency, f"base.harmonics[{i}].period", "harmonic")
         for i, hm in enumerate(base.harmonics)
+    ]
+    out += [
+        RateSource(osc.angular_frequency, f"base.oscillations[{i}].period", "deck oscillation")
+        for i, osc in enumerate(base.oscillations)
     ]
     out += [
         RateSource(abs(scenario.initial.alpha_rate), "initial.alpha_rate", "initial rate"),

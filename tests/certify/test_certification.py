@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from gyrocompass._files import DirectoryLock
 from gyrocompass.analysis.certification import (
     STANDARDS,
     Options,
@@ -308,3 +309,46 @@ def test_rolling_scan_covers_the_range_and_predicts_the_settled_reading() -> Non
     settle = equilibrium(rest).alpha
     classical = classical_rolling_error(rest, motion, math.radians(45.0))
     assert math.degrees(settle + classical - latitude_error) == pytest.approx(err[0], rel=3e-2)
+
+
+def test_certify_checks_the_report_directory_before_the_work(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # A file where the report directory should be: refused in one line before the
+    # suite's minutes of simulation (it was a traceback after them).
+    path = _file(tmp_path, "0.03 mm")
+    taken = tmp_path / "hostname"
+    taken.write_text("a file, not a directory")
+    assert main(["certify", str(path), "--report", str(taken)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("gyrocompass certify: error: --report must be")
+    (tmp_path / "busy" / "report.md").mkdir(parents=True)  # a directory in a file's way
+    assert main(["certify", str(path), "--report", str(tmp_path / "busy")]) == 2
+    assert "must not hold a directory named 'report.md'" in capsys.readouterr().err
+
+
+def test_certify_prints_its_results_when_the_report_cannot_be_written(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import errno
+    from types import SimpleNamespace
+
+    import gyrocompass.analysis.certification as certification
+    import gyrocompass.plots.certification as figures
+
+    done = SimpleNamespace(
+        stopped=None, passed=True, wall_time=1.0, stability=(), clauses=(),
+        to_dict=lambda: {"passed": True},
+    )  # fmt: skip
+
+    def full_disk(cert: object, directory: object) -> None:
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(certification, "certify", lambda *a, **k: done)
+    monkeypatch.setattr(figures, "write_report", full_disk)
+    path = _file(tmp_path, "0.03 mm")
+    code = main(["certify", str(path), "--report", str(tmp_path / "r"), "--json"])
+    out, err = capsys.readouterr()
+    assert code == 1 and json.loads(out) == {"passed": True}
+    assert "the report could not be written into" in err and "No space left on device" in err
+    DirectoryLock(tmp_path / "r").acquire().release()  # the run let its lock go

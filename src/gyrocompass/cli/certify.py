@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import argparse
 import math
+from pathlib import Path
+from typing import Any
 
 from gyrocompass.cli import _common
 
@@ -22,6 +24,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
             "(the averaged model where its rule holds, see --model), and report its "
             "conditions, limit, measured value, margin and verdict.  Exit 0 when no "
             "clause fails, 1 when one fails, 2 on bad input."
+        ),
+        epilog=(
+            "exit status: 0 every clause passes; 1 a clause fails, a computation failed "
+            "or the report could not be written (the results are still printed); 2 bad "
+            "input or usage (one line on stderr names the argument); 130 interrupted "
+            "(what was computed before the stop is written)"
         ),
     )
     parser.add_argument("scenario", metavar="SCENARIO.toml", help="scenario file")
@@ -61,7 +69,7 @@ def _line(c: object) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    from gyrocompass.analysis.certification import Options, certify, standard
+    from gyrocompass.analysis.certification import Options, standard
 
     std = standard(args.standard)  # bad input: one line, before any work
     run_up = _common.quantity(args.run_up_error, "angle", "--run-up-error")
@@ -69,6 +77,21 @@ def run(args: argparse.Namespace) -> int:
     assert run_up is not None
     options = Options(run_up, latitude, args.model)  # validated before any work
     scenario = _common.load(args.scenario)
+    lock = None
+    if args.report:
+        # Checked before the minutes of work, not after them.
+        names = ("report.md", "report.html", *(f"{key}.png" for key in std.limits()))
+        lock = _common.prepare_output(Path(args.report), names, "--report")
+    try:
+        return _certify(args, scenario, std, options)
+    finally:
+        if lock is not None:
+            lock.release()
+
+
+def _certify(args: argparse.Namespace, scenario: Any, std: Any, options: Any) -> int:
+    from gyrocompass.analysis.certification import certify
+
     bars: list[_common.ProgressBar] = []
 
     def progress(key: str) -> _common.ProgressBar:
@@ -80,11 +103,19 @@ def run(args: argparse.Namespace) -> int:
     cert = certify(scenario, std.key, options=options, progress=progress)
     for bar in bars:
         bar.close()
+    code = 0
     if args.report:
         from gyrocompass.plots.certification import write_report
 
-        files = write_report(cert, args.report)
-        _common.note(f"wrote {files.markdown} and {files.html}")
+        try:
+            files = write_report(cert, args.report)
+            _common.note(f"wrote {files.markdown} and {files.html}")
+        except OSError as exc:  # the results are still printed below
+            _common.note(
+                f"gyrocompass certify: the report could not be written into {args.report} "
+                f"({exc.strerror}); the results follow on stdout"
+            )
+            code = 1
     if args.json:
         _common.print_json(cert.to_dict())
     else:
@@ -97,4 +128,4 @@ def run(args: argparse.Namespace) -> int:
     if cert.stopped:
         _common.note(f"gyrocompass certify: {cert.stopped}")
         return 130 if "interrupted" in cert.stopped else 1
-    return 0 if cert.passed else 1
+    return code or (0 if cert.passed else 1)

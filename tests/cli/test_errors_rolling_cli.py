@@ -90,3 +90,19 @@ def test_rolling_measure_simulates_each_point(capsys: pytest.CaptureFixture[str]
     lines = capsys.readouterr().out.splitlines()
     header = next(i for i, line in enumerate(lines) if "measured" in line)
     assert lines[header + 1].split()[-1] == f"{measured['error_deg']:.4f}"
+
+
+@pytest.mark.parametrize(
+    ("option", "where", "message"),
+    [
+        ("--plot", ".", "--plot must name a file, not a directory"),
+        ("--rolling-plot", "missing/rolling.png", "--rolling-plot must be in a directory that"),
+    ],
+)
+def test_figure_files_are_checked_before_the_work(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], option: str, where: str, message: str
+) -> None:
+    argv = [*ARGS, "--rolling", "--roll", "1 deg", "--periods", "6", option, str(tmp_path / where)]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and message in err

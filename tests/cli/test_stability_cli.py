@@ -150,3 +150,30 @@ def test_a_failed_analysis_is_one_line(capsys: pytest.CaptureFixture[str]) -> No
     err = capsys.readouterr().err.strip()
     assert code == 1 and len(err.splitlines()) == 1
     assert "the Floquet analysis of heave 1 at nu = 1e+30 rad/s failed: heyoka stopped" in err
+
+
+def test_the_output_directory_is_checked_before_the_chart(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # A directory where a result file goes: refused before the chart, not a traceback
+    # once it is computed.
+    (tmp_path / "stability.csv").mkdir()
+    args = ["--frequency", "7296..7297 rad/s", "--amplitude", "0..10 m/s^2", "--grid", "3x2"]
+    code = main(["stability", str(PAPER), *args, "--out", str(tmp_path)])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and len(err.splitlines()) == 1
+    assert "--out must not hold a directory named 'stability.csv'" in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["stability.csv"]
+
+
+def test_a_rerun_without_plots_removes_the_old_figure(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    args = ["stability", str(PAPER), "--frequency", "7296..7297 rad/s"]
+    args += ["--amplitude", "0..10 m/s^2", "--grid", "2x2", "--out", str(tmp_path)]
+    assert main(args) == 0
+    assert (tmp_path / "stability.png").is_file()
+    capsys.readouterr()
+    assert main([*args, "--no-plots"]) == 0
+    assert not (tmp_path / "stability.png").exists()
+    assert "removed stability.png of an earlier run" in capsys.readouterr().err

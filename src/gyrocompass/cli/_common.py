@@ -115,6 +115,29 @@ def prepare_output(directory: Path, names: Sequence[str], what: str) -> Director
         raise refuse(f"must be a directory where files can be written ({exc.strerror})") from None
 
 
+def output_file(text: str, option: str) -> Path:
+    """The file ``option`` names, checked before any work: not a directory, in a
+    directory that exists and takes new files (the file is written atomically beside
+    itself once the work is done)."""
+    path = Path(text)
+
+    def refuse(rule: str) -> InputError:
+        return InputError(f"{option} {rule}; got {text!r}")
+
+    if path.is_dir():
+        raise refuse("must name a file, not a directory")
+    parent = path.parent
+    if not parent.is_dir():
+        raise refuse(f"must be in a directory that exists ({str(parent)!r} does not)")
+    try:
+        AtomicFile(parent / ".write-test").discard()
+    except OSError as exc:
+        raise refuse(
+            f"must be in a directory where files can be written ({exc.strerror})"
+        ) from None
+    return path
+
+
 def remove_stale(directory: Path, names: Sequence[str], written: Sequence[str]) -> list[str]:
     """Remove the files of ``names`` that this run did not write (left by an earlier
     run with other options); returns the names removed."""

@@ -73,6 +73,11 @@ def run(args: argparse.Namespace) -> int:
     crs = [math.radians(x) for x in _numbers(args.courses, "--courses")]
     rate = _common.quantity(args.turn_rate, "angular_rate", "--turn-rate")
     rolling = _rolling_options(args) if args.rolling else None
+    # The figures' files are checked before the work, not after it.
+    plot = _common.output_file(args.plot, "--plot") if args.plot else None
+    rolling_plot = (
+        _common.output_file(args.rolling_plot, "--rolling-plot") if args.rolling_plot else None
+    )
     scenario = _common.load(args.scenario)
     table = speed_error_table(scenario, lat, spd, crs)
     out: dict[str, object] = {"scenario": scenario.name, "speed_error": table.rows()}
@@ -85,20 +90,20 @@ def run(args: argparse.Namespace) -> int:
         turn = ballistic_deflection(moving, Leg.turn(math.pi, rate or math.radians(3.0)))
         out["stop"] = stop.to_dict()
         out["turn_180"] = turn.to_dict()
-    if args.plot:
+    if plot is not None:
         from gyrocompass.plots.errors import plot_speed_errors
 
-        _common.note(f"wrote {plot_speed_errors(table, args.plot)}")
+        _common.note(f"wrote {plot_speed_errors(table, plot)}")
     roll_table = None
     if rolling is not None:
         roll_table, measured = _rolling(scenario, rolling, crs)
         out["rolling_error"] = roll_table.rows()
         if measured:
             out["rolling_error_measured"] = [m.to_dict() for m in measured]
-        if args.rolling_plot:
+        if rolling_plot is not None:
             from gyrocompass.plots.errors import plot_rolling_errors
 
-            _common.note(f"wrote {plot_rolling_errors(roll_table, args.rolling_plot)}")
+            _common.note(f"wrote {plot_rolling_errors(roll_table, rolling_plot)}")
     if args.json:
         _common.print_json(out)
         return 0

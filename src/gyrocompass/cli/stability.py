@@ -237,8 +237,7 @@ def _predicted(scenario: Any, axis: str, freqs: Any, amps: Any) -> list[Any]:
 def run(args: argparse.Namespace) -> int:
     """Parse and check every input, then compute, write and report."""
     from gyrocompass import InputError
-    from gyrocompass.analysis.stability import chart_grid, stability_chart
-    from gyrocompass.io.stability import write_chart_csv, write_chart_json, write_chart_npz
+    from gyrocompass.analysis.stability import chart_grid
 
     scenario = _common.load(args.scenario)
     amp_kind = "angle" if args.axis in ("roll", "pitch", "yaw") else "acceleration"
@@ -259,12 +258,27 @@ def run(args: argparse.Namespace) -> int:
     largest = a_hi if abs(a_hi) >= abs(a_lo) else a_lo
     _check_cost(scenario, args, (f_lo, f_hi), largest, n * m)
     out = Path(args.out) if args.out else _common.output_dir(scenario.name)
+    names = (CSV_NAME, NPZ_NAME, JSON_NAME, PLOT_NAME, CHECKPOINT_NAME)
+    what = (
+        "--out"
+        if args.out
+        else "the default output directory (from the scenario's name; choose one with --out)"
+    )
+    lock = _common.prepare_output(out, names, what)
     try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise InputError(
-            f"--out must be a directory that can be created; got {str(out)!r} ({exc.strerror})"
-        ) from None
+        return _chart(scenario, args, freqs, amps, refine, out)
+    finally:
+        lock.release()
+
+
+def _chart(
+    scenario: Any, args: argparse.Namespace, freqs: Any, amps: Any, refine: Any, out: Path
+) -> int:
+    """Compute the chart into ``out`` (checked and locked), write and report it."""
+    from gyrocompass.analysis.stability import stability_chart
+    from gyrocompass.io.stability import write_chart_csv, write_chart_json, write_chart_npz
+
+    n, m = len(freqs), len(amps)
     checkpoint = out / CHECKPOINT_NAME
     with _common.ProgressBar(f"stability {scenario.name}", counting="points") as bar:
         chart = stability_chart(
@@ -289,6 +303,11 @@ def run(args: argparse.Namespace) -> int:
         files["plot"] = plots.plot_stability_chart(
             chart, out / PLOT_NAME, title=scenario.name, predicted=curves
         )
+    # A figure left by an earlier chart (this one run with --no-plots) is not this one's.
+    written = [Path(v).name for v in files.values()]
+    removed = _common.remove_stale(out, (CSV_NAME, NPZ_NAME, JSON_NAME, PLOT_NAME), written)
+    if removed:
+        _common.note(f"gyrocompass stability: removed {', '.join(removed)} of an earlier run")
     summary = chart.summary()
     if not args.no_plots:
         summary["predicted_boundaries"] = [c.label for c in curves]

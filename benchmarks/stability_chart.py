@@ -190,7 +190,7 @@ def main() -> int:
     reduced = slow_floquet(sc, slow)
     cost = time.perf_counter() - t0
     print(
-        f"   slow_floquet (J_e x {reduced.inertia_scale:.3g}, two runs): {cost:.2f} s, "
+        f"   slow_floquet (J_e x {reduced.inertia_scale:.3g}, three runs): {cost:.2f} s, "
         f"{reduced.scaled.steps} steps per period; exponent "
         f"{reduced.largest_exponent:.4e} +- {reduced.exponent_error:.1e} 1/s, {reduced.verdict}"
     )

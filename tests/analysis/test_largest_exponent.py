@@ -105,7 +105,7 @@ def test_a_damped_instrument_whose_nutation_grows_is_unstable() -> None:
 
 def test_a_slow_roll_is_analysed_by_the_scaled_inertia_and_is_stable() -> None:
     # A 10 s roll of 5 deg on the paper's rotor: the nutation is 5800 times faster, so
-    # auto scales J_e by k = 5.8 (>= 4) and extrapolates; the row is the slow analysis's.
+    # auto scales J_e by k = 11.6 (>= 4) and extrapolates; the row is the slow analysis's.
     # The instrument is conservative and stable there, so every multiplier lies on the
     # unit circle: the exponent is zero to its stated error.
     sc = example.paper_scenario()

@@ -33,6 +33,7 @@ from gyrocompass.analysis.stability.chart import (
     chart_grid,
     stability_chart,
 )
+from gyrocompass.analysis.vibration import vibration_analysis
 from gyrocompass.paper import example
 
 
@@ -268,7 +269,7 @@ def test_lab_base_stability() -> None:
 def test_slow_excitation_of_the_north_seeking_mode() -> None:
     # Heave modulates the pendulous moment m l (g + a): at nu = 2 ws the north-seeking
     # mode is excited parametrically.  One period is 4.7 h, 1e7 nutation periods: the
-    # scaled-inertia analysis makes it affordable, and two scalings three times apart must
+    # scaled-inertia analysis makes it affordable, and two scalings six times apart must
     # agree within the errors they state.
     sc = example.paper_scenario()
     ws = modes(sc).slow_angular_frequency
@@ -287,7 +288,10 @@ def test_slow_excitation_of_the_north_seeking_mode() -> None:
 def test_slow_analysis_equals_the_direct_one() -> None:
     # A fast turntable (rate 0.1 rad/s) and a 3000 rpm rotor: ws = 0.096 rad/s, so one
     # period at 2 ws (33 s, 18 000 Taylor steps) can be integrated directly.  The scaled
-    # analysis (J_e x 2.9) must give the same exponent within its stated error.
+    # analysis (J_e x 5.7, 11.5, 22.9) must give the same exponent within its stated
+    # error.  Measured: 2.1e-12 apart (7.4e-9 of the exponent 2.9047e-4 1/s), stated error
+    # 4.9e-10; the linear extrapolation from J_e x 2.9 and 5.7 was 8.8e-11 apart and
+    # stated 1.8e-9.  So the bound holds with room, and the error stays far below 1e-5.
     sc = _fast_top()
     sc = replace(sc, earth=replace(sc.earth, rate=0.1))
     lps = linear_periodic_system(sc, Excitation("heave", 1.0, 1.0))
@@ -296,8 +300,38 @@ def test_slow_analysis_equals_the_direct_one() -> None:
     reduced = slow_floquet(sc, ex)
     direct = floquet(sc, ex)
     assert not direct.stable and reduced.verdict == "unstable"
-    assert abs(reduced.largest_exponent - direct.largest_exponent) < 3.0 * reduced.exponent_error
-    assert reduced.exponent_error < 1e-3 * direct.largest_exponent
+    assert abs(reduced.largest_exponent - direct.largest_exponent) < reduced.exponent_error
+    assert reduced.exponent_error < 1e-5 * direct.largest_exponent
+
+
+@pytest.mark.slow
+def test_the_quadratic_extrapolation_converges_faster_than_the_linear_one() -> None:
+    # The principal slow tongue of the paper's example (heave 1 m/s^2, at its predicted
+    # centre): lambda(s) on the inertia scale s has a quadratic term, so the linear
+    # extrapolation from s1, 2 s1 errs like s1^2.  Measured (1/s): the quadratic one at
+    # separations 1000, 500, 250 gives 6.78148e-6 +- 9.2e-9, 6.77998e-6 +- 3.8e-8,
+    # 6.74850e-6 +- 1.8e-7; the linear one at 500 gives 6.81816e-6 +- 1.1e-7.  Each
+    # coarser separation's stated error must cover its distance from the finer one (the
+    # finer is nearer the limit), the quadratic's stated error must be well under the
+    # linear one's (ratio 2.9 measured, 2 asserted), and the linear extrapolant must lie
+    # much farther from the finest value than the quadratic one does (25 times measured,
+    # 10 asserted).
+    sc = example.paper_scenario()
+    t = vibration_analysis(sc, "heave").resonance("principal 2ω[slow]").tongue(1.0)
+    assert t is not None
+    ex = Excitation("heave", 1.0, t.centre)
+    fine = slow_floquet(sc, ex, separation=1000.0)
+    default = slow_floquet(sc, ex)
+    coarse = slow_floquet(sc, ex, separation=250.0)
+    assert default.inertia_scale == pytest.approx(2.0 * fine.inertia_scale)
+    assert abs(coarse.largest_exponent - default.largest_exponent) < coarse.exponent_error
+    assert abs(default.largest_exponent - fine.largest_exponent) < default.exponent_error
+    k = default.inertia_scale
+    lam_k, lam_2k = default.scaled.largest_exponent, default.doubled.largest_exponent
+    linear = lam_k - (lam_2k - lam_k) * (k - 1.0) / k
+    assert default.exponent_error < 0.5 * abs(lam_2k - lam_k)
+    quadratic_miss = abs(default.largest_exponent - fine.largest_exponent)
+    assert abs(linear - fine.largest_exponent) > 10.0 * quadratic_miss
 
 
 @pytest.mark.slow

@@ -101,8 +101,8 @@ def test_principal_nutation_tongue_against_floquet(heave) -> None:  # type: igno
 def test_slow_tongue_against_the_reduced_floquet_analysis(heave) -> None:  # type: ignore[no-untyped-def]
     # Heave modulates the pendulous moment: at 2 ws the north-seeking mode is excited
     # parametrically.  One period is 4.7 h; slow_floquet (scaled J_e, extrapolated to the
-    # real J_e) is the exact analysis here, with its own error bound (0.6 % of the
-    # exponent).  The averaging must fall within that bound (measured: 2.3e-4 apart), and
+    # real J_e) is the exact analysis here, with its own error bound (0.56 % of the
+    # exponent).  The averaging must fall within that bound (measured: 1.3e-3 apart), and
     # 20 % of a width beyond the predicted edge the motion must be stable.
     sc = paper_scenario()
     t = heave.resonance("principal 2ω[slow]").tongue(1.0)

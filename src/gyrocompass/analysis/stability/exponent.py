@@ -34,9 +34,10 @@ from gyrocompass.model import InputError, Scenario
 
 Method = Literal["auto", "direct", "slow"]
 METHODS: tuple[str, ...] = ("auto", "direct", "slow")
-# "auto" takes the slow analysis from this inertia scale k on: its two runs, at k and 2k,
-# cost 1/k + 1/(2k) of the direct one (under 40 % from k = 4), for an extrapolation error
-# it states; below it the direct analysis is cheaper, or not much dearer, and exact.
+# "auto" takes the slow analysis from this inertia scale k on: its three runs, at k, 2k
+# and 4k, cost 1/k + 1/(2k) + 1/(4k) of the direct one (under 44 % from k = 4), for an
+# extrapolation error it states; below it the direct analysis is cheaper, or not much
+# dearer, and exact.
 SLOW_FROM = 4.0
 
 

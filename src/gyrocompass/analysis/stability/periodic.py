@@ -36,8 +36,13 @@ LINEAR_AXES = ("surge", "sway", "heave")
 # over one period (see FloquetResult.margin), far below the growth the chart resolves.
 TOLERANCE = 1e-15
 # Slow excitations: the nutation is kept this many times faster than the excitation
-# and the north-seeking mode when the equatorial inertia is scaled up.
-SEPARATION = 1000.0
+# and the north-seeking mode when the equatorial inertia is scaled up (slow_floquet's
+# finest scale k).  On the paper's example at the centre of the principal slow tongue
+# (1 m/s²) the quadratic extrapolation from k, 2k, 4k at 500 lies 1.6e-9 (heave),
+# 1.5e-11 (sway) and 2.2e-10 1/s (surge) from a cubic one through scales 4 times finer,
+# within its stated errors 3.8e-8, 3.2e-9 and 7.0e-10; the linear one from k, 2k at
+# 1000, with twice the steps, lay 9.1e-9, 8.0e-10 and 2.5e-10 from it.
+SEPARATION = 500.0
 # A base of several excitations repeats after a whole number of its longest period: at
 # most this many (the cost of one Floquet analysis grows with the period).
 MAX_MULTIPLE = 100
@@ -301,23 +306,24 @@ class PeriodicSystem:
                 f"excitation.angular_frequency {nu:.6g} rad/s is not slow: the nutation "
                 f"({w_n:.6g} rad/s) is less than {separation:g} times faster; use floquet()"
             )
-        runs: dict[float, FloquetResult] = {}
-        # The periodic motion hardly depends on J_e (it is the slow one): the shooting at
-        # k starts from the motion found at 2k, a Newton step or two nearer.  2k goes
-        # first: its nutation is half as fast, so each of the more Newton steps a start
-        # from the rest point needs takes half the Taylor steps.
-        for scale in (2.0 * k, k):
+        # The periodic motion hardly depends on J_e (it is the slow one): each run starts
+        # its shooting from the motion found at the next coarser scale, a Newton step or
+        # two nearer.  The coarsest goes first: its nutation is 4 times slower, so each of
+        # the more Newton steps a start from the rest point needs takes a quarter of the
+        # Taylor steps.
+        runs: list[FloquetResult] = []
+        for scale in (4.0 * k, 2.0 * k, k):
             scaled = replace(self, parameters=(scale * self.parameters[0], *self.parameters[1:]))
-            found = runs.get(2.0 * k)
-            runs[scale] = scaled.floquet(
-                flow, found.orbit_start if found and found.converged else None
-            )
-        lam_k, lam_2k = runs[k].largest_exponent, runs[2.0 * k].largest_exponent
-        extrapolated = lam_k - (lam_2k - lam_k) * (k - 1.0) / k
-        error = abs(lam_2k - lam_k)
+            found = runs[-1] if runs and runs[-1].converged else None
+            runs.append(scaled.floquet(flow, None if found is None else found.orbit_start))
+        quadrupled, doubled, finest = runs
+        scales = (k, 2.0 * k, 4.0 * k)
+        lam = (finest.largest_exponent, doubled.largest_exponent, quadrupled.largest_exponent)
+        extrapolated = _at_unit_scale(scales, lam)
+        error = abs(extrapolated - _at_unit_scale(scales[:2], lam[:2]))
         growth = (extrapolated - error) * self.period
-        stable = runs[k].converged and growth <= math.log1p(runs[k].margin)
-        return SlowFloquetResult(runs[k], runs[2.0 * k], k, extrapolated, error, stable)
+        stable = finest.converged and growth <= math.log1p(finest.margin)
+        return SlowFloquetResult(finest, doubled, quadrupled, k, extrapolated, error, stable)
 
     def floquet(
         self, flow: VariationalFlow, start: Sequence[float] | NDArray[np.float64] | None = None
@@ -473,6 +479,20 @@ def floquet(
     return ps.floquet(ps.flow(tolerance))
 
 
+def _at_unit_scale(scales: Sequence[float], exponents: Sequence[float]) -> float:
+    r"""The polynomial through :math:`(s_i, \lambda_i)` at :math:`s = 1` (Lagrange):
+
+    .. math::
+
+        \lambda(1) = \sum_i \lambda_i \prod_{j \ne i} \frac{1 - s_j}{s_i - s_j}.
+    """
+    total = 0.0
+    for i, (s_i, lam_i) in enumerate(zip(scales, exponents, strict=True)):
+        weight = math.prod((1.0 - s_j) / (s_i - s_j) for j, s_j in enumerate(scales) if j != i)
+        total += weight * lam_i
+    return total
+
+
 @dataclass(frozen=True)
 class SlowFloquetResult:
     r"""Floquet analysis of a slow excitation on a gyrocompass with a scaled :math:`J_e`.
@@ -481,23 +501,38 @@ class SlowFloquetResult:
     ----------
     scaled
         The analysis with :math:`J_e` multiplied by ``inertia_scale`` (its multipliers,
-        margin and periodic motion).
+        margin and periodic motion): the finest of the three runs.
     doubled
-        The same with twice the scale, for the error estimate.
+        The same with twice the scale.
+    quadrupled
+        The same with four times the scale (the first run, started from the rest point).
     inertia_scale
         :math:`k`.
     largest_exponent
-        :math:`\lambda` extrapolated linearly in :math:`k` to the real instrument,
-        :math:`\lambda(1) = \lambda(k) - (\lambda(2k) - \lambda(k))(k - 1)/k`, 1/s.
+        :math:`\lambda` extrapolated to the real instrument by the parabola
+        :math:`\lambda(s) = a + b s + c s^2` through the three runs
+        :math:`s = k, 2k, 4k`, evaluated at :math:`s = 1`:
+
+        .. math::
+
+            \lambda(1) = \frac{(1-2k)(1-4k)}{3k^2}\lambda(k)
+                - \frac{(1-k)(1-4k)}{2k^2}\lambda(2k)
+                + \frac{(1-k)(1-2k)}{6k^2}\lambda(4k),
+
+        1/s.
     exponent_error
-        :math:`|\lambda(2k) - \lambda(k)|`, the size of the whole correction: a bound of
-        the extrapolation's error while the dependence on :math:`k` is linear.
+        The size of the quadratic correction,
+        :math:`|\lambda(1) - \lambda_{lin}(1)|` with
+        :math:`\lambda_{lin}(1) = \lambda(k) - (\lambda(2k) - \lambda(k))(k - 1)/k` the
+        straight line through :math:`k` and :math:`2k`: a bound of the extrapolation's
+        error while the remainder is dominated by the quadratic term.
     stable
-        True unless :math:`(\lambda - \text{error})\,T` exceeds the scaled run's margin.
+        True unless :math:`(\lambda - \text{error})\,T` exceeds the finest run's margin.
     """
 
     scaled: FloquetResult
     doubled: FloquetResult
+    quadrupled: FloquetResult
     inertia_scale: float
     largest_exponent: float
     exponent_error: float
@@ -505,7 +540,7 @@ class SlowFloquetResult:
 
     @property
     def verdict(self) -> str:
-        if not (self.scaled.converged and self.doubled.converged):
+        if not all(r.converged for r in (self.scaled, self.doubled, self.quadrupled)):
             return "no periodic motion"
         return "stable" if self.stable else "unstable"
 
@@ -527,8 +562,9 @@ def slow_floquet(
     :math:`H/J_e`.  So :math:`J_e` is multiplied by
     :math:`k = \omega_n/(\text{separation}\cdot\max(\nu, \omega_s))`, which keeps the
     nutation ``separation`` times faster than both and cuts the steps by :math:`k`; the
-    analysis is repeated at :math:`2k` and the largest exponent extrapolated linearly to
-    :math:`k = 1`, with the correction's size as its error.
+    analysis is repeated at :math:`2k` and :math:`4k` and the largest exponent
+    extrapolated quadratically to :math:`s = 1` (:class:`SlowFloquetResult`), with the
+    quadratic correction's size as its error.
 
     Raises
     ------

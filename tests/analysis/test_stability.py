@@ -279,6 +279,11 @@ def test_slow_excitation_of_the_north_seeking_mode() -> None:
     assert tongue.verdict == "unstable" and tongue.inertia_scale > 5e3
     assert abs(tongue.largest_exponent - finer.largest_exponent) < tongue.exponent_error
     assert tongue.exponent_error < 0.01 * tongue.largest_exponent
+    # Without the periodic motion at any of the three scales there is nothing to
+    # extrapolate from.
+    assert tongue.converged
+    failed = replace(tongue, quadrupled=replace(tongue.quadrupled, converged=False))
+    assert failed.verdict == "no periodic motion"
     assert slow_floquet(sc, Excitation("heave", 1.0, 3.0 * ws)).verdict == "stable"
     with pytest.raises(InputError, match="is not slow"):
         slow_floquet(sc, Excitation("heave", 1.0, 1000.0))

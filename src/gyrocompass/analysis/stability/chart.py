@@ -309,13 +309,14 @@ def _evaluate(system: PeriodicSystem, flow: VariationalFlow, nu: float, amp: flo
     try:
         if slow is None:
             res: FloquetResult = ps.floquet(flow)
-            lam, stable = res.largest_exponent, res.stable
+            lam, stable, converged = res.largest_exponent, res.stable, res.converged
         else:
             reduced = ps.slow_floquet(flow, *slow)
             res, lam, stable = reduced.scaled, reduced.largest_exponent, reduced.stable
+            converged = reduced.converged
     except FloquetError:
         return (FAILED, np.full(4, np.nan + 0j), math.nan, math.nan, math.nan)
-    code = STABLE if stable else (UNSTABLE if res.converged else NO_PERIODIC_MOTION)
+    code = STABLE if stable else (UNSTABLE if converged else NO_PERIODIC_MOTION)
     return (code, res.multipliers, res.spectral_radius, lam, res.margin)
 
 

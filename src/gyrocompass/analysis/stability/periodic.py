@@ -322,7 +322,9 @@ class PeriodicSystem:
         extrapolated = _at_unit_scale(scales, lam)
         error = abs(extrapolated - _at_unit_scale(scales[:2], lam[:2]))
         growth = (extrapolated - error) * self.period
-        stable = finest.converged and growth <= math.log1p(finest.margin)
+        # A run without its periodic motion has no exponent to extrapolate from.
+        converged = all(r.converged for r in runs)
+        stable = converged and growth <= math.log1p(finest.margin)
         return SlowFloquetResult(finest, doubled, quadrupled, k, extrapolated, error, stable)
 
     def floquet(
@@ -527,7 +529,8 @@ class SlowFloquetResult:
         straight line through :math:`k` and :math:`2k`: a bound of the extrapolation's
         error while the remainder is dominated by the quadratic term.
     stable
-        True unless :math:`(\lambda - \text{error})\,T` exceeds the finest run's margin.
+        True unless :math:`(\lambda - \text{error})\,T` exceeds the finest run's margin,
+        or a run found no periodic motion (:attr:`converged`).
     """
 
     scaled: FloquetResult
@@ -539,8 +542,13 @@ class SlowFloquetResult:
     stable: bool
 
     @property
+    def converged(self) -> bool:
+        """Whether all three runs found the periodic motion."""
+        return all(r.converged for r in (self.scaled, self.doubled, self.quadrupled))
+
+    @property
     def verdict(self) -> str:
-        if not all(r.converged for r in (self.scaled, self.doubled, self.quadrupled)):
+        if not self.converged:
             return "no periodic motion"
         return "stable" if self.stable else "unstable"
 

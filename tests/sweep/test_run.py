@@ -106,6 +106,9 @@ def test_a_directory_holding_another_sweep_is_refused(grid_file: Path, tmp_path:
     (tmp_path / "other" / "notes.txt").write_text("x")
     with pytest.raises(InputError, match="is not a sweep's results directory"):
         sweep(grid_file, tmp_path / "other", serial=True)
+    # A file in the directory's place (it was a NotADirectoryError traceback).
+    with pytest.raises(InputError, match="is a file; the results need a directory"):
+        sweep(grid_file, tmp_path / "other" / "notes.txt", serial=True)
 
 
 def test_a_failed_scenario_is_a_row_with_its_error(tmp_path: Path) -> None:

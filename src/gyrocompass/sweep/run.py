@@ -164,6 +164,8 @@ def _prepare(sweep: Sweep, out: Path, lanes: int) -> set[int]:
     """Create or check the results directory; the chunks already written."""
     meta = manifest(sweep, lanes)
     target = out / MANIFEST
+    if out.exists() and not out.is_dir():
+        raise InputError(f"out: {str(out)!r} is a file; the results need a directory")
     if target.exists():
         try:
             old = json.loads(target.read_text(encoding="utf-8"))

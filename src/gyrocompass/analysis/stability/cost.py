@@ -21,11 +21,12 @@ from gyrocompass.model import Scenario
 from gyrocompass.solvers.estimate import RateSource, rates
 
 #: Taylor steps of the variational flow per period of the fastest motion, at the
-#: analyses' tolerance 1e-15: 6.0 on the paper's example (5959 steps over the 990
+#: analyses' tolerance 1e-15: 6.0 on the paper's example (2984 steps over the 500
 #: periods of the scaled nutation in one period of its slow heave tongue).
 STEPS_PER_PERIOD = 6.0
 #: Seconds per Taylor step of the variational flow: 17 µs on the paper's example
-#: (0.105 s for 5959 steps, one core of a shared 2-core machine).
+#: (0.105 s for 5959 steps at twice the steps a period, one core of a shared 2-core
+#: machine).
 STEP_SECONDS = 17e-6
 #: Integrations of a period per analysis: the Newton search for the periodic motion
 #: takes 3 or 4 from the quiet base's rest point (the paper's example).

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 
 import pytest
@@ -93,6 +94,14 @@ def test_options_are_checked_before_any_work(
     assert "--workers must be a whole number of at least 1; got 0" in capsys.readouterr().err
     assert main(["sweep", str(path), "--serial", "--workers", "2"]) == 2
     assert "cannot go with --serial" in capsys.readouterr().err
+    # 100 000 worker processes once hung the local cluster's start: at most 8 per core.
+    most = 8 * (os.cpu_count() or 1)
+    assert main(["sweep", str(path), "--workers", str(most + 1)]) == 2
+    err = capsys.readouterr().err
+    assert (
+        f"--workers must be at most 8 per core ({most} here)" in err and len(err.splitlines()) == 1
+    )
+    assert not (tmp_path / "out").exists()
 
 
 def test_no_batch_integrates_one_by_one_and_resumes_only_so(

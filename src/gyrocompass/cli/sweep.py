@@ -83,11 +83,11 @@ def run(args: argparse.Namespace) -> int:
     import gyrocompass
     from gyrocompass import sweep
 
-    for option, value in (("--workers", args.workers), ("--chunk", args.chunk)):
-        if value is not None and value < 1:
-            raise gyrocompass.InputError(
-                f"{option} must be a whole number of at least 1; got {value}"
-            )
+    sweep.check_workers(args.workers, "--workers")
+    if args.chunk is not None and args.chunk < 1:
+        raise gyrocompass.InputError(
+            f"--chunk must be a whole number of at least 1; got {args.chunk}"
+        )
     if args.workers is not None and (args.serial or args.scheduler):
         raise gyrocompass.InputError(
             "--workers sets the size of the local cluster; it cannot go with "

@@ -36,6 +36,8 @@ from gyrocompass.sweep.spec import (
 
 _LAZY = {
     "MANIFEST": "gyrocompass.sweep.run",
+    "WORKERS_PER_CORE": "gyrocompass.sweep.run",
+    "check_workers": "gyrocompass.sweep.run",
     "SweepRun": "gyrocompass.sweep.run",
     "schema": "gyrocompass.sweep.run",
     "sweep": "gyrocompass.sweep.run",
@@ -59,6 +61,7 @@ __all__ = [
     "MANIFEST",
     "OUTPUTS",
     "QUANTILES",
+    "WORKERS_PER_CORE",
     "Column",
     "GridAxis",
     "Output",
@@ -69,6 +72,7 @@ __all__ = [
     "Sweep",
     "SweepRun",
     "SweepTable",
+    "check_workers",
     "evaluate_chunk",
     "evaluate_point",
     "load_sweep",

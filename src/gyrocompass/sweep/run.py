@@ -39,6 +39,9 @@ from gyrocompass.sweep.spec import Sweep, load_sweep
 
 MANIFEST = "_sweep.json"
 FORMAT = "gyrocompass-sweep/1"
+#: Most worker processes of a local cluster per core: more only share the cores while
+#: each holds its own interpreter and compiled integrators (memory grows with them).
+WORKERS_PER_CORE = 8
 _PART = re.compile(r"^part-(\d{6})\.parquet$")
 _TYPES = {"float64": pa.float64(), "bool": pa.bool_(), "string": pa.string()}
 
@@ -203,8 +206,24 @@ def _serial(sweep: Sweep, chunks: list[int], lanes: int) -> Chunks:
         yield chunk, evaluate_chunk(sweep, chunk, lanes), None
 
 
+def check_workers(workers: int | None, name: str = "workers") -> None:
+    """Refuse a number of local worker processes that is not a whole number of at
+    least 1, or that exceeds :data:`WORKERS_PER_CORE` per core (``name`` in the
+    message: the argument or the command-line option)."""
+    if workers is None:
+        return
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise InputError(f"{name} must be a whole number of at least 1; got {workers!r}")
+    most = WORKERS_PER_CORE * (os.cpu_count() or 1)
+    if workers > most:
+        raise InputError(
+            f"{name} must be at most {WORKERS_PER_CORE} per core ({most} here): each is a "
+            f"process of its own, with its interpreter and compiled integrators; got {workers}"
+        )
+
+
 @contextlib.contextmanager
-def _client(scheduler: str | None, workers: int | None) -> Iterator[Any]:
+def _client(scheduler: str | None, workers: int | None, chunks: int) -> Iterator[Any]:
     """A Dask client of the cluster at ``scheduler``, or of a new local cluster."""
     from dask.distributed import Client, LocalCluster
 
@@ -216,7 +235,8 @@ def _client(scheduler: str | None, workers: int | None) -> Iterator[Any]:
         with client:
             yield client
         return
-    n = workers or os.cpu_count() or 1
+    # More workers than chunks would only idle.
+    n = min(workers or os.cpu_count() or 1, chunks)
     # One thread per worker process: each process holds its own compiled integrators.
     with (
         LocalCluster(
@@ -236,7 +256,7 @@ def _dask(
 ) -> Chunks:
     from dask.distributed import as_completed
 
-    with _client(scheduler, workers) as client:
+    with _client(scheduler, workers, len(chunks)) as client:
         threads = sum(w.get("nthreads", 1) for w in client.scheduler_info()["workers"].values())
         window = max(8, 4 * threads)  # chunks in flight: the results held stay bounded
         # Batch and one-by-one tasks of one sweep never share a key on the scheduler.
@@ -320,8 +340,7 @@ def sweep(
     are deterministic, so serial, local and distributed runs write the same rows.
     """
     sw = spec if isinstance(spec, Sweep) else load_sweep(spec)
-    if workers is not None and (isinstance(workers, bool) or workers < 1):
-        raise InputError(f"workers must be a whole number of at least 1; got {workers!r}")
+    check_workers(workers)
     path = Path(out)
     lanes = lanes_for(sw, batch)
     done = _prepare(sw, path, lanes)

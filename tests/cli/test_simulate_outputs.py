@@ -16,6 +16,7 @@ from gyrocompass._files import DirectoryLock
 from gyrocompass.cli import paper as paper_cmd
 from gyrocompass.cli.main import main
 from gyrocompass.io import export
+from gyrocompass.plots.data import DriftCase
 
 ROOT = Path(__file__).resolve().parents[2]
 PAPER = ROOT / "examples" / "paper.toml"
@@ -258,6 +259,16 @@ class _Rows:
         return []
 
 
+def _figure(plot: str, name: str, *args: Any) -> Any:
+    from gyrocompass.paper import ReportFigure
+
+    return ReportFigure(name, name, plot, args, {})
+
+
+# A figure drawn in no time by the report's drawing process: one drift case.
+_NO_FIGURE = _figure("plot_drifts", "drift.png", [DriftCase("case", 1e-3, 1e-5, {})])
+
+
 def test_report_directory_is_checked_before_the_work(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -293,8 +304,8 @@ def test_a_report_is_written_whole_or_not_at_all(
 
     monkeypatch.setattr(paper_pkg, "reproduce_paper", lambda scenario: _Rows())
     monkeypatch.setattr(paper_pkg, "started_conclusions", no_claims)
-    monkeypatch.setattr(paper_pkg, "draw_approximation_figures", lambda sc, directory: {})
-    monkeypatch.setattr(paper_pkg, "draw_drift_figure", lambda rep, directory: {})
+    monkeypatch.setattr(paper_pkg, "approximation_figures", lambda scenario: ())
+    monkeypatch.setattr(paper_pkg, "drift_figure", lambda rep: _NO_FIGURE)
     monkeypatch.setattr(paper_pkg, "write_report", half_written)
     code = main(["paper", "--report", str(tmp_path), "--json"])
     out, err = capsys.readouterr()
@@ -350,3 +361,27 @@ def test_ctrl_c_while_starting_is_one_line(
     monkeypatch.setattr(importlib, "import_module", interrupted)
     assert main_module.main(["simulate", str(PAPER)]) == 130
     assert capsys.readouterr().err == "gyrocompass: interrupted\n"
+
+
+def test_a_figure_that_fails_leaves_the_report_unwritten_and_the_table_printed(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # The figures are drawn by a process of their own: one that fails there ends the
+    # run with one line and exit status 1, the directory as it was, the rest printed.
+    import gyrocompass.paper as paper_pkg
+
+    @contextlib.contextmanager
+    def no_claims(scenario: Any) -> Iterator[Callable[[Any], list[Any]]]:
+        yield lambda rep: []
+
+    monkeypatch.setattr(paper_pkg, "reproduce_paper", lambda scenario: _Rows())
+    monkeypatch.setattr(paper_pkg, "started_conclusions", no_claims)
+    monkeypatch.setattr(paper_pkg, "approximation_figures", lambda scenario: (_NO_FIGURE,))
+    monkeypatch.setattr(paper_pkg, "drift_figure", lambda rep: _figure("no_such_plot", "x.png"))
+    code = main(["paper", "--report", str(tmp_path), "--json"])
+    out, err = capsys.readouterr()
+    assert code == 1 and json.loads(out) == {"rows": [], "claims": []}
+    (line,) = [x for x in err.splitlines() if x]
+    assert line.startswith(f"gyrocompass paper: the report could not be written into {tmp_path}")
+    assert "no_such_plot: AttributeError" in line
+    assert sorted(p.name for p in tmp_path.iterdir()) == [".gyrocompass.lock"]

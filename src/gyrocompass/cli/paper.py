@@ -7,7 +7,8 @@ import os
 import shutil
 import sys
 import tempfile
-from concurrent.futures import ThreadPoolExecutor, wait
+from collections.abc import Callable, Sequence
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
@@ -73,35 +74,67 @@ def _claims(claims: list[dict[str, object]]) -> str:
     return "\n".join(lines)
 
 
-def _reproduction_and_claims(staging: Path | None) -> tuple[Any, Any, list[Any]]:
-    """The reproduction and the claims, computed while threads draw the figures into
-    ``staging`` (when a report is asked for) and run the claims' Floquet checks:
-    ``(reproduction, claims, drawn)`` with ``drawn`` the drawings' futures, in the
-    report's order.  An interruption waits for the drawings (a second or so) before it
-    goes on, so that no thread writes into a staging directory being removed."""
+def _reproduction_and_claims(staging: Path | None) -> tuple[Any, Any, Any]:
+    """The reproduction and the claims, computed while threads run the claims' Floquet
+    checks and, when a report is asked for, a process of its own draws the figures into
+    ``staging`` (:class:`~gyrocompass.plots.draw.FigureProcess`: matplotlib's drawing
+    would otherwise hold the interpreter the rest needs).  Returns ``(reproduction,
+    claims, figures)`` with ``figures`` the report's figures, drawn (or the
+    :class:`~gyrocompass.plots.draw.FigureError` that stopped them).  An interruption
+    ends the drawing process before it goes on, so that nothing writes into a staging
+    directory being removed."""
+    if staging is None:
+        return _analyses(None)
+    from gyrocompass.plots.draw import FigureError, FigureProcess
+
+    folder = staging
+    # Started first: it loads matplotlib while this process loads the analysis.
+    with FigureProcess() as drawing:
+
+        def draw(figure: Any) -> None:
+            drawing.draw(figure.plot, *figure.args, path=folder / figure.file_name, **figure.kwargs)
+
+        rep, claims, figures = _analyses(draw)
+        try:
+            drawing.finish()
+        except FigureError as exc:  # the report cannot be written; the rest is printed
+            return rep, claims, exc
+    return rep, claims, figures
+
+
+def _analyses(draw: Callable[[Any], None] | None) -> tuple[Any, Any, list[Any]]:
+    """The reproduction and the claims; each figure, once computed (in a thread: the
+    figures of the approximations need the scenario alone and start before the
+    reproduction), goes to ``draw``."""
     from gyrocompass.paper import (
-        draw_approximation_figures,
-        draw_drift_figure,
+        approximation_figures,
+        drift_figure,
         paper_scenario,
         reproduce_paper,
         started_conclusions,
     )
 
     sc = paper_scenario()
-    drawn: list[Any] = []
+    if draw is None:
+        with started_conclusions(sc) as claims_of:
+            rep = reproduce_paper(sc)
+            return rep, claims_of(rep), []
+    figures: list[Any] = []
+
+    def send(computed: Sequence[Any]) -> None:
+        for figure in computed:
+            figures.append(figure)
+            draw(figure)
+
     with ThreadPoolExecutor(max_workers=1, thread_name_prefix="figures") as pool:
-        try:
-            # The figures of the approximations and the Floquet checks need the scenario
-            # alone: they start before the reproduction and run beside it.
-            if staging is not None:
-                drawn.append(pool.submit(draw_approximation_figures, sc, staging))
-            with started_conclusions(sc) as claims_of:
-                rep = reproduce_paper(sc)
-                if staging is not None:
-                    drawn.append(pool.submit(draw_drift_figure, rep, staging))
-                return rep, claims_of(rep), drawn
-        finally:
-            wait(drawn)
+        first = pool.submit(lambda: send(approximation_figures(sc)))
+        with started_conclusions(sc) as claims_of:
+            rep = reproduce_paper(sc)
+            first.result()
+            last = pool.submit(lambda: send([drift_figure(rep)]))
+            claims = claims_of(rep)
+        last.result()
+    return rep, claims, figures
 
 
 def _report(rep: Any, claims: Any, drawn: Any, staging: Path, directory: Path) -> list[Path]:
@@ -113,7 +146,9 @@ def _report(rep: Any, claims: Any, drawn: Any, staging: Path, directory: Path) -
     from gyrocompass.paper import write_report
 
     try:
-        figures = {caption: name for done in drawn for caption, name in done.result().items()}
+        if isinstance(drawn, OSError):
+            raise drawn
+        figures = {f.caption: f.file_name for f in drawn}
         files = write_report(rep, staging, claims, figures=figures)
         written = []
         # Moving is quick: a signal now waits until every file is in place.

@@ -3,10 +3,12 @@
 from gyrocompass.paper.conclusions import Claim, Evidence, conclusions, started_conclusions
 from gyrocompass.paper.example import paper_scenario
 from gyrocompass.paper.report import (
+    ReportFigure,
     ReportFiles,
-    draw_approximation_figures,
-    draw_drift_figure,
+    approximation_figures,
     draw_figures,
+    drift_figure,
+    report_figures,
     write_report,
 )
 from gyrocompass.paper.reproduce import Reproduction, reproduce_paper
@@ -15,14 +17,16 @@ from gyrocompass.paper.table import Row
 __all__ = [
     "Claim",
     "Evidence",
+    "ReportFigure",
     "ReportFiles",
     "Reproduction",
     "Row",
+    "approximation_figures",
     "conclusions",
-    "draw_approximation_figures",
-    "draw_drift_figure",
     "draw_figures",
+    "drift_figure",
     "paper_scenario",
+    "report_figures",
     "reproduce_paper",
     "started_conclusions",
     "write_report",

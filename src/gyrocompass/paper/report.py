@@ -6,6 +6,7 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from gyrocompass._files import atomic_write_text
 from gyrocompass.analysis import approximation as ap
@@ -105,7 +106,40 @@ class ReportFiles:
 FIGURE_RATE = 1.0
 
 
-def _approximation_figure(base: Scenario, path: Path, beta0: float) -> str:
+@dataclass(frozen=True)
+class ReportFigure:
+    """One figure of the report, computed and ready to draw.
+
+    Attributes
+    ----------
+    caption
+        Its caption in the report.
+    file_name
+        The PNG it is drawn into.
+    plot
+        The name of the function of :mod:`gyrocompass.plots` that draws it.
+    args, kwargs
+        Its arguments but the ``path``: the curves and numbers, computed (plain data
+        that pickles, so that another process can draw it,
+        :class:`gyrocompass.plots.draw.FigureProcess`).
+    """
+
+    caption: str
+    file_name: str
+    plot: str
+    args: tuple[Any, ...]
+    kwargs: Mapping[str, Any]
+
+    def draw(self, directory: Path) -> Path:
+        """Draw the figure into ``directory`` in this process; returns the PNG's path."""
+        from gyrocompass import plots  # matplotlib: only for figures
+
+        drawing = getattr(plots, self.plot)
+        path: Path = drawing(*self.args, path=directory / self.file_name, **self.kwargs)
+        return path
+
+
+def _approximation_figure(base: Scenario, beta0: float, caption: str, name: str) -> ReportFigure:
     """First and second approximations against an exact run with α̇0 = FIGURE_RATE."""
     sc = Scenario(
         base.instrument,
@@ -115,7 +149,7 @@ def _approximation_figure(base: Scenario, path: Path, beta0: float) -> str:
         base.simulation,
         base.name,
     )
-    from gyrocompass.plots import Curve, plot_approximations  # matplotlib: only for figures
+    from gyrocompass.plots.data import Curve  # no matplotlib: the data alone
 
     run = simulate(sc, duration=0.02, output_step=1e-5, tolerance=1e-15)
     curves = {
@@ -127,19 +161,46 @@ def _approximation_figure(base: Scenario, path: Path, beta0: float) -> str:
             run.t
         ),
     }
-    plot_approximations(
+    args = (
         run.t,
         Curve(run.alpha, run.beta),
         {k: Curve(v.alpha, v.beta) for k, v in curves.items()},
-        path,
-        title=f"Paper's instrument and base, α0 = 0, β0 = {beta0:g} rad, "
-        f"α̇0 = {FIGURE_RATE:g} rad/s: approximations against the exact solution",
     )
-    return path.name
+    title = (
+        f"Paper's instrument and base, α0 = 0, β0 = {beta0:g} rad, "
+        f"α̇0 = {FIGURE_RATE:g} rad/s: approximations against the exact solution"
+    )
+    return ReportFigure(caption, name, "plot_approximations", args, {"title": title})
 
 
-def _drift_figure(rep: Reproduction, path: Path) -> str:
-    from gyrocompass.plots import DriftCase, plot_drifts
+def approximation_figures(scenario: Scenario) -> tuple[ReportFigure, ...]:
+    """The figures of the first and second approximations against the exact solution.
+
+    They need the scenario alone, not its reproduction, so they can be computed and
+    drawn while :func:`~gyrocompass.paper.reproduce_paper` and the claims run."""
+    return (
+        _approximation_figure(
+            scenario,
+            0.0,
+            "The first and second approximations against the exact α(t), β(t) at the "
+            "paper's α0 = β0 = 0 (the second-order terms vanish with sin β0: both errors are "
+            "third order)",
+            "approximations.png",
+        ),
+        _approximation_figure(
+            scenario,
+            0.3,
+            "The same with β0 = 0.3 rad, where the second approximation removes the "
+            "second-order error",
+            "approximations_tilted.png",
+        ),
+    )
+
+
+def drift_figure(rep: Reproduction) -> ReportFigure:
+    """The figure of the measured against the predicted mean drift rates (the
+    reproduction's rows and exact runs)."""
+    from gyrocompass.plots.data import DriftCase
 
     cases = []
     for label, drift in (("α̇0", rep.runs.drift_alpha), ("β̇0", rep.runs.drift_beta)):
@@ -162,47 +223,26 @@ def _drift_figure(rep: Reproduction, path: Path) -> str:
                     {k: v for k, v in predicted.items() if v is not None},
                 )
             )
-    plot_drifts(cases, path, title="Mean drift of the frames: predicted against measured")
-    return path.name
+    title = "Mean drift of the frames: predicted against measured"
+    return ReportFigure(
+        "Measured against predicted mean drift rates",
+        "drift.png",
+        "plot_drifts",
+        (cases,),
+        {"title": title},
+    )
 
 
-def draw_approximation_figures(scenario: Scenario, directory: Path) -> dict[str, str]:
-    """Draw the figures of the approximations against the exact solution into
-    ``directory``; returns caption -> file name.
-
-    They need the scenario alone, not its reproduction: they can be drawn in a thread
-    while :func:`~gyrocompass.paper.reproduce_paper` and the claims run (heyoka releases
-    the interpreter while it integrates)."""
-    directory.mkdir(parents=True, exist_ok=True)
-    return {
-        "The first and second approximations against the exact α(t), β(t) at the paper's "
-        "α0 = β0 = 0 (the second-order terms vanish with sin β0: both errors are third "
-        "order)": _approximation_figure(scenario, directory / "approximations.png", 0.0),
-        "The same with β0 = 0.3 rad, where the second approximation removes the "
-        "second-order error": _approximation_figure(
-            scenario, directory / "approximations_tilted.png", 0.3
-        ),
-    }
-
-
-def draw_drift_figure(rep: Reproduction, directory: Path) -> dict[str, str]:
-    """Draw the figure of the measured against the predicted drift rates (the
-    reproduction's rows and exact runs) into ``directory``; returns caption -> file
-    name."""
-    directory.mkdir(parents=True, exist_ok=True)
-    return {
-        "Measured against predicted mean drift rates": _drift_figure(rep, directory / "drift.png")
-    }
+def report_figures(rep: Reproduction) -> tuple[ReportFigure, ...]:
+    """Every figure of the report, in its order."""
+    return (*approximation_figures(rep.scenario), drift_figure(rep))
 
 
 def draw_figures(rep: Reproduction, directory: Path) -> dict[str, str]:
-    """Draw every figure of the report into ``directory``
-    (:func:`draw_approximation_figures`, then :func:`draw_drift_figure`); returns
-    caption -> file name, in the report's order."""
-    return {
-        **draw_approximation_figures(rep.scenario, directory),
-        **draw_drift_figure(rep, directory),
-    }
+    """Draw the report's figures (:func:`report_figures`) into ``directory`` in this
+    process; returns caption -> file name."""
+    directory.mkdir(parents=True, exist_ok=True)
+    return {f.caption: f.draw(directory).name for f in report_figures(rep)}
 
 
 def write_report(

@@ -11,7 +11,8 @@ from importlib import import_module
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
-    from gyrocompass.plots.comparison import Curve, DriftCase, plot_approximations, plot_drifts
+    from gyrocompass.plots.comparison import plot_approximations, plot_drifts
+    from gyrocompass.plots.data import Curve, DriftCase
     from gyrocompass.plots.stability import (
         BoundaryCurve,
         plot_stability_chart,
@@ -30,8 +31,8 @@ if TYPE_CHECKING:
     )
 
 _LAZY = {
-    "Curve": "gyrocompass.plots.comparison",
-    "DriftCase": "gyrocompass.plots.comparison",
+    "Curve": "gyrocompass.plots.data",
+    "DriftCase": "gyrocompass.plots.data",
     "plot_approximations": "gyrocompass.plots.comparison",
     "plot_drifts": "gyrocompass.plots.comparison",
     "BoundaryCurve": "gyrocompass.plots.stability",

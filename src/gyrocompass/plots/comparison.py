@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -18,6 +17,7 @@ from matplotlib.ticker import LogFormatterSciNotation
 from numpy.typing import NDArray
 
 from gyrocompass.plots._display import shown
+from gyrocompass.plots.data import Curve, DriftCase
 from gyrocompass.plots.trajectory import angle_scale, save_png
 
 _SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
@@ -40,14 +40,6 @@ class _PowerLabels(LogFormatterSciNotation):
 def _power_labels(axis: Axis) -> None:
     axis.set_major_formatter(_PowerLabels())
     axis.set_minor_formatter(_PowerLabels(labelOnlyBase=False))
-
-
-@dataclass(frozen=True)
-class Curve:
-    """One solution sampled on the common time grid: α(t) and β(t) in rad."""
-
-    alpha: NDArray[np.float64]
-    beta: NDArray[np.float64]
 
 
 def plot_approximations(
@@ -97,17 +89,6 @@ def plot_approximations(
     if title:
         fig.suptitle(title, fontsize=11)
     return save_png(fig, path)
-
-
-@dataclass(frozen=True)
-class DriftCase:
-    """Drift rates of one case, rad/s: the measured value with its uncertainty and the
-    predictions to set beside it (name -> value)."""
-
-    label: str
-    measured: float
-    uncertainty: float
-    predicted: Mapping[str, float]
 
 
 def plot_drifts(cases: Sequence[DriftCase], path: str | Path, *, title: str = "") -> Path:

@@ -96,3 +96,53 @@ def test_a_signal_mid_run_keeps_every_sample_and_the_stop(
     to_stop = simulate(sc, duration=t_stop, output_step=t_stop)
     scale = np.max(np.abs(full.states()), axis=0)
     assert np.all(np.abs(data[-1, 1:5] - to_stop.states()[-1]) <= 1e-8 * scale)
+
+
+def _session(sid: int) -> list[str]:
+    """The command lines of the live processes of session ``sid`` (from /proc)."""
+    found = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+            cmdline = (stat.parent / "cmdline").read_bytes().replace(b"\0", b" ").decode()
+        except OSError:  # ended meanwhile
+            continue
+        if int(fields[3]) == sid and fields[0] != "Z":
+            found.append(cmdline)
+    return found
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads /proc")
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+def test_a_signal_while_the_paper_s_figures_are_drawn(tmp_path: Path, signum: int) -> None:
+    # paper --report draws its figures in a process of its own.  A terminal's Ctrl-C
+    # reaches the whole process group (SIGINT to both), a scheduler's SIGTERM the
+    # command alone: either way the command ends the drawing, leaves the directory as it
+    # was, says so in one line, and no process is left behind.
+    out = tmp_path / "report"
+    cmd = [sys.executable, "-m", "gyrocompass.cli.main", "paper", "--report", str(out)]
+    proc = subprocess.Popen(
+        cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
+    )
+    end = time.monotonic() + 120.0
+    while not any(out.glob(".report-*/*.png")) and time.monotonic() < end:  # drawing
+        assert proc.poll() is None, proc.communicate()
+        time.sleep(0.02)
+    drawer = [c for c in _session(proc.pid) if "gyrocompass.plots.draw" in c]
+    if signum == signal.SIGINT:
+        import os
+
+        os.killpg(proc.pid, signum)
+    else:
+        proc.send_signal(signum)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert "Traceback" not in err
+    assert (
+        f"gyrocompass paper: interrupted; the report in {out} is not written (the directory "
+        "was left as it was)"
+    ) in err.splitlines()
+    assert sorted(p.name for p in out.iterdir()) == [".gyrocompass.lock"]
+    assert drawer, "the figures' process was running"
+    time.sleep(0.5)  # an orphan, if any, reaped
+    assert _session(proc.pid) == [], "a process of the run is left"

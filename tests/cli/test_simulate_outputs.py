@@ -385,3 +385,23 @@ def test_a_figure_that_fails_leaves_the_report_unwritten_and_the_table_printed(
     assert line.startswith(f"gyrocompass paper: the report could not be written into {tmp_path}")
     assert "no_such_plot: AttributeError" in line
     assert sorted(p.name for p in tmp_path.iterdir()) == [".gyrocompass.lock"]
+
+
+def test_a_figure_process_that_cannot_start_leaves_the_table_printed(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import sys
+
+    import gyrocompass.paper as paper_pkg
+
+    @contextlib.contextmanager
+    def no_claims(scenario: Any) -> Iterator[Callable[[Any], list[Any]]]:
+        yield lambda rep: []
+
+    monkeypatch.setattr(paper_pkg, "reproduce_paper", lambda scenario: _Rows())
+    monkeypatch.setattr(paper_pkg, "started_conclusions", no_claims)
+    monkeypatch.setattr(sys, "executable", str(tmp_path / "no-python"))
+    code = main(["paper", "--report", str(tmp_path / "r"), "--json"])
+    out, err = capsys.readouterr()
+    assert code == 1 and json.loads(out) == {"rows": [], "claims": []}
+    assert "the report could not be written" in err and "cannot start the figure process" in err

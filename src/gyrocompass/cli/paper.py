@@ -88,8 +88,13 @@ def _reproduction_and_claims(staging: Path | None) -> tuple[Any, Any, Any]:
     from gyrocompass.plots.draw import FigureError, FigureProcess
 
     folder = staging
-    # Started first: it loads matplotlib while this process loads the analysis.
-    with FigureProcess() as drawing:
+    try:
+        # Started first: it loads matplotlib while this process loads the analysis.
+        process = FigureProcess()
+    except FigureError as exc:  # no report, but the table and the claims
+        rep, claims, _ = _analyses(None)
+        return rep, claims, exc
+    with process as drawing:
 
         def draw(figure: Any) -> None:
             drawing.draw(figure.plot, *figure.args, path=folder / figure.file_name, **figure.kwargs)

@@ -82,8 +82,14 @@ def test_too_many_samples_are_refused_before_anything(
             'coriolis = false\n[damping]\nballistic = "1e-4 N*m/rad"\nballistic_lag = "1e-12 s"',
             "damping.ballistic_lag",
         ),
+        (
+            "coriolis = false",
+            'coriolis = false\n[[base.oscillations]]\naxis = "roll"\namplitude = "5 deg"\n'
+            'period = "1e-12 s"',
+            "base.oscillations[0].period",
+        ),
     ],
-    ids=["spin", "offset", "amplitude", "viscous", "fluid-lag"],
+    ids=["spin", "offset", "amplitude", "viscous", "fluid-lag", "deck"],
 )
 def test_absurd_values_are_refused_naming_the_key(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], old: str, new: str, key: str

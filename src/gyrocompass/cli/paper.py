@@ -131,13 +131,14 @@ def _analyses(draw: Callable[[Any], None] | None) -> tuple[Any, Any, list[Any]]:
             figures.append(figure)
             draw(figure)
 
+    # One thread: the figures are sent in the report's order.
     with ThreadPoolExecutor(max_workers=1, thread_name_prefix="figures") as pool:
         first = pool.submit(lambda: send(approximation_figures(sc)))
         with started_conclusions(sc) as claims_of:
             rep = reproduce_paper(sc)
-            first.result()
             last = pool.submit(lambda: send([drift_figure(rep)]))
             claims = claims_of(rep)
+        first.result()  # a figure whose data failed: raised here
         last.result()
     return rep, claims, figures
 

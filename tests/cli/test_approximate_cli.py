@@ -112,3 +112,20 @@ def test_bad_tolerance_is_a_one_line_error(
         err.strip()
         == "gyrocompass approximate: error: --tolerance must lie in [1e-16, 1e-3]; got 1e-20"
     )
+
+
+@pytest.mark.parametrize(
+    ("duration", "rule"),
+    [
+        ("-1 s", "duration must be a positive number of seconds"),
+        ("1e-9 s", "duration must span at least 16 nutation periods"),
+        ("1e9 s", "drift window needs 9.29e+12 samples per run"),
+    ],
+)
+def test_a_bad_drift_window_names_the_option(
+    duration: str, rule: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["approximate", str(PAPER), "--duration", duration]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1
+    assert err.startswith(f"gyrocompass approximate: error: --duration: {rule}")

@@ -245,13 +245,19 @@ def run(args: argparse.Namespace) -> int:
         _common.note(
             "note: the approximations use the base motion frozen at the start of the voyage"
         )
-    data = report(
-        scenario,
-        corrected=not args.paper_expansion,
-        exact=not args.no_exact,
-        duration=duration,
-        tolerance=args.tolerance,
-    )
+    try:
+        data = report(
+            scenario,
+            corrected=not args.paper_expansion,
+            exact=not args.no_exact,
+            duration=duration,
+            tolerance=args.tolerance,
+        )
+    except InputError as exc:
+        # The drift window's rules, checked before its runs: --duration sets it here.
+        if duration is not None and str(exc).startswith(("duration ", "drift window ")):
+            raise InputError(f"--duration: {exc}") from None
+        raise
     if args.json:
         _common.print_json(data)
     else:

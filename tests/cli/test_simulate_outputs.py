@@ -271,6 +271,18 @@ def _figure(plot: str, name: str, *args: Any) -> Any:
     return ReportFigure(name, name, plot, args, {})
 
 
+def _without_analyses(monkeypatch: pytest.MonkeyPatch) -> None:
+    """``paper`` with an empty reproduction and no claims: its report machinery alone."""
+    import gyrocompass.paper as paper_pkg
+
+    @contextlib.contextmanager
+    def no_claims(scenario: Any) -> Iterator[Callable[[Any], list[Any]]]:
+        yield lambda rep: []
+
+    monkeypatch.setattr(paper_pkg, "reproduce_paper", lambda scenario: _Rows())
+    monkeypatch.setattr(paper_pkg, "started_conclusions", no_claims)
+
+
 # A figure drawn in no time by the report's drawing process: one drift case.
 _NO_FIGURE = _figure("plot_drifts", "drift.png", [DriftCase("case", 1e-3, 1e-5, {})])
 
@@ -304,12 +316,7 @@ def test_a_report_is_written_whole_or_not_at_all(
         (directory / "report.md").write_text("half of a new report")
         raise failure(errno.ENOSPC, "No space left on device") if failure is OSError else failure
 
-    @contextlib.contextmanager
-    def no_claims(scenario: Any) -> Iterator[Callable[[Any], list[Any]]]:
-        yield lambda rep: []
-
-    monkeypatch.setattr(paper_pkg, "reproduce_paper", lambda scenario: _Rows())
-    monkeypatch.setattr(paper_pkg, "started_conclusions", no_claims)
+    _without_analyses(monkeypatch)
     monkeypatch.setattr(paper_pkg, "approximation_figures", lambda scenario: ())
     monkeypatch.setattr(paper_pkg, "drift_figure", lambda rep: _NO_FIGURE)
     monkeypatch.setattr(paper_pkg, "write_report", half_written)
@@ -376,12 +383,7 @@ def test_a_figure_that_fails_leaves_the_report_unwritten_and_the_table_printed(
     # run with one line and exit status 1, the directory as it was, the rest printed.
     import gyrocompass.paper as paper_pkg
 
-    @contextlib.contextmanager
-    def no_claims(scenario: Any) -> Iterator[Callable[[Any], list[Any]]]:
-        yield lambda rep: []
-
-    monkeypatch.setattr(paper_pkg, "reproduce_paper", lambda scenario: _Rows())
-    monkeypatch.setattr(paper_pkg, "started_conclusions", no_claims)
+    _without_analyses(monkeypatch)
     monkeypatch.setattr(paper_pkg, "approximation_figures", lambda scenario: (_NO_FIGURE,))
     monkeypatch.setattr(paper_pkg, "drift_figure", lambda rep: _figure("no_such_plot", "x.png"))
     code = main(["paper", "--report", str(tmp_path), "--json"])
@@ -398,14 +400,7 @@ def test_a_figure_process_that_cannot_start_leaves_the_table_printed(
 ) -> None:
     import sys
 
-    import gyrocompass.paper as paper_pkg
-
-    @contextlib.contextmanager
-    def no_claims(scenario: Any) -> Iterator[Callable[[Any], list[Any]]]:
-        yield lambda rep: []
-
-    monkeypatch.setattr(paper_pkg, "reproduce_paper", lambda scenario: _Rows())
-    monkeypatch.setattr(paper_pkg, "started_conclusions", no_claims)
+    _without_analyses(monkeypatch)
     monkeypatch.setattr(sys, "executable", str(tmp_path / "no-python"))
     code = main(["paper", "--report", str(tmp_path / "r"), "--json"])
     out, err = capsys.readouterr()

@@ -7,8 +7,9 @@ no numerics.
 
 from __future__ import annotations
 
-from importlib import import_module
 from typing import TYPE_CHECKING, Any
+
+from gyrocompass._lazy import lazy_exports
 
 if TYPE_CHECKING:
     from gyrocompass.analysis import Equilibrium, Modes, equilibrium, modes
@@ -63,20 +64,19 @@ _LAZY = {
 }
 
 
+_exported, _listed = lazy_exports(__name__, _LAZY)
+
+
 def __getattr__(name: str) -> Any:
     if name == "__version__":
         from importlib.metadata import version
 
         return version("gyrocompass")
-    if name in _LAZY:
-        value = getattr(import_module(_LAZY[name]), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module 'gyrocompass' has no attribute {name!r}")
+    return _exported(name)
 
 
 def __dir__() -> list[str]:
-    return sorted([*globals(), *_LAZY, "__version__"])
+    return sorted([*_listed(), "__version__"])
 
 
 __all__ = [

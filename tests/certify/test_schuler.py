@@ -147,5 +147,14 @@ def test_example_instruments_are_the_documented_designs() -> None:
     assert real.offset == pytest.approx(d.offset, rel=1e-7)
     assert real.damping.tilt == pytest.approx(0.0125 * d.pendulosity * EARTH.gravity, rel=1e-3)
     small = load_scenario(root / "certify-small.toml")
-    assert small.instrument == damped()
+    want, typed = damped(), small.instrument
+    # The tuned offset is a root found through eigenvalues: its last bits differ between
+    # CPUs (3.0478762891510918e-05 typed, ...1836e-05 on another machine: 3e-14
+    # relative); 1e-12 is a hundred times that.  Everything else is typed exactly.
+    assert typed.offset == pytest.approx(want.offset, rel=1e-12)
+    assert typed.damping.tilt == pytest.approx(want.damping.tilt, rel=1e-12)
+    same_design = replace(
+        typed, offset=want.offset, damping=replace(typed.damping, tilt=want.damping.tilt)
+    )
+    assert same_design == want
     assert small.base.latitude == LATITUDE and small.earth == EARTH

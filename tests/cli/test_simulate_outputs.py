@@ -17,6 +17,7 @@ from gyrocompass.cli import paper as paper_cmd
 from gyrocompass.cli.main import main
 from gyrocompass.io import export
 from gyrocompass.plots.data import DriftCase
+from gyrocompass.solvers import estimate
 
 ROOT = Path(__file__).resolve().parents[2]
 PAPER = ROOT / "examples" / "paper.toml"
@@ -102,17 +103,52 @@ def test_absurd_values_are_refused_naming_the_key(
     assert not (tmp_path / "o").exists()
 
 
+@pytest.mark.parametrize("slowdown", [0.05, 20.0])
+def test_the_refusal_is_the_same_on_a_fast_and_a_slow_machine(
+    tmp_path: Path,
+    capsys: pytest.CaptureFixture[str],
+    monkeypatch: pytest.MonkeyPatch,
+    slowdown: float,
+) -> None:
+    """The clock scaled as on a machine 20 times faster or slower: the 1e30 m/s^2 heave
+    is refused all the same (on a busy machine it used to be estimated at 17.6 h and
+    run for hours), and an hour of the paper's example is judged on the same 32 s at
+    the reference speed (1.07e7 Taylor steps of 3 µs) against a limit of 10 s."""
+    real = estimate.perf_counter
+    origin = real()
+    monkeypatch.setattr(estimate, "perf_counter", lambda: origin + (real() - origin) * slowdown)
+    heave = scenario(
+        tmp_path,
+        "coriolis = false",
+        'coriolis = false\n[[base.harmonics]]\naxis = "heave"\n'
+        'amplitude = "1e30 m/s^2"\nperiod = "1 s"',
+    )
+    code, _, err = run(capsys, "simulate", heave, "--out", str(tmp_path / "o"))
+    assert code == 2
+    assert "base.harmonics[0].amplitude: the run is estimated to take " in one_error_line(err)
+    assert " years at the reference 3 µs a step" in err
+    code, _, err = run(
+        capsys, "simulate", str(PAPER), "--duration", "1 h", "--max-run-time", "10 s",
+        "--out", str(tmp_path / "o"),
+    )  # fmt: skip
+    assert code == 2
+    assert "error: --duration: the run is estimated to take 3" in one_error_line(err)
+    assert "s at the reference 3 µs a step" in err
+    assert not (tmp_path / "o").exists()
+
+
 def test_a_run_too_long_blames_the_duration(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    """1e12 s of the paper's example (126 simulated seconds per second measured, so
-    about 250 years): nothing wrong with the gyrocompass, the duration is refused."""
+    """1e12 s of the paper's example (5.1 Taylor steps a nutation period, so about
+    3e15 steps, 280 years at the reference 3 µs a step): nothing wrong with the
+    gyrocompass, the duration is refused."""
     code, _, err = run(
         capsys, "simulate", str(PAPER), "--duration", "1e12 s", "--out", str(tmp_path / "o")
     )
     assert code == 2
     assert "error: --duration: the run is estimated to take " in one_error_line(err)
-    assert " years (nutation at 3.65e+03 rad/s" in err
+    assert " years at the reference 3 µs a step (nutation at 3.65e+03 rad/s" in err
 
 
 def test_a_thousand_harmonics_are_refused_before_compiling(

@@ -10,7 +10,7 @@ import pytest
 
 from gyrocompass.io import load_scenario
 from gyrocompass.model import Damping, Harmonic, Scenario
-from gyrocompass.solvers import simulate
+from gyrocompass.solvers import estimate, simulate
 from gyrocompass.solvers.estimate import compile_seconds, estimate_run, rates
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
@@ -77,12 +77,55 @@ def _spin(sc: Scenario, rate: float) -> Scenario:
     ids=["spin", "offset", "amplitude", "period"],
 )
 def test_absurd_values_give_absurd_estimates(paper_scenario: Scenario, change, key: str) -> None:
-    """Finite but absurd inputs: the estimate (measured or, when the integrator fails at
-    once, from the rate) is over ten days for a 10 s run (the command line refuses
-    above 24 h by default), and blames the key."""
+    """Finite but absurd inputs: the estimate at the reference speed (measured steps or,
+    when the integrator fails at once, from the rate) is over 100 days for a 10 s run,
+    a hundred times the command line's default limit of 24 h (the least absurd case,
+    the 1e-12 s fluid lag, is 2.4e7 s), and blames the key."""
     est = estimate_run(change(paper_scenario), duration=10.0)
     assert est.fastest.key == key
-    assert est.integration_seconds > 864_000
+    assert est.reference_seconds > 100 * 86_400
+
+
+@pytest.mark.parametrize("slowdown", [0.05, 20.0])
+def test_the_deciding_figures_do_not_depend_on_the_machine_speed(
+    paper_scenario: Scenario, monkeypatch: pytest.MonkeyPatch, slowdown: float
+) -> None:
+    """The same calibration on a machine 20 times faster or slower (its clock scaled):
+    the steps and the reference time that limits compare are the same, computed from
+    the same integrator steps (the calibration stops on a count of steps, not of
+    seconds); only the time measured here scales.  Before, a busy machine's slow steps
+    let a 1e30 m/s^2 heave through the 24 h limit."""
+    heave = replace(
+        paper_scenario, base=replace(paper_scenario.base, harmonics=(Harmonic("heave", 1.0, 1.0),))
+    )
+    normal = estimate_run(heave, duration=10.0)
+    real = estimate.perf_counter
+    origin = real()
+    monkeypatch.setattr(estimate, "perf_counter", lambda: origin + (real() - origin) * slowdown)
+    scaled = estimate_run(heave, duration=10.0)
+    assert normal.measured and scaled.measured
+    # Identical steps give identical arithmetic; 1e-12 leaves room for nothing else.
+    assert scaled.steps == pytest.approx(normal.steps, rel=1e-12)
+    assert scaled.reference_seconds == pytest.approx(normal.reference_seconds, rel=1e-12)
+    # The measured time scales with the clock; 3x allows for the machine's own noise.
+    ratio = scaled.integration_seconds / normal.integration_seconds
+    assert slowdown / 3 < ratio < slowdown * 3
+
+
+def test_the_steps_never_fall_below_the_fastest_motions_periods(paper_scenario: Scenario) -> None:
+    """A 1e30 m/s^2 heave of period 1 s starts at zero acceleration: the first steps do
+    not meet it, yet the run must: the steps are at least STEPS_PER_PERIOD times the
+    pendulum's periods over the run (sqrt(m l a / J_e) / 2 pi of them a second)."""
+    heave = replace(
+        paper_scenario, base=replace(paper_scenario.base, harmonics=(Harmonic("heave", 1e30, 1.0),))
+    )
+    est = estimate_run(heave, duration=1.0)
+    inst = heave.instrument
+    pendulum = math.sqrt(inst.pendulosity * 1e30 / inst.equatorial_inertia)
+    # The rate also counts gravity, and the nutation half-rate: 1e-3 relative of 1e30.
+    floor = estimate.STEPS_PER_PERIOD["taylor"] * pendulum / (2 * math.pi)
+    assert est.steps >= floor * (1 - 1e-3)
+    assert est.reference_seconds > 1e3 * 86_400
 
 
 def test_compilation_estimate_grows_with_the_harmonics(paper_scenario: Scenario) -> None:
@@ -115,11 +158,11 @@ def test_absurd_damping_gives_absurd_estimates(
 ) -> None:
     """The damping's own rates: a viscous law's decay c/J_e, a torque per angle's
     pendulum sqrt(k/J_e), the liquid's relaxation 1/tau.  Absurd values make a 10 s run
-    take over ten days and blame their key (before, the integrator failed at t = 0, or
-    the nutation was blamed)."""
+    take over 100 days at the reference speed and blame their key (before, the
+    integrator failed at t = 0, or the nutation was blamed)."""
     est = estimate_run(_damped(paper_scenario, **laws), duration=10.0)
     assert est.fastest.key == key
-    assert est.integration_seconds > 864_000
+    assert est.reference_seconds > 100 * 86_400
 
 
 def test_the_examples_dampers_leave_the_nutation_fastest() -> None:

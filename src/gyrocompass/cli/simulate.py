@@ -177,7 +177,7 @@ def _check_cost(
     a long one.  The calibration compiles the integrator, which the run then reuses.  The
     run time is estimated for the ``exact`` model only (the averaged model does not
     resolve the nutation); the number of samples always."""
-    from gyrocompass.solvers.estimate import estimate_run
+    from gyrocompass.solvers.estimate import STEP_SECONDS, estimate_run
 
     if args.max_samples < 1:
         raise _common.InputError(
@@ -208,25 +208,31 @@ def _check_cost(
             f"{_common.wall_time(MAX_COMPILE)}); use fewer, --solver dop853, or --no-limits"
         )
     est = estimate_run(scenario, **overrides)
+    # The limit is checked on the steps at the reference speed per step, which the
+    # scenario alone sets; what this machine would take is shown beside it.
     total = est.compile_seconds + est.integration_seconds
+    reference = est.reference_seconds
     fastest = est.fastest
     detail = (
         f"{fastest.what} at {fastest.rate:.3g} rad/s, about {est.steps:.2g} integrator steps"
         + ("" if est.measured else ", the integrator failing at once")
     )
-    if limits and not total <= max_time:
+    if limits and not reference <= max_time:
         # A sane scenario run for too long is the duration's fault; a motion so fast
         # that a simulated second takes a quarter of an hour is the key's that sets it.
         duration = overrides["duration"] or sim.duration
-        if est.integration_seconds / duration < SLOW_PER_SECOND:
+        if (reference - est.compile_seconds) / duration < SLOW_PER_SECOND:
             key = "--duration" if overrides["duration"] is not None else "simulation.duration"
         else:
             key = fastest.key
         where = key if key.startswith("--") else f"{source}: {key}"
         raise _common.InputError(
-            f"{where}: the run is estimated to take {_common.wall_time(total)} "
-            f"({detail}), more than --max-run-time {_common.wall_time(max_time)}; check the value, "
-            "shorten the duration, or raise --max-run-time"
+            f"{where}: the run is estimated to take {_common.wall_time(reference)} at the "
+            f"reference {STEP_SECONDS[est.solver] * 1e6:g} µs a step ({detail}"
+            + (f"; {_common.wall_time(total)} measured here" if est.measured else "")
+            + f"), more than --max-run-time "
+            f"{_common.wall_time(max_time)}; check the value, shorten the duration, or raise "
+            "--max-run-time"
         )
     if total > LONG_RUN:
         _common.note(

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import math
-import time
 from dataclasses import dataclass, replace
+from time import perf_counter
 
 import numpy as np
 
@@ -13,12 +13,20 @@ from gyrocompass.model import Scenario, SimulationSettings
 from gyrocompass.solvers.simulate import _stepper, count_samples
 from gyrocompass.solvers.taylor import TaylorStepper
 
-# Calibration: at most this many integrator steps or wall-clock seconds.
+# Calibration: this many integrator steps; the time limit only bounds a solver so slow
+# that 400 steps would take long, and what is measured (steps per simulated second) is
+# a rate, whichever of the two ends it.
 CALIBRATION_STEPS = 400
-CALIBRATION_SECONDS = 0.3
-# Without a measurement (the calibration failed at once): integrator steps per period of
-# the fastest motion and seconds per step, as measured on the paper's example.
-STEPS_PER_PERIOD = {"taylor": 3.0, "dop853": 35.0, "radau": 35.0}
+CALIBRATION_SECONDS = 5.0
+#: Integrator steps per period of the fastest motion, as measured on the paper's example
+#: (taylor 5.1 at tolerance 1e-13; dop853 57 steps of 12 evaluations at 1e-10).  The
+#: estimate's steps are never fewer than this gives: a motion the first steps do not
+#: meet yet (a heave that starts at zero) still counts.
+STEPS_PER_PERIOD = {"taylor": 5.0, "dop853": 50.0, "radau": 35.0}
+#: The reference seconds per integrator step of this kind of machine (2 cores, measured
+#: on the paper's example with the step callback: taylor 1.4-2.9 µs, dop853 0.14 ms),
+#: rounded up.  Limits compare the steps at this speed, so that a run is refused or
+#: accepted alike on a fast machine and on a busy one; the measured time is shown.
 STEP_SECONDS = {"taylor": 3e-6, "dop853": 4e-4, "radau": 4e-3}
 # JIT compilation of the Taylor integrator, s, against the number of base harmonics n:
 # about 0.7 + 0.004 n² (measured with 0, 10, 40 and 100 harmonics: 0.7, 2.7, 6.6, 38 s).
@@ -46,13 +54,22 @@ class RunEstimate:
         The fastest motion the integrator has to follow (nutation, pendulum, a
         harmonic of the base, an initial rate), with the key that sets it.
     steps
-        Expected integrator steps: ``duration`` times the steps per simulated second
-        measured over the first steps of the run itself.
+        Expected integrator steps: the larger of ``duration`` times the steps per
+        simulated second measured over the first :data:`CALIBRATION_STEPS` steps of
+        the run itself and the fastest motion's periods times
+        :data:`STEPS_PER_PERIOD`.  It depends on the scenario alone, not on the
+        machine's speed.
     compile_seconds
         Expected JIT compilation time (0 if nothing to compile or already compiled).
     integration_seconds
-        Expected wall-clock time of the integration: ``steps`` times the measured time
-        per step.
+        Expected wall-clock time of the integration on this machine: ``steps`` times
+        the measured time per step (the reference time per step when not measured).
+    reference_seconds
+        ``compile_seconds`` plus ``steps`` times the reference
+        :data:`STEP_SECONDS`: the machine-independent figure that limits such as
+        ``--max-run-time`` are checked against.
+    solver
+        The solver estimated for.
     import_time, setup_time, setup
         What setting up the integrator for the calibration cost: the import of its
         library, s, then compilation or a cached copy, s (``setup`` as in
@@ -69,6 +86,8 @@ class RunEstimate:
     compile_seconds: float
     integration_seconds: float
     measured: bool
+    reference_seconds: float
+    solver: str = "taylor"
     import_time: float = 0.0
     setup_time: float = 0.0
     setup: str = "none"
@@ -177,13 +196,16 @@ def estimate_run(
     compile_s = compile_seconds(scenario, settings.solver)
     periods = settings.duration * fastest.rate / (2.0 * math.pi)
     analytic_steps = periods * STEPS_PER_PERIOD[settings.solver]
+    step_s = STEP_SECONDS[settings.solver]
     analytic = RunEstimate(
         n,
         fastest,
         analytic_steps,
         compile_s,
-        analytic_steps * STEP_SECONDS[settings.solver],
+        analytic_steps * step_s,
         False,
+        compile_s + analytic_steps * step_s,
+        settings.solver,
     )
     if not calibrate:
         return analytic
@@ -201,29 +223,35 @@ def estimate_run(
         stepper.reset(0.0, system.initial_state(scenario), system.parameters(scenario))
         seg = scenario.base.segments(settings.duration)[0]
         stepper.set_pars(system.parameters(scenario, seg.speed_rate, seg.course_rate), seg.end)
-        start, steps = time.perf_counter(), 0
+        start, steps = perf_counter(), 0
 
         def keep_going(t: float) -> bool:
             nonlocal steps
             steps += 1
-            return steps < CALIBRATION_STEPS and time.perf_counter() - start < CALIBRATION_SECONDS
+            return steps < CALIBRATION_STEPS and perf_counter() - start < CALIBRATION_SECONDS
 
         try:
             with np.errstate(over="raise", invalid="raise", divide="raise"):
                 err = stepper.advance(min(seg.end, settings.duration), keep_going)
         except (ArithmeticError, ValueError):
             err = "non-finite values"
-        wall, reached = time.perf_counter() - start, stepper.time
+        wall, reached = perf_counter() - start, stepper.time
     finally:
         if isinstance(stepper, TaylorStepper):
             stepper.close()
     if err or not (reached > 0.0 and math.isfinite(reached)) or steps == 0:
-        return replace(analytic, compile_seconds=compile_s)
+        return replace(
+            analytic,
+            compile_seconds=compile_s,
+            reference_seconds=compile_s + analytic_steps * step_s,
+        )
     per_second = settings.duration / reached
+    total_steps = max(steps * per_second, analytic_steps)
     return replace(
         analytic,
-        steps=steps * per_second,
+        steps=total_steps,
         compile_seconds=compile_s,
-        integration_seconds=wall * per_second,
+        integration_seconds=wall / steps * total_steps,
         measured=True,
+        reference_seconds=compile_s + total_steps * step_s,
     )

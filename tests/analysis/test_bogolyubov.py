@@ -120,15 +120,23 @@ def test_combination_resonances_of_two_oscillators() -> None:
     a1 = np.zeros((4, 4), dtype=complex)
     a1[2, 1] = a1[3, 0] = -1.0
     res = bg.resonances(a0, lambda nu: {1: a1}, mode_names=["fast", "slow"], max_harmonic=1)
-    kinds = {r.kind: r for r in res}
-    assert kinds["combination (sum)"].frequency == pytest.approx(4.0)
-    assert kinds["combination (difference)"].frequency == pytest.approx(2.0)
-    assert kinds["combination (difference)"].tongue(0.01) is None
-    tongue = kinds["combination (sum)"].tongue(0.01)
+    # Two principal resonances (2 w1 = 6 and 2 w2 = 2) and one of each combination: the
+    # labels tell them apart (the slow principal and the difference share nu = 2).
+    by_label = {r.label: r for r in res}
+    assert len(by_label) == len(res) == 4
+    assert [(r.kind, r.frequency) for r in res] == [
+        ("principal", pytest.approx(6.0)),
+        ("combination (sum)", pytest.approx(4.0)),
+        ("combination (difference)", pytest.approx(2.0)),
+        ("principal", pytest.approx(2.0)),
+    ]
+    assert by_label["combination (ω[fast] − ω[slow])"].tongue(0.01) is None
+    tongue = by_label["combination (ω[fast] + ω[slow])"].tongue(0.01)
     assert tongue is not None
     assert tongue.width == pytest.approx(2 * 0.01 / math.sqrt(3), rel=1e-9)
-    # The principal tongues need a diagonal coupling, which this one has not.
-    assert kinds["principal"].tongue(0.01) is None
+    # The principal tongues need a diagonal coupling, which this one has not: neither opens.
+    for label in ("principal 2ω[fast]", "principal 2ω[slow]"):
+        assert by_label[label].tongue(0.01) is None
 
 
 def test_bad_inputs_are_named() -> None:

@@ -10,21 +10,20 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from pathlib import Path
 
 import pytest
 
 from floquet_oracle import floquet as oracle
 from gyrocompass import InputError, Scenario
 from gyrocompass.analysis import modes
-from gyrocompass.analysis.stability import (
-    Excitation,
-    base_period,
-    largest_floquet_exponent,
-    slow_floquet,
-)
+from gyrocompass.analysis.stability import base_period, largest_floquet_exponent
+from gyrocompass.io import load_scenario
 from gyrocompass.model import BaseMotion, Damping, Harmonic, Leg, Oscillation
 from gyrocompass.paper import example
 from small_instruments import at_rest, damped
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
 def _shaken(scenario: Scenario, *terms: Harmonic | Oscillation) -> Scenario:
@@ -111,11 +110,17 @@ def test_a_slow_roll_is_analysed_by_the_scaled_inertia_and_is_stable() -> None:
     sc = example.paper_scenario()
     roll = Oscillation("roll", math.radians(5.0), 10.0)
     res = largest_floquet_exponent(_shaken(sc, roll))
-    direct = slow_floquet(sc, Excitation("roll", roll.amplitude, roll.angular_frequency))
     assert (res.method, res.verdict, res.period) == ("slow", "stable", 10.0)
-    assert res.exponent == direct.largest_exponent
-    assert res.error >= direct.exponent_error
     assert abs(res.exponent) <= res.error < 1e-10
+    # A damped instrument (examples/certify.toml) under a weak roll: the exponent is the
+    # quiet base's slowest decay (modes' eigenvalues, -1.86e-4 1/s), moved at second
+    # order in the roll (measured 2.8e-14 1/s at 0.5 deg, against a stated error of
+    # 3.9e-11 1/s).
+    damped_sc = load_scenario(EXAMPLES / "certify.toml")
+    weak = Oscillation("roll", math.radians(0.5), 10.0)
+    res = largest_floquet_exponent(_shaken(damped_sc, weak))
+    assert (res.method, res.verdict) == ("slow", "stable")
+    assert abs(res.exponent - modes(damped_sc).slow_growth) < res.error < 1e-10
 
 
 @pytest.mark.parametrize(

@@ -112,23 +112,25 @@ def test_harmonic_balance_is_converged_in_its_samples() -> None:
 def test_the_averaged_model_settles_at_the_predicted_error() -> None:
     # Settled at alpha* on a level deck, then rolling 0.5 deg at 10 s on heading 45 deg
     # for 3 h; mean over the last 42 min (252 roll periods).  Measured against the
-    # periodic motion: 3.12534 against 3.12499 deg (1.1e-4 relative).  The bound 5e-3
-    # covers the averaged model's O((nu/omega_n)^2) = 4e-5 and the e^-8 of the swing left.
+    # periodic motion: 3.12534 against 3.12499 deg (1.1e-4 relative), against the
+    # classical formula's 3.12589 deg (-1.8e-4): the averaged model's O((nu/omega_n)^2)
+    # = 4e-5 and the e^-8 of the swing left.  Bounds about three times those.
     sc = fast_settling()
     motion = roll(0.5, period=10.0, height=3.0)
     k = math.radians(45.0)
     predicted = rolling_error(sc, motion, k)
     measured = measured_rolling_error(sc, motion, k, duration=3 * 3600.0, window=2520.0)
     assert measured.model.startswith("averaged")
-    assert measured.error == pytest.approx(predicted.error, rel=5e-3)
-    assert measured.error == pytest.approx(predicted.classical_error, rel=5e-3)
+    assert measured.error == pytest.approx(predicted.error, rel=3e-4)
+    assert measured.error == pytest.approx(predicted.classical_error, rel=5e-4)
     assert math.degrees(predicted.error) > 3.0
 
 
 @pytest.mark.slow
 def test_the_exact_model_settles_at_the_predicted_error() -> None:
-    # The same on the exact solution (3.12526 deg measured): the nutation is resolved,
-    # so this checks the periodic motion and the averaged model at once.
+    # The same on the exact solution (3.12526 deg measured, 8.5e-5 relative from the
+    # periodic motion): the nutation is resolved, so this checks the periodic motion
+    # and the averaged model at once.
     sc = fast_settling()
     motion = roll(0.5, period=10.0, height=3.0)
     k = math.radians(45.0)
@@ -136,7 +138,7 @@ def test_the_exact_model_settles_at_the_predicted_error() -> None:
     measured = measured_rolling_error(
         sc, motion, k, duration=3 * 3600.0, window=2520.0, model="exact"
     )
-    assert measured.error == pytest.approx(predicted.error, rel=5e-3)
+    assert measured.error == pytest.approx(predicted.error, rel=3e-4)
 
 
 def test_bad_motion_is_one_line() -> None:

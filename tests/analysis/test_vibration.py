@@ -209,11 +209,14 @@ def test_rectified_drift_against_the_exact_solution(sway) -> None:  # type: igno
         full = fit_drift(tr.t, x, frequency=nu, harmonics=3).slope
         part = fit_drift(tr.t[half], x[half], frequency=nu, harmonics=3).slope
         rates.append(2 * part - full)
-    assert rates[1] == pytest.approx(pred.drift[1], rel=0.02)
-    # The azimuth drift, 23 times smaller, is measured 21 % above the prediction
-    # (8.7e-11 against 7.2e-11 rad/s): a discrepancy not accounted for here (see
-    # docs/stability.md); the bound keeps it from growing unnoticed.
-    assert rates[0] == pytest.approx(pred.drift[0], rel=0.3)
+    # Measured 1.66459e-9 against 1.66062e-9 rad/s predicted (+0.24 %).
+    assert rates[1] == pytest.approx(pred.drift[1], rel=1e-2)
+    # The azimuth drift, 23 times smaller, is measured 21.21 % above the prediction
+    # (8.6715e-11 against 7.1541e-11 rad/s): a discrepancy not accounted for here (see
+    # docs/stability.md).  The measurement itself is stable to 4e-5 relative (windows
+    # of 10, 20 and 40 s, 3 or 5 harmonics fitted), so the ratio is held to 1e-3: a
+    # change in the prediction or in the exact drift shows.
+    assert rates[0] / pred.drift[0] == pytest.approx(1.2121, rel=1e-3)
 
 
 def test_predicted_boundaries_for_a_chart(heave) -> None:  # type: ignore[no-untyped-def]

@@ -24,18 +24,22 @@ def test_sample_count_is_that_of_the_run(paper_scenario: Scenario) -> None:
     assert estimate_run(paper_scenario, output_step=1e-12, calibrate=False).n_samples == 10**12 + 1
 
 
-@pytest.mark.parametrize("solver", ["taylor", "dop853"])
-def test_measured_estimate_against_the_run(paper_scenario: Scenario, solver: str) -> None:
+@pytest.mark.parametrize(("solver", "tolerance"), [("taylor", 0.01), ("dop853", 0.15)])
+def test_measured_estimate_against_the_run(
+    paper_scenario: Scenario, solver: str, tolerance: float
+) -> None:
     """The steps measured over the first few hundred steps, scaled to the duration,
-    predict the run's steps: the paper's example is steady, so to a few per cent; 25%
-    allows for the step-size controller's start-up.  (SciPy's ``steps`` counts
-    right-hand-side evaluations, 12 per DOP853 step.)"""
+    predict the run's steps: the paper's example is steady.  Measured: 5930 against
+    5940 Taylor steps (-0.17 %; 1 % leaves room for a calibration cut short by its time
+    limit), 18 489 against 19 946 DOP853 evaluations (-7.3 %: the rejected steps'
+    evaluations, which the estimate's 12 per step leaves out).  (SciPy's ``steps``
+    counts right-hand-side evaluations, 12 per DOP853 step.)"""
     duration = 2.0 if solver == "taylor" else 0.05
     est = estimate_run(paper_scenario, duration=duration, solver=solver)
     tr = simulate(paper_scenario, duration=duration, solver=solver)
     assert est.measured
     per_step = 1 if solver == "taylor" else 12
-    assert est.steps * per_step == pytest.approx(tr.steps, rel=0.25)
+    assert est.steps * per_step == pytest.approx(tr.steps, rel=tolerance)
     assert est.integration_seconds > 0
 
 

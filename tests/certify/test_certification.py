@@ -46,12 +46,65 @@ def _file(tmp_path: Path, offset: str, tilt: str = "0 N*m/rad") -> Path:
     return path
 
 
+# The limits as the standards' texts give them (docs/certification.md's table): value
+# (h for the settling clauses, deg otherwise), times sec(latitude) or not, clause, and
+# whether the text was read.
+LIMITS = {
+    "a821": {
+        "settling": (6.0, False, "4.1.1", True),
+        "settle_point": (0.75, True, "4.1.2", True),
+        "settle_rms": (0.25, True, "4.1.2", True),
+        "repeatability": (0.25, True, "4.1.3", True),
+        "speed_change": (2.0, False, "4.2.3", True),
+        "course_change": (3.0, False, "4.2.3", True),
+        "residual": (0.25, True, "4.2.3", True),
+        "rolling": (6.0, False, "4.2.1", True),
+    },
+    "a424": {
+        "settling": (6.0, False, "3.1", False),
+        "settle_point": (0.75, True, "3.2", False),
+        "settle_rms": (0.25, True, "3.", False),
+        "repeatability": (0.25, True, "3.", False),
+        "speed_change": (2.0, False, "3.", False),
+        "course_change": (3.0, False, "3.", False),
+        "residual": (0.25, True, "3.", False),
+        "rolling": (6.0, False, "3.", False),
+    },
+    "iso22090": {
+        "settling": (6.0, False, "5.2", False),
+        "settle_point": (0.75, True, "5.2", False),
+        "settle_rms": (0.25, True, "5.2", False),
+        "repeatability": (0.25, True, "5.2", False),
+        "speed_change": (3.0, False, "5.3.3", True),
+        "course_change": (4.5, False, "5.3.3", True),
+        "residual": (0.35, True, "5.3.3", True),
+        "rolling": (6.0, False, "5.3.1", True),
+    },
+}
+
+
 def test_every_standard_names_its_sources() -> None:
+    assert set(STANDARDS) == set(LIMITS)
     for key, std in STANDARDS.items():
         assert std.key == key
-        for name in ("settling", "settle_point", "speed_change", "course_change", "residual"):
-            limit = getattr(std, name)
-            assert limit.clause and limit.note
+        limits = std.limits()
+        assert set(limits) == set(LIMITS[key])
+        for name, (value, secant, clause, confirmed) in LIMITS[key].items():
+            limit = limits[name]
+            scale = 3600.0 if name in ("settling", "rolling") else 1.0
+            assert (limit.value, limit.secant) == (value * scale, secant), (key, name)
+            assert limit.clause.startswith(clause) and limit.confirmed == confirmed, (key, name)
+            # A text that was read says where; one that was not says so.
+            assert limit.note.startswith("read in") == confirmed, (key, name, limit.note)
+    # The manoeuvres: 70 kn and 20 deg/s, 20 kn and 3 deg/s, 20 kn and 20 deg/s.
+    manoeuvres = {
+        k: (s.speed * 3600 / 1852, math.degrees(s.turn_rate)) for k, s in STANDARDS.items()
+    }
+    assert manoeuvres == {
+        "a821": (pytest.approx(70.0), pytest.approx(20.0)),
+        "a424": (pytest.approx(20.0), pytest.approx(3.0)),
+        "iso22090": (pytest.approx(20.0), pytest.approx(20.0)),
+    }
     # A.821(19) was read clause by clause; A.424(XI)'s limits were not all confirmed.
     assert STANDARDS["a821"].speed_change.confirmed
     assert not STANDARDS["a424"].residual.confirmed
@@ -185,13 +238,22 @@ def test_errors_command_json_and_plot(tmp_path: Path, capsys: pytest.CaptureFixt
 def test_residual_error_of_damping_in_tilt_grows_with_the_damping(
     ratio: float, verdict: str
 ) -> None:
-    # The latitude error follows w_0z/w_h, which 70 kn changes by up to ~10 % at 45 deg,
-    # while the classical corrector uses tan(phi): the residual is ~0.1 of the latitude
-    # error (0.72 deg at 1.25 %, 1.72 deg at 3 %) against 0.25 deg sec 45 = 0.354 deg.
-    res = residual_clause(at_rest(damped(ratio)), standard("a821"), math.radians(45.0))
+    # At 70 kn the Coriolis acceleration 2 w sin(phi) v tilts the apparent vertical by
+    # 2 w sin(phi) v / g; damping in tilt turns that tilt into a deviation, which on a
+    # Schuler-tuned compass (m l g / H = g / (R w_h)) is the latitude error
+    # (c_t/mlg) tan(phi) times 2 v / (R w cos(phi)) = 0.219, and the classical corrector
+    # removes none of it.  Measured: 0.2302 of the latitude error at both dampings (linear
+    # in c_t), 0.165 deg and 0.396 deg against 0.25 deg sec 45 = 0.354 deg; the 5 % over
+    # 0.219 is the speed's change of w_0z/w_h (0.0077 of the latitude error measured
+    # without the Coriolis term).
+    sc = at_rest(damped(ratio))
+    std = standard("a821")
+    res = residual_clause(sc, std, math.radians(45.0))
     assert res.verdict == verdict, res.measured
     latitude_error = math.degrees(ratio)  # (c_t/mlg) tan 45 deg, in degrees
-    assert 0.05 < res.measured / latitude_error < 0.3
+    coriolis = 2 * std.speed / (sc.earth.radius * sc.earth.rate * math.cos(math.radians(45.0)))
+    assert res.measured / latitude_error == pytest.approx(coriolis, rel=0.08)
+    assert res.measured / latitude_error == pytest.approx(0.2302, rel=2e-3)
 
 
 @pytest.mark.slow

@@ -118,7 +118,13 @@ def test_certify_outputs_have_a_value_margin_and_verdict_per_clause() -> None:
             assert out.column(f"{clause}_value").unit == unit
             assert out.column(f"{clause}_margin").unit == unit
             assert out.column(f"{clause}_pass").dtype == "bool"
-        assert len(out.columns) == 1 + 3 * len(std.limits()) == 25
+        # Every column named once, in the clauses' order: no clause left out or doubled.
+        names = [c.name for c in out.columns]
+        clauses = ["settling", "settle_point", "settle_rms", "repeatability", "speed_change"]
+        clauses += ["course_change", "residual", "rolling"]
+        assert list(std.limits()) == clauses
+        expected = [f"{c}_{part}" for c in clauses for part in ("value", "margin", "pass")]
+        assert names == ["passed", *expected]
 
 
 def test_certify_of_a_free_gyroscope_is_a_row_with_its_error() -> None:

@@ -42,12 +42,26 @@ def claim(claims: dict[str, Claim], start: str) -> Claim:
 
 @pytest.mark.slow
 def test_every_claim_has_evidence_and_a_verdict(claims: dict[str, Claim]) -> None:
-    places = {c.place for c in claims.values()}
-    assert {"introduction", "after (21)", "after (23)", "conclusion"} <= places
+    # The claims, in order, are the rows of docs/stability.md's table (place and claim).
+    text = (Path(__file__).resolve().parents[2] / "docs" / "stability.md").read_text("utf-8")
+    section = text.split("## What the paper's claims turn out to be")[1]
+    rows = [line.split("|") for line in section.splitlines() if line.startswith("| ")][1:]
+    assert [c.place for c in claims.values()] == [cells[1].strip() for cells in rows]
+    assert len(claims) == len(rows) == 11
     for c in claims.values():
         assert c.verdict in {"holds", "holds in part", "does not hold"}
-        assert c.evidence and len(c.note) > 20
-    assert '"verdict"' in to_json([c.to_dict() for c in claims.values()])
+        # Every number behind a verdict is a finite number.
+        assert c.evidence, c.claim
+        for e in c.evidence:
+            values = [v for v in (e.approximate, e.exact) if v is not None]
+            assert values and all(math.isfinite(v) for v in values), (c.claim, e.quantity)
+    # The JSON carries the same numbers.
+    printed = json.loads(to_json([c.to_dict() for c in claims.values()]))
+    for c, d in zip(claims.values(), printed, strict=True):
+        assert d["verdict"] == c.verdict
+        assert [(e["approximate"], e["exact"]) for e in d["evidence"]] == [
+            (e.approximate, e.exact) for e in c.evidence
+        ]
 
 
 @pytest.mark.slow
@@ -94,12 +108,22 @@ def test_combination_frequencies_are_those_of_the_modes(claims: dict[str, Claim]
 def test_drift_claims_follow_from_the_exact_drift(claims: dict[str, Claim]) -> None:
     c = claim(claims, "the mean drift of the outer frame")
     exact = [e.exact for e in c.evidence]
-    assert all(x is not None for x in exact)
+    approx = [e.approximate for e in c.evidence]
+    assert all(x is not None for x in exact + approx)
     ratios = [abs(exact[0] / exact[1]), abs(exact[2] / exact[3])]  # type: ignore[operator]
-    assert c.verdict == ("holds" if min(ratios) > 10 else "holds in part")
+    averaged = [abs(approx[0] / approx[1]), abs(approx[2] / approx[3])]  # type: ignore[operator]
+    # Measured on the exact solution: 142 after alpha_0 and 64.9 after beta_0 (the docs'
+    # table); the complete second-order average gives 139 and 64.8.  They differ by the
+    # 2.4 % by which the tilt drift's slope over the window exceeds its rate at t = 0
+    # (test_reproduce.py), so 5 %; both far exceed a factor of 10.
+    assert ratios == [pytest.approx(142.3, rel=5e-3), pytest.approx(64.9, rel=5e-3)]
+    assert ratios == [pytest.approx(a, rel=0.05) for a in averaged]
+    assert c.verdict == "holds"
     c = claim(claims, "the constant part")
     assert c.verdict == "does not hold"
-    assert c.evidence[0].approximate == 0.0  # (24) has its roots on the imaginary axis
+    # (24) has its roots on the imaginary axis: real parts zero to the rounding of roots
+    # of 3.6e3 rad/s (~1e-12 1/s).
+    assert abs(c.evidence[0].approximate) < 1e-9  # type: ignore[arg-type]
 
 
 def second_derivative(i: int, a: int, b: int, point: tuple[float, float]) -> float:

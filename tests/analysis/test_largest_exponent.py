@@ -1,9 +1,9 @@
 """The largest Floquet exponent of a scenario's own base motion.
 
-Oracles: an independent Floquet computation (SciPy's DOP853 on the exact Jacobian of
-``analysis._linearise``, ``tests/floquet_oracle.py``), the first-order averaging growth
-of the principal nutation tongue, the eigenvalues of the quiet base (``modes``), and the
-conservative system's multipliers on the unit circle.
+Oracles: an independent Floquet computation (SciPy's DOP853 with a complex-step
+Jacobian of the generated accelerations, ``tests/floquet_oracle.py``), the first-order
+averaging growth of the principal nutation tongue, the eigenvalues of the quiet base
+(``modes``), and the conservative system's multipliers on the unit circle.
 """
 
 from __future__ import annotations
@@ -36,7 +36,7 @@ def _shaken(scenario: Scenario, *terms: Harmonic | Oscillation) -> Scenario:
 def test_principal_nutation_tongue_against_an_independent_floquet_computation() -> None:
     # Heave at 2 wn, 5 m/s^2 on the paper's example.  The oracle integrates its own
     # variational system with DOP853 (rtol 1e-13) over the half nutation period: its
-    # exponent differs from heyoka's by 2.6e-13 1/s, far inside the error bound stated
+    # exponent differs from heyoka's by 1.3e-12 1/s, far inside the error bound stated
     # (1.2e-10 1/s: the 1e-13 floor of the margin on rho over T = 0.86 ms).
     sc = example.paper_scenario()
     wn = modes(sc).nutation_angular_frequency

@@ -125,8 +125,9 @@ def test_roots_of_16_are_the_eigenvalues_of_the_state_matrix(index: int) -> None
         for z, e in zip(roots, eig, strict=True):
             assert abs(z - e) <= 1e-12 * scale + 1e-7 * abs(e)
     assert fa.characteristic.form == "biquadratic"
-    # The derived equations are conservative: no real root h, no damping p.
-    assert fa.characteristic.nutation_damping == 0.0
+    # The derived equations are conservative: no real root h, no damping p (to the
+    # roots' rounding, as above).
+    assert abs(fa.characteristic.nutation_damping) <= 1e-12 * scale
     assert set(fa.characteristic.kinds) <= {"imaginary", "real"}
 
 

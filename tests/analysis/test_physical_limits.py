@@ -48,7 +48,10 @@ def test_a_free_gyro_rests_along_the_base_rate_and_circles_it_at_that_rate() -> 
 def test_zero_pendulum_mass_is_a_zero_offset() -> None:
     free, _ = _free()
     massless = replace(free, instrument=replace(free.instrument, offset=1e-4, pendulum_mass=0.0))  # type: ignore[attr-defined]
-    assert modes(massless).eigenvalues == modes(free).eigenvalues  # type: ignore[arg-type]
+    # The same state matrix, through LAPACK: equal to rounding of the nutation's scale.
+    a, b = modes(massless).eigenvalues, modes(free).eigenvalues  # type: ignore[arg-type]
+    scale = max(abs(z) for z in b)
+    assert max(abs(x - y) for x, y in zip(a, b, strict=True)) <= 1e-13 * scale
 
 
 def test_a_top_heavy_rotor_has_an_unstable_steady_position() -> None:

@@ -147,5 +147,17 @@ def test_example_instruments_are_the_documented_designs() -> None:
     assert real.offset == pytest.approx(d.offset, rel=1e-7)
     assert real.damping.tilt == pytest.approx(0.0125 * d.pendulosity * EARTH.gravity, rel=1e-3)
     small = load_scenario(root / "certify-small.toml")
-    assert small.instrument == damped()
+    # The file types the offset schuler_design computed on one machine: a root found
+    # through eigenvalues, which differs in its last bits between processors (3e-14
+    # relative measured), and the tilt damping is proportional to it.  Those two to
+    # 1e-12; every other field, typed as given, exactly.
+    small_inst, design = small.instrument, damped()
+    assert small_inst.offset == pytest.approx(design.offset, rel=1e-12)
+    assert small_inst.damping.tilt == pytest.approx(design.damping.tilt, rel=1e-12)
+    same = replace(
+        small_inst,
+        offset=design.offset,
+        damping=replace(small_inst.damping, tilt=design.damping.tilt),
+    )
+    assert same == design
     assert small.base.latitude == LATITUDE and small.earth == EARTH

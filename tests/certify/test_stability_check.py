@@ -32,8 +32,9 @@ def test_tilt_damping_without_a_nutation_damper_is_flagged_at_both_latitudes() -
         assert c.nutation_growth == pytest.approx(-c.slow_growth, rel=1e-6)
         assert c.line().startswith("UNSTABLE at latitude")
         assert "the nutation grows" in c.line() and "exact model" in c.line()
-    # The same figures as gyrocompass modes at 45 deg (same function, same point).
-    assert checks[1].nutation_growth == modes(sc).nutation_growth
+    # The same figures as gyrocompass modes at 45 deg (same function, same point; the
+    # eigenvalues come from LAPACK, so to rounding of the 10 rad/s nutation, ~1e-15).
+    assert checks[1].nutation_growth == pytest.approx(modes(sc).nutation_growth, abs=1e-13)
 
 
 def test_the_example_instrument_with_its_nutation_damper_is_not_flagged() -> None:

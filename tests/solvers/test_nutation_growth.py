@@ -86,7 +86,8 @@ def test_auto_takes_the_exact_model_where_the_nutation_grows() -> None:
     growth = start_nutation_growth(s)
     choice = choose_model(_run(s, 3600.0))
     assert choice.model == "exact" and not choice.valid and choice.nutation_grows
-    assert choice.nutation_growth == growth
+    # The same eigenvalues (LAPACK) of the same matrix: to rounding of its 10 rad/s scale.
+    assert choice.nutation_growth == pytest.approx(growth, abs=1e-13)
     assert "the nutation grows at 0.000186 1/s (e-fold in 89.5 min)" in choice.reason
     assert "the averaged model cannot follow it" in choice.reason
     # The bound is on growth * duration: 0.1 % of growth is allowed.

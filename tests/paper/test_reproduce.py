@@ -22,6 +22,33 @@ def test_every_row_has_a_verdict_and_an_explanation_when_it_differs(
             assert len(row.note) > 20, row.quantity
 
 
+def test_the_readme_slips_are_found_against_independent_formulas(
+    reproduction: Reproduction,
+) -> None:
+    # The README's smaller slips, each recomputed here from the cylinder's dimensions
+    # (r = 3 cm, h = 2 cm, steel at 7850 kg/m^3, 20000 rpm) and set beside the row.
+    r, h, spin = 0.03, 0.02, 20000 * 2 * math.pi / 60
+    inst = paper_scenario().instrument
+    je = inst.mass * (r * r + h * h / 3) / 4
+    mass = reproduction.row("m, rotor mass")
+    assert mass.recomputed == pytest.approx(7850 * math.pi * r * r * h, rel=1e-12)
+    assert mass.verdict == "differs"  # the printed 0.46 kg is not steel
+    rim = reproduction.row("rim speed")
+    assert rim.recomputed == pytest.approx(spin * r, rel=1e-12)  # 62.8 m/s
+    assert rim.paper == pytest.approx(spin * 2 * r, rel=0.05) and rim.verdict == "differs"
+    # (16)'s lambda^4 coefficient is J_e^2 at beta0 = 0; the printed one is ten times it.
+    quartic = reproduction.row("(16) coefficient of λ⁴")
+    assert quartic.recomputed == pytest.approx(je * je, rel=1e-12)
+    assert quartic.paper is not None
+    assert quartic.paper / quartic.recomputed == pytest.approx(10.0, rel=0.01)
+    # The nutation: H/J_e = J0 w/J_e exactly 3648.3 rad/s against the printed 3640.
+    nutation = reproduction.row("ω0, nutation angular frequency")
+    assert nutation.recomputed == pytest.approx(0.5 * inst.mass * r * r * spin / je, rel=1e-12)
+    assert nutation.recomputed == pytest.approx(3648.3, abs=0.05) and nutation.paper == 3640.0
+    # The printed eq. (11)'s sign of H(a cos b - c sin b) carries into B3.
+    assert reproduction.row("B3").verdict == "differs"
+
+
 def test_nutation_frequency_exact_matches_recomputed(reproduction: Reproduction) -> None:
     row = reproduction.row("ω0, nutation angular frequency")
     assert row.exact is not None and row.recomputed is not None

@@ -141,7 +141,11 @@ def test_suite_passes_a_tuned_damped_design_and_fails_an_untuned_undamped_one(
     assert models["settling"] == "averaged" and models["course_change"] == "exact"
     assert models["residual"] == "equilibrium"
     settle = next(c for c in good.clauses if c.key == "settling")
-    assert 1.0 < settle.measured < 6.0 and settle.margin == pytest.approx(6.0 - settle.measured)
+    # Settled at 4.43 h (docs/certification.md, both example rotors): readings are a minute
+    # apart, so a reading that falls the other way on another processor moves it by
+    # 0.017 h; three readings' worth.
+    assert settle.measured == pytest.approx(4.43, abs=0.05)
+    assert settle.margin == pytest.approx(6.0 - settle.measured)
     bad = certify(at_rest(untuned()), "a821")
     failed = {c.key for c in bad.clauses if c.verdict == "fail"}
     assert {"settling", "speed_change", "course_change"} <= failed

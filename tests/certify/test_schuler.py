@@ -147,14 +147,17 @@ def test_example_instruments_are_the_documented_designs() -> None:
     assert real.offset == pytest.approx(d.offset, rel=1e-7)
     assert real.damping.tilt == pytest.approx(0.0125 * d.pendulosity * EARTH.gravity, rel=1e-3)
     small = load_scenario(root / "certify-small.toml")
-    want, typed = damped(), small.instrument
-    # The tuned offset is a root found through eigenvalues: its last bits differ between
-    # CPUs (3.0478762891510918e-05 typed, ...1836e-05 on another machine: 3e-14
-    # relative); 1e-12 is a hundred times that.  Everything else is typed exactly.
-    assert typed.offset == pytest.approx(want.offset, rel=1e-12)
-    assert typed.damping.tilt == pytest.approx(want.damping.tilt, rel=1e-12)
-    same_design = replace(
-        typed, offset=want.offset, damping=replace(typed.damping, tilt=want.damping.tilt)
+    # The file types the offset schuler_design computed on one machine: a root found
+    # through eigenvalues, which differs in its last bits between processors (3e-14
+    # relative measured), and the tilt damping is proportional to it.  Those two to
+    # 1e-12; every other field, typed as given, exactly.
+    small_inst, design = small.instrument, damped()
+    assert small_inst.offset == pytest.approx(design.offset, rel=1e-12)
+    assert small_inst.damping.tilt == pytest.approx(design.damping.tilt, rel=1e-12)
+    same = replace(
+        small_inst,
+        offset=design.offset,
+        damping=replace(small_inst.damping, tilt=design.damping.tilt),
     )
-    assert same_design == want
+    assert same == design
     assert small.base.latitude == LATITUDE and small.earth == EARTH

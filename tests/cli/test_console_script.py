@@ -132,8 +132,10 @@ def test_console_runs_blas_on_one_thread_unless_told_otherwise() -> None:
         if k not in {"OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "OMP_NUM_THREADS"}
     }
     assert set(_blas_threads(env)) == {1}
-    # (OpenBLAS takes no more threads than there are cores.)
-    assert set(_blas_threads({**env, "OPENBLAS_NUM_THREADS": "2"})) == {min(2, os.cpu_count() or 1)}
+    # (OpenBLAS takes no more threads than the cores the process may run on.)
+    assert set(_blas_threads({**env, "OPENBLAS_NUM_THREADS": "2"})) == {
+        min(2, len(os.sched_getaffinity(0)))
+    }
 
 
 def test_console_leaves_the_run_s_objects_to_the_exit(tmp_path: Path) -> None:

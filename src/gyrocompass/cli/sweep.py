@@ -9,6 +9,7 @@ from typing import Any
 from gyrocompass.cli import _common
 
 PLOTS = "_plots"
+WORKER_TIMEOUT = "60 s"
 _EXIT = {"completed": 0, "incomplete": 1, "interrupted": 130}
 
 
@@ -42,6 +43,14 @@ def register(subparsers: Any) -> None:
         type=int,
         metavar="N",
         help="worker processes of the local Dask cluster (default: one per core)",
+    )
+    parser.add_argument(
+        "--worker-timeout",
+        metavar="DURATION",
+        help=(
+            "on Dask, give up (exit 1, the chunks written kept) when no worker able to "
+            f"compute the sweep is there for this long (default {WORKER_TIMEOUT})"
+        ),
     )
     parser.add_argument(
         "--chunk", type=int, metavar="N", help="scenarios per task (overrides the file's chunk)"
@@ -84,6 +93,17 @@ def run(args: argparse.Namespace) -> int:
     from gyrocompass import sweep
 
     sweep.check_workers(args.workers, "--workers")
+    sweep.check_scheduler(args.scheduler, "--scheduler")
+    if args.worker_timeout is not None and args.serial:
+        raise gyrocompass.InputError(
+            "--worker-timeout is how long to wait for Dask workers; it cannot go with --serial"
+        )
+    typed = WORKER_TIMEOUT if args.worker_timeout is None else args.worker_timeout
+    worker_timeout = _common.quantity(typed, "time", "--worker-timeout")
+    if worker_timeout is None or not 0 < worker_timeout < float("inf"):
+        raise gyrocompass.InputError(
+            f"--worker-timeout must be a positive, finite duration; got {typed!r}"
+        )
     if args.chunk is not None and args.chunk < 1:
         raise gyrocompass.InputError(
             f"--chunk must be a whole number of at least 1; got {args.chunk}"
@@ -95,15 +115,20 @@ def run(args: argparse.Namespace) -> int:
         )
     spec = sweep.load_sweep(args.sweep, chunk=args.chunk)
     out = Path(args.out) if args.out else _common.output_dir(spec.name)
-    result = sweep.sweep(
-        spec,
-        out,
-        scheduler=args.scheduler,
-        workers=args.workers,
-        serial=args.serial,
-        batch=not args.no_batch,
-        progress=False if args.no_progress else None,
-    )
+    try:
+        result = sweep.sweep(
+            spec,
+            out,
+            scheduler=args.scheduler,
+            workers=args.workers,
+            serial=args.serial,
+            batch=not args.no_batch,
+            progress=False if args.no_progress else None,
+            worker_timeout=worker_timeout,
+        )
+    except sweep.ClusterError as exc:
+        _common.note(f"gyrocompass sweep: {exc}")
+        return 1
     plots: list[str] = []
     if args.plot:
         table = sweep.read_sweep(out)

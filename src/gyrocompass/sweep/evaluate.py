@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from typing import Any, TypeVar
 
 from gyrocompass.model import InputError, Scenario
+from gyrocompass.sweep.identity import Identity, check_identity
 from gyrocompass.sweep.outputs import Output, Value
 from gyrocompass.sweep.spec import Sweep
 
@@ -140,3 +141,13 @@ def evaluate_chunk(sweep: Sweep, chunk: int, lanes: int = 1) -> dict[str, list[V
                 done[k][out.name] = outcome
     rows = [_finish(sweep, p, d) for p, d in zip(points, done, strict=True)]
     return {name: [row[name] for row in rows] for name in rows[0]}
+
+
+def evaluate_checked(
+    sweep: Sweep, chunk: int, lanes: int, expected: Identity
+) -> dict[str, list[Value]]:
+    """:func:`evaluate_chunk` in a process that is ``expected`` (a Dask worker that
+    joined after the sweep began is checked here); else
+    :class:`~gyrocompass.sweep.identity.WorkerMismatchError`."""
+    check_identity(expected)
+    return evaluate_chunk(sweep, chunk, lanes)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import warnings
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -66,15 +67,25 @@ class SweepTable:
 
     def to_xarray(self) -> Any:
         """An :class:`xarray.Dataset` on the grid axes (and ``sample`` for the draws),
-        each variable's unit in its ``attrs``."""
+        each variable's unit in its ``attrs``.
+
+        Its coordinates are the whole sweep's whatever has been computed: a point not
+        yet in the directory is NaN in every variable, ``index`` included."""
         frame = self.frame.copy()
         dims = list(self.grid)
+        levels: list[Sequence[Any]] = [self.grid_values[name] for name in self.grid]
         if self.random:
             frame["sample"] = frame[INDEX] % self.samples
             dims.append("sample")
+            levels.append(range(self.samples))
         if not dims:
-            dims = [INDEX]
-        ds = frame.set_index(dims).to_xarray()
+            dims, levels = [INDEX], [range(self.total)]
+        full = (
+            pd.MultiIndex.from_product(levels, names=dims)
+            if len(dims) > 1
+            else pd.Index(levels[0], name=dims[0])
+        )
+        ds = frame.set_index(dims).reindex(full).to_xarray()
         for name in ds.variables:
             if str(name) in self.units:
                 ds[name].attrs["units"] = self.units[str(name)]

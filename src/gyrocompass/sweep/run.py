@@ -18,12 +18,14 @@ from __future__ import annotations
 import contextlib
 import json
 import logging
+import math
 import os
 import re
 import time
 from collections.abc import Callable, Generator, Iterator
+from concurrent.futures import CancelledError
 from dataclasses import dataclass
-from importlib.metadata import version
+from itertools import islice
 from pathlib import Path
 from typing import Any, Literal
 
@@ -33,7 +35,8 @@ from tqdm import tqdm
 
 from gyrocompass._files import atomic_write_bytes, atomic_write_text
 from gyrocompass.model import InputError
-from gyrocompass.sweep.evaluate import ERROR, INDEX, WARNINGS, evaluate_chunk
+from gyrocompass.sweep.evaluate import ERROR, INDEX, WARNINGS, evaluate_checked, evaluate_chunk
+from gyrocompass.sweep.identity import Identity, WorkerMismatchError, identity
 from gyrocompass.sweep.outputs import Value
 from gyrocompass.sweep.spec import Sweep, load_sweep
 
@@ -42,6 +45,17 @@ FORMAT = "gyrocompass-sweep/1"
 #: Most worker processes of a local cluster per core: more only share the cores while
 #: each holds its own interpreter and compiled integrators (memory grows with them).
 WORKERS_PER_CORE = 8
+#: Seconds a sweep on Dask waits for a worker that can compute it, at the start and
+#: whenever every worker has left, before it gives up.
+WORKER_TIMEOUT = 60.0
+#: Seconds between looks at the cluster while no chunk finishes.
+_POLL = 1.0
+#: The schemes of a scheduler address (``inproc://`` is Dask's in-process transport).
+SCHEMES = ("tcp", "tls", "ws", "wss", "ucx")
+_ADDRESS = re.compile(
+    r"^(?:(?P<scheme>[A-Za-z][A-Za-z0-9+.-]*)://)?"
+    r"(?P<host>\[[0-9A-Fa-f:.]+\]|[^\s:/\[\]]+):(?P<port>[0-9]{1,5})$"
+)
 _PART = re.compile(r"^part-(\d{6})\.parquet$")
 _TYPES = {"float64": pa.float64(), "bool": pa.bool_(), "string": pa.string()}
 
@@ -75,7 +89,7 @@ def manifest(sweep: Sweep, lanes: int = 1) -> dict[str, Any]:
         "name": sweep.name,
         "source": sweep.source,
         "fingerprint": sweep.fingerprint(),
-        "gyrocompass": version("gyrocompass"),
+        **_identity_fields(identity()),
         "n_points": sweep.n_points,
         "chunk": sweep.chunk,
         "n_chunks": sweep.n_chunks,
@@ -89,6 +103,14 @@ def manifest(sweep: Sweep, lanes: int = 1) -> dict[str, Any]:
             {"name": n, "unit": c.unit, "dtype": c.dtype, "description": c.description}
             for n, c in sweep.outputs.columns()
         ],
+    }
+
+
+def _identity_fields(ident: Identity) -> dict[str, Any]:
+    return {
+        "gyrocompass": ident.version,
+        "model": ident.model,
+        "libraries": dict(ident.libraries),
     }
 
 
@@ -163,6 +185,25 @@ class SweepRun:
         return f"completed: {text}"
 
 
+def _check_resumed_identity(out: Path, old: dict[str, Any]) -> None:
+    """Refuse to resume rows computed by another gyrocompass or other libraries: the
+    new rows would not be those of the same code."""
+    mine = _identity_fields(identity())
+    keys = ("gyrocompass", "model", "libraries")
+    if all(old.get(key) == mine[key] for key in keys):
+        return
+    libraries = old.get("libraries")
+    was = Identity(
+        str(old.get("gyrocompass", "unknown")),
+        str(old.get("model") or "unknown"),
+        tuple(libraries.items()) if isinstance(libraries, dict) else (),
+    )
+    raise InputError(
+        f"out: {str(out)!r} was begun by {was} and this is {identity()}; resume it with "
+        "the installation that began it or choose another directory"
+    )
+
+
 def _prepare(sweep: Sweep, out: Path, lanes: int) -> set[int]:
     """Create or check the results directory; the chunks already written."""
     meta = manifest(sweep, lanes)
@@ -180,6 +221,7 @@ def _prepare(sweep: Sweep, out: Path, lanes: int) -> set[int]:
                 "its base scenario or its chunk size changed); choose another directory or "
                 "delete it"
             )
+        _check_resumed_identity(out, old)
         if old.get("lanes", 1) != lanes:
             # Batch and one-by-one integrations agree to rounding, not to the last bit:
             # one dataset is computed one way, so that a resumed sweep equals a straight run.
@@ -222,6 +264,58 @@ def check_workers(workers: int | None, name: str = "workers") -> None:
         )
 
 
+class ClusterError(RuntimeError):
+    """The Dask cluster cannot compute the sweep: no worker came within the worker
+    timeout, or a worker runs another gyrocompass (or other libraries) than the process
+    that started the sweep.  The message is one line; the chunks written are kept."""
+
+
+def check_scheduler(address: str | None, name: str = "scheduler") -> None:
+    """Refuse a scheduler address that is not ``[SCHEME://]HOST:PORT`` with a scheme of
+    :data:`SCHEMES` and a port from 1 to 65535 (``name`` in the message: the argument or
+    the command-line option); before anything connects."""
+    if address is None:
+        return
+    match = _ADDRESS.match(address) if isinstance(address, str) else None
+    if (
+        match is None
+        or (match["scheme"] or "tcp").lower() not in SCHEMES
+        or not 1 <= int(match["port"]) <= 65535
+    ):
+        raise InputError(
+            f"{name} must be a Dask scheduler's address, [tcp://]HOST:PORT with a port from "
+            f"1 to 65535 (or with {', '.join(s + '://' for s in SCHEMES[1:])}); got {address!r}"
+        )
+
+
+def check_worker_timeout(seconds: float, name: str = "worker_timeout") -> None:
+    """Refuse a worker timeout (s) that is not a positive, finite number."""
+    if (
+        isinstance(seconds, bool)
+        or not isinstance(seconds, int | float)
+        or not math.isfinite(seconds)
+        or seconds <= 0
+    ):
+        raise InputError(f"{name} must be a positive, finite number of seconds; got {seconds!r}")
+
+
+@contextlib.contextmanager
+def _quiet_dask() -> Iterator[None]:
+    """Dask's own loggers silenced: a lost scheduler or worker is reported by the sweep's
+    status in one line, not by Dask's tracebacks above it."""
+    known = logging.root.manager.loggerDict
+    names = ["distributed", *(n for n in known if n.startswith("distributed."))]
+    loggers = [logging.getLogger(n) for n in names]
+    levels = [logger.level for logger in loggers]
+    for logger in loggers:
+        logger.setLevel(logging.CRITICAL + 1)
+    try:
+        yield
+    finally:
+        for logger, level in zip(loggers, levels, strict=True):
+            logger.setLevel(level)
+
+
 @contextlib.contextmanager
 def _client(scheduler: str | None, workers: int | None, chunks: int) -> Iterator[Any]:
     """A Dask client of the cluster at ``scheduler``, or of a new local cluster."""
@@ -243,7 +337,9 @@ def _client(scheduler: str | None, workers: int | None, chunks: int) -> Iterator
             n_workers=n,
             threads_per_worker=1,
             processes=True,
-            dashboard_address=":0",  # any free port: two clusters never clash
+            host="127.0.0.1",  # the scheduler and workers: this machine only
+            # Any free port (two clusters never clash), reachable from this machine only.
+            dashboard_address="127.0.0.1:0",
             silence_logs=logging.CRITICAL,
         ) as cluster,
         Client(cluster) as client,
@@ -251,37 +347,116 @@ def _client(scheduler: str | None, workers: int | None, chunks: int) -> Iterator
         yield client
 
 
-def _dask(
-    sweep: Sweep, chunks: list[int], lanes: int, scheduler: str | None, workers: int | None
-) -> Chunks:
-    from dask.distributed import as_completed
+def _described(found: Identity | BaseException) -> str:
+    if isinstance(found, Identity):
+        return f"runs {found}"
+    # Dask hands back a worker's failure to unpickle the call as a bare Exception.
+    text = str(found) if type(found) is Exception else f"{type(found).__name__}: {found}"
+    return "cannot run gyrocompass (" + " ".join(text.split()) + ")"
 
-    with _client(scheduler, workers, len(chunks)) as client:
-        threads = sum(w.get("nthreads", 1) for w in client.scheduler_info()["workers"].values())
-        window = max(8, 4 * threads)  # chunks in flight: the results held stay bounded
-        # Batch and one-by-one tasks of one sweep never share a key on the scheduler.
-        stem = f"gyrocompass-sweep-{sweep.fingerprint()[:16]}-{lanes}"
+
+def _check_workers_present(client: Any, expected: Identity, timeout: float) -> None:
+    """Wait up to ``timeout`` s for a worker; refuse a cluster where any worker is not
+    ``expected`` (another version, model or libraries, or no gyrocompass at all)."""
+    where = client.scheduler.address
+    try:
+        client.wait_for_workers(1, timeout=timeout)
+        found = client.run(identity, on_error="return")
+    except TimeoutError:
+        raise ClusterError(
+            f"no worker joined the scheduler at {where} within {timeout:g} s (start workers "
+            f"with 'dask worker {where}', or wait longer: worker_timeout / --worker-timeout)"
+        ) from None
+    except OSError:
+        raise ClusterError(_lost(client)) from None
+    others = {address: f for address, f in sorted(found.items()) if f != expected}
+    if others:
+        named = "; ".join(f"{address} {_described(f)}" for address, f in others.items())
+        raise ClusterError(
+            f"{len(others)} of the {len(found)} workers of {where} differ from this process, "
+            f"which runs {expected}: {named}; give every worker the same installation"
+        )
+
+
+def _dask(
+    sweep: Sweep,
+    chunks: list[int],
+    lanes: int,
+    scheduler: str | None,
+    workers: int | None,
+    worker_timeout: float,
+) -> Chunks:
+    from dask.distributed import wait
+
+    expected = identity()
+    with _quiet_dask(), _client(scheduler, workers, len(chunks)) as client:
+        _check_workers_present(client, expected, worker_timeout)
+        window = max(8, 4 * sum(client.nthreads().values()))  # the results held stay bounded
+        # Batch and one-by-one tasks of one sweep, or of two installations, never share a
+        # key on the scheduler.
+        stem = f"gyrocompass-sweep-{sweep.fingerprint()[:16]}-{expected.model[:8]}-{lanes}"
         todo = iter(chunks)
         keys: dict[str, int] = {}
 
         def submit(chunk: int) -> Any:
             key = f"{stem}-{chunk}"
             keys[key] = chunk
-            return client.submit(evaluate_chunk, sweep, chunk, lanes, key=key)
+            return client.submit(evaluate_checked, sweep, chunk, lanes, expected, key=key)
 
-        pending = as_completed([submit(c) for _, c in zip(range(window), todo, strict=False)])
-        for future in pending:
-            chunk = keys.pop(future.key)
+        pending = {submit(c) for c in islice(todo, window)}
+        alone_since: float | None = None  # when the last worker was seen to leave
+        while pending:
             try:
-                result = future.result()
-            except Exception as exc:  # a chunk that kept killing workers, or the task failed
-                yield chunk, None, " ".join(f"{type(exc).__name__}: {exc}".split())
-            else:
-                yield chunk, result, None
-            future.release()
-            following = next(todo, None)
-            if following is not None:
-                pending.add(submit(following))
+                done, _ = wait(pending, timeout=_POLL, return_when="FIRST_COMPLETED")
+            except CancelledError:  # nothing here cancels a task: the scheduler was lost
+                raise ClusterError(_lost(client)) from None
+            except TimeoutError:
+                alone_since = _watch_workers(client, alone_since, worker_timeout)
+                continue
+            except OSError:
+                raise ClusterError(_lost(client)) from None
+            alone_since = None
+            for future in sorted(done, key=lambda f: keys[f.key]):
+                pending.discard(future)
+                yield _collected(keys.pop(future.key), future)
+                future.release()
+                following = next(todo, None)
+                if following is not None:
+                    pending.add(submit(following))
+
+
+def _watch_workers(client: Any, alone_since: float | None, timeout: float) -> float | None:
+    """When the cluster was first seen without a worker (None: it has some); give up
+    once it has had none for ``timeout`` s."""
+    try:
+        if client.nthreads():
+            return None
+    except OSError:
+        raise ClusterError(_lost(client)) from None
+    now = time.monotonic()
+    if alone_since is None:
+        return now
+    if now - alone_since >= timeout:
+        raise ClusterError(
+            f"every worker left the scheduler at {client.scheduler.address} and none "
+            f"joined within {timeout:g} s"
+        )
+    return alone_since
+
+
+def _lost(client: Any) -> str:
+    return f"lost the connection to the scheduler at {client.scheduler.address}"
+
+
+def _collected(chunk: int, future: Any) -> ChunkResult:
+    """A finished task's rows, or why it has none; a worker that is not the sweep's
+    installation stops the sweep."""
+    try:
+        return chunk, future.result(), None
+    except WorkerMismatchError as exc:
+        raise ClusterError(str(exc)) from None
+    except Exception as exc:  # a chunk that kept killing workers, or the task failed
+        return chunk, None, " ".join(f"{type(exc).__name__}: {exc}".split())
 
 
 def sweep(
@@ -294,6 +469,7 @@ def sweep(
     batch: bool = True,
     progress: bool | None = None,
     on_chunk: Callable[[int, int], None] | None = None,
+    worker_timeout: float = WORKER_TIMEOUT,
 ) -> SweepRun:
     """Compute every point of a sweep and stream the rows to a Parquet dataset at ``out``.
 
@@ -322,6 +498,9 @@ def sweep(
     on_chunk
         Called as ``on_chunk(done, total)`` (scenarios) after each chunk is written;
         a :class:`KeyboardInterrupt` raised there stops the sweep as Ctrl-C does.
+    worker_timeout
+        Seconds to wait for a worker on Dask, at the start and whenever every worker
+        has left, before giving up with :class:`ClusterError`.
 
     Returns
     -------
@@ -332,7 +511,11 @@ def sweep(
     ------
     InputError
         A bad sweep file, an ``out`` that holds something else, an unreachable
-        scheduler; before any scenario is computed.
+        scheduler, a malformed scheduler address; before any scenario is computed.
+    ClusterError
+        No worker within ``worker_timeout``, or a worker that runs another gyrocompass
+        version, model code or libraries than this process (checked before any chunk is
+        sent, and by every chunk); the chunks written are kept and the message says so.
 
     Notes
     -----
@@ -341,6 +524,8 @@ def sweep(
     """
     sw = spec if isinstance(spec, Sweep) else load_sweep(spec)
     check_workers(workers)
+    check_scheduler(scheduler)
+    check_worker_timeout(worker_timeout)
     path = Path(out)
     lanes = lanes_for(sw, batch)
     done = _prepare(sw, path, lanes)
@@ -361,7 +546,11 @@ def sweep(
     )
     # Nothing left (a finished sweep run again): no cluster is started.
     local = serial or not todo
-    results = _serial(sw, todo, lanes) if local else _dask(sw, todo, lanes, scheduler, workers)
+    results = (
+        _serial(sw, todo, lanes)
+        if local
+        else _dask(sw, todo, lanes, scheduler, workers, worker_timeout)
+    )
     try:
         with bar, contextlib.closing(results):
             for chunk, columns, reason in results:
@@ -379,6 +568,11 @@ def sweep(
                     on_chunk(resumed + computed, sw.n_points)
     except KeyboardInterrupt:
         status = "interrupted"
+    except ClusterError as exc:
+        raise ClusterError(
+            f"{exc}; {resumed + computed} of {sw.n_points} scenarios are in {path}: run "
+            "the same sweep again to resume"
+        ) from None
     if status == "completed" and lost:
         status = "incomplete"
     return SweepRun(

@@ -355,10 +355,27 @@ def _described(found: Identity | BaseException) -> str:
     return "cannot run gyrocompass (" + " ".join(text.split()) + ")"
 
 
+def _scheduler_identity(client: Any) -> Identity | BaseException:
+    """What the scheduler runs: it unpickles every task, the sweep in it included."""
+    try:
+        return client.run_on_scheduler(identity)
+    except OSError:
+        raise ClusterError(_lost(client)) from None
+    except Exception as exc:  # any failure there: the scheduler cannot take a chunk
+        return exc
+
+
 def _check_workers_present(client: Any, expected: Identity, timeout: float) -> None:
-    """Wait up to ``timeout`` s for a worker; refuse a cluster where any worker is not
-    ``expected`` (another version, model or libraries, or no gyrocompass at all)."""
+    """Refuse a scheduler that is not ``expected`` (another version, model or libraries,
+    or no gyrocompass at all); wait up to ``timeout`` s for a worker; refuse a cluster
+    where any worker is not ``expected``."""
     where = client.scheduler.address
+    scheduler = _scheduler_identity(client)
+    if scheduler != expected:
+        raise ClusterError(
+            f"the scheduler at {where} {_described(scheduler)} and this process runs "
+            f"{expected}: it unpickles every chunk; give it the same installation"
+        )
     try:
         client.wait_for_workers(1, timeout=timeout)
         found = client.run(identity, on_error="return")

@@ -37,7 +37,8 @@ def cluster() -> Iterator[distributed.LocalCluster]:
             n_workers=2,
             threads_per_worker=1,
             processes=True,
-            dashboard_address=":0",
+            host="127.0.0.1",
+            dashboard_address="127.0.0.1:0",
             silence_logs=logging.CRITICAL,
         ) as c,
     ):
@@ -107,8 +108,9 @@ def test_a_cluster_started_with_dask_scheduler_and_dask_worker(tmp_path: Path) -
     dask = Path(sys.executable).with_name("dask")
     info = tmp_path / "scheduler.json"
     quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
+    local = ["--host", "127.0.0.1", "--no-dashboard"]  # reachable from this machine only
     scheduler = subprocess.Popen(
-        [dask, "scheduler", "--port", "0", "--no-dashboard", "--scheduler-file", info], **quiet
+        [dask, "scheduler", *local, "--port", "0", "--scheduler-file", info], **quiet
     )
     worker = None
     try:
@@ -117,7 +119,7 @@ def test_a_cluster_started_with_dask_scheduler_and_dask_worker(tmp_path: Path) -
             time.sleep(0.2)
         address = json.loads(info.read_text())["address"]
         worker = subprocess.Popen(
-            [dask, "worker", address, "--nworkers", "1", "--nthreads", "1", "--no-dashboard"],
+            [dask, "worker", address, *local, "--nworkers", "1", "--nthreads", "1"],
             **quiet,
         )
         spec = parse_sweep(GRID)

@@ -1,8 +1,10 @@
 """Running a sweep: chunks computed in this process or on Dask, streamed to Parquet.
 
-The results are a directory that pandas, pyarrow and xarray read as one table::
+The results are a directory that pandas and pyarrow read as one table (xarray through
+``read_sweep(OUT).to_xarray()``)::
 
-    OUT/_sweep.json            what the sweep is (its fingerprint, inputs, outputs, units)
+    OUT/_sweep.json            what the sweep is (its fingerprint, inputs, outputs, units,
+                               and the installation that computes it)
     OUT/part-000000.parquet    one file per chunk, written atomically when it finishes
     OUT/part-000001.parquet    ...
 
@@ -266,8 +268,9 @@ def check_workers(workers: int | None, name: str = "workers") -> None:
 
 class ClusterError(RuntimeError):
     """The Dask cluster cannot compute the sweep: no worker came within the worker
-    timeout, or a worker runs another gyrocompass (or other libraries) than the process
-    that started the sweep.  The message is one line; the chunks written are kept."""
+    timeout, the scheduler or a worker runs another gyrocompass (or other libraries)
+    than the process that started the sweep, or the scheduler was lost.  The message
+    is one line; the chunks written are kept."""
 
 
 def check_scheduler(address: str | None, name: str = "scheduler") -> None:
@@ -365,7 +368,7 @@ def _scheduler_identity(client: Any) -> Identity | BaseException:
         return exc
 
 
-def _check_workers_present(client: Any, expected: Identity, timeout: float) -> None:
+def _check_cluster(client: Any, expected: Identity, timeout: float) -> None:
     """Refuse a scheduler that is not ``expected`` (another version, model or libraries,
     or no gyrocompass at all); wait up to ``timeout`` s for a worker; refuse a cluster
     where any worker is not ``expected``."""
@@ -407,7 +410,7 @@ def _dask(
 
     expected = identity()
     with _quiet_dask(), _client(scheduler, workers, len(chunks)) as client:
-        _check_workers_present(client, expected, worker_timeout)
+        _check_cluster(client, expected, worker_timeout)
         window = max(8, 4 * sum(client.nthreads().values()))  # the results held stay bounded
         # Batch and one-by-one tasks of one sweep, or of two installations, never share a
         # key on the scheduler.
@@ -530,9 +533,11 @@ def sweep(
         A bad sweep file, an ``out`` that holds something else, an unreachable
         scheduler, a malformed scheduler address; before any scenario is computed.
     ClusterError
-        No worker within ``worker_timeout``, or a worker that runs another gyrocompass
-        version, model code or libraries than this process (checked before any chunk is
-        sent, and by every chunk); the chunks written are kept and the message says so.
+        No worker within ``worker_timeout``; the scheduler or a worker runs another
+        gyrocompass version, model code or libraries than this process (see
+        :mod:`gyrocompass.sweep.identity`; checked before any chunk is sent, and by every
+        chunk); the scheduler was lost.  The chunks written are kept; the message says
+        how many scenarios are in ``out``.
 
     Notes
     -----

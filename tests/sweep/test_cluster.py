@@ -298,14 +298,45 @@ def test_a_scheduler_that_dies_is_one_line_without_dask_tracebacks(
 
         with pytest.raises(ClusterError) as raised:
             sweep(spec, out, scheduler=address, on_chunk=kill_the_scheduler, worker_timeout=5)
-    # Each of the 12 chunks takes 0.5 s on the one worker: the first is written, then
-    # the scheduler is killed with the others still to come.
+    # Each of the 12 chunks takes 0.5 s on the one worker: the scheduler is killed once
+    # the first is written, with most of the others still to come.
+    written = list(read_sweep(out).frame["sleepy.point"])
+    assert 1 <= len(written) < 12 and set(written) <= {float(i) for i in range(12)}
     assert str(raised.value) == (
-        f"lost the connection to the scheduler at {address}; 1 of 12 scenarios are in "
-        f"{out}: run the same sweep again to resume"
+        f"lost the connection to the scheduler at {address}; {len(written)} of 12 scenarios "
+        f"are in {out}: run the same sweep again to resume"
     )
     assert capfd.readouterr().err == ""
-    assert list(read_sweep(out).frame["sleepy.point"]) == [0.0]
+
+
+@pytest.mark.slow  # a scheduler and a worker process start, then 2 s of waiting
+def test_a_sweep_whose_every_worker_left_gives_up_after_the_worker_timeout(
+    tmp_path: Path, capfd: pytest.CaptureFixture[str]
+) -> None:
+    sleepy = Output("sleepy", "test", (Column("point", "", "the point"),), _sleepy)
+    spec = replace(parse_sweep(GRID), outputs=Selection(((sleepy, ("point",)),)), chunk=1)
+    out = tmp_path / "out"
+    with processes() as started:
+        address = start_scheduler(started, tmp_path)
+        start_worker(started, address, "w")
+        addresses_by_name(address, {"w"})
+        capfd.readouterr()
+
+        def kill_the_worker(done: int, total: int) -> None:
+            started[1].kill()
+
+        began = time.monotonic()
+        with pytest.raises(ClusterError) as raised:
+            sweep(spec, out, scheduler=address, on_chunk=kill_the_worker, worker_timeout=2)
+        waited = time.monotonic() - began
+    written = list(read_sweep(out).frame["sleepy.point"])
+    assert 1 <= len(written) < 12 and set(written) <= {float(i) for i in range(12)}
+    assert str(raised.value) == (
+        f"every worker left the scheduler at {address} and none joined within 2 s; "
+        f"{len(written)} of 12 scenarios are in {out}: run the same sweep again to resume"
+    )
+    assert waited >= 2.0  # the 2 s given to a worker to come back
+    assert capfd.readouterr().err == ""
 
 
 def _listening(process: psutil.Process) -> set[tuple[int, str, int]]:

@@ -123,7 +123,8 @@ def interrupted_after(chunks: int, spec_text: str, out: Path) -> None:
 
 
 @pytest.mark.parametrize(
-    "address", ["127.0.0.1:notaport", "notaurl", "tcp://127.0.0.1:99999", "foo://h:1", ""]
+    "address",
+    ["127.0.0.1:notaport", "notaurl", "tcp://127.0.0.1:99999", "foo://h:1", "TCP://h:1", ""],
 )
 def test_a_malformed_scheduler_address_is_one_line_naming_the_option_before_any_work(
     address: str, grid_file: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
@@ -138,6 +139,17 @@ def test_a_malformed_scheduler_address_is_one_line_naming_the_option_before_any_
     with pytest.raises(InputError, match=r"^scheduler must be a Dask scheduler's address"):
         sweep(grid_file, out, scheduler=address)
     assert not out.exists()
+
+
+def test_a_scheduler_address_dask_cannot_use_here_is_one_line(
+    grid_file: Path, tmp_path: Path
+) -> None:
+    # TLS without certificates configured: Dask refuses before it connects.
+    with pytest.raises(
+        InputError,
+        match=r"^scheduler: cannot connect to 'tls://127.0.0.1:1' \(TypeError: TLS expects",
+    ):
+        sweep(grid_file, tmp_path / "out", scheduler="tls://127.0.0.1:1")
 
 
 @pytest.mark.parametrize("typed", ["0 s", "-5 s", "3 kg"])

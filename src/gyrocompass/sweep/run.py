@@ -282,7 +282,7 @@ def check_scheduler(address: str | None, name: str = "scheduler") -> None:
     match = _ADDRESS.match(address) if isinstance(address, str) else None
     if (
         match is None
-        or (match["scheme"] or "tcp").lower() not in SCHEMES
+        or (match["scheme"] or "tcp") not in SCHEMES
         or not 1 <= int(match["port"]) <= 65535
     ):
         raise InputError(
@@ -329,6 +329,9 @@ def _client(scheduler: str | None, workers: int | None, chunks: int) -> Iterator
             client = Client(scheduler, timeout="10s")
         except (OSError, TimeoutError) as exc:
             raise InputError(f"scheduler: cannot connect to {scheduler!r} ({exc})") from None
+        except Exception as exc:  # a transport not installed or not configured (TLS), a bad host
+            text = " ".join(f"{type(exc).__name__}: {exc}".split())
+            raise InputError(f"scheduler: cannot connect to {scheduler!r} ({text})") from None
         with client:
             yield client
         return

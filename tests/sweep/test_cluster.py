@@ -8,6 +8,7 @@ from __future__ import annotations
 import contextlib
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -239,21 +240,38 @@ def other_constants(folder: Path) -> Path:
     return copy.parent
 
 
-@pytest.mark.slow  # a scheduler and two worker processes start
-def test_a_worker_with_other_constants_is_refused_naming_it(
+def other_version(folder: Path) -> Path:
+    """A folder that makes the same code report gyrocompass 9.9.9 when it comes first on
+    the module path (importlib.metadata reads the first distribution it finds)."""
+    info = folder / "newer" / "gyrocompass-9.9.9.dist-info"
+    info.mkdir(parents=True)
+    metadata = "Metadata-Version: 2.1\nName: gyrocompass\nVersion: 9.9.9\n"
+    (info / "METADATA").write_text(metadata, encoding="utf-8")
+    return info.parent
+
+
+@pytest.mark.slow  # a scheduler and three worker processes start
+def test_workers_with_other_constants_or_another_version_are_refused_naming_them(
     tmp_path: Path, grid_file: Path
 ) -> None:
-    other = other_constants(tmp_path)
+    other, newer = other_constants(tmp_path), other_version(tmp_path)
     with processes() as started:
         address = start_scheduler(started, tmp_path)
         start_worker(started, address, "same")
         start_worker(started, address, "other", python_path=[str(other), *sys.path])
-        workers = addresses_by_name(address, {"same", "other"})
+        start_worker(started, address, "newer", python_path=[str(newer), *sys.path])
+        workers = addresses_by_name(address, {"same", "other", "newer"})
         done = run_cli(str(grid_file), "--scheduler", address, "--out", str(tmp_path / "out"))
     assert done.returncode == 1, done.stderr
     assert done.stderr.count("\n") == 1
-    assert f"1 of the 2 workers of {address} differ from this process" in done.stderr
-    assert f"{workers['other']} runs gyrocompass {identity().version} (model " in done.stderr
+    assert f"2 of the 3 workers of {address} differ from this process" in done.stderr
+    mine = identity()
+    # The copy with another constant: the same version, another model digest.
+    found = re.search(rf"{workers['other']} runs gyrocompass (\S+) \(model (\w+);", done.stderr)
+    assert found is not None and found[1] == mine.version and found[2] != mine.model[:12]
+    # The same code reporting another version: the same digest.
+    newer_runs = f"{workers['newer']} runs gyrocompass 9.9.9 (model {mine.model[:12]};"
+    assert newer_runs in done.stderr
     assert workers["same"] not in done.stderr
     assert not list((tmp_path / "out").glob("part-*"))
 

@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+import contextlib
+import errno
 import os
+import re
 import secrets
+import stat
 from pathlib import Path
 from types import TracebackType
 from typing import IO, Any
@@ -16,6 +20,49 @@ except ImportError:  # pragma: no cover - Windows
 
 def _temporary_name(target: Path) -> Path:
     return target.with_name(f".{target.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
+
+
+#: The name :func:`_temporary_name` gives, with the writer's process id.
+_TEMPORARY = re.compile(r"^\..+\.(\d+)\.[0-9a-f]{8}\.tmp$")
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # someone else's process
+        return True
+    except (OverflowError, ValueError):  # not a process id at all
+        return False
+    return True
+
+
+def remove_dead_temporaries(directory: str | Path) -> list[Path]:
+    """Remove the temporary files of :class:`AtomicFile` in ``directory`` whose writer
+    is no longer running (killed with SIGKILL, or the machine went down): nothing else
+    would ever remove them, and on a full disk they keep it full.  A writer's files are
+    kept while its process id is in use.  Returns the files removed."""
+    removed = []
+    try:
+        entries = list(os.scandir(directory))
+    except OSError:
+        return removed
+    for entry in entries:
+        m = _TEMPORARY.match(entry.name)
+        if m is None or _alive(int(m.group(1))):
+            continue
+        with contextlib.suppress(OSError):
+            if entry.is_file(follow_symlinks=False):
+                os.unlink(entry.path)
+                removed.append(Path(entry.path))
+    return removed
+
+
+def _name_target(exc: BaseException, path: Path) -> None:
+    """An I/O error on the temporary file, named after the file the user asked for."""
+    if isinstance(exc, OSError) and (exc.filename is None or str(exc.filename).endswith(".tmp")):
+        exc.filename = str(path)
 
 
 class AtomicFile:
@@ -33,9 +80,15 @@ class AtomicFile:
         self.tmp = _temporary_name(self.path)
         # Exclusive create (not mkstemp) so the file gets the usual umask permissions.
         binary = "b" in mode
-        self.file: IO[Any] = (
-            open(self.tmp, "xb") if binary else open(self.tmp, "x", encoding="utf-8", newline="")
-        )
+        try:
+            self.file: IO[Any] = (
+                open(self.tmp, "xb")
+                if binary
+                else open(self.tmp, "x", encoding="utf-8", newline="")
+            )
+        except OSError as exc:
+            _name_target(exc, self.path)
+            raise
         self._done = False
 
     def commit(self) -> Path:
@@ -45,8 +98,9 @@ class AtomicFile:
             os.fsync(self.file.fileno())
             self.file.close()
             os.replace(self.tmp, self.path)
-        except BaseException:
+        except BaseException as exc:
             self.discard()
+            _name_target(exc, self.path)
             raise
         self._done = True
         return self.path
@@ -55,8 +109,12 @@ class AtomicFile:
         """Remove the temporary file; :attr:`path` is left as it was."""
         if not self._done:
             self._done = True
-            self.file.close()
-            self.tmp.unlink(missing_ok=True)
+            # Removed before it is closed: closing flushes what is buffered, which on a
+            # full disk fails again; that error is the one already being reported.
+            with contextlib.suppress(OSError):
+                self.tmp.unlink(missing_ok=True)
+            with contextlib.suppress(OSError):
+                self.file.close()
 
     def __enter__(self) -> AtomicFile:
         return self
@@ -68,6 +126,8 @@ class AtomicFile:
             self.commit()
         else:  # also Ctrl-C: never leave the temporary file behind
             self.discard()
+            if exc is not None:
+                _name_target(exc, self.path)
 
 
 def atomic_write_bytes(path: str | Path, data: bytes) -> Path:
@@ -87,25 +147,82 @@ class DirectoryBusyError(OSError):
     """Another process holds the lock of an output directory."""
 
 
+class LockFileError(OSError):
+    """The lock file's name is taken by something a lock must not write through (a
+    symbolic link, a hard link to another file, a directory, a device or a pipe)."""
+
+
+#: Descriptors of the locks this process holds (see :func:`_forget_inherited_locks`).
+_HELD: set[int] = set()
+
+
+def _forget_inherited_locks() -> None:
+    """In a child made by ``fork``: close the copies of the parent's lock descriptors.
+    A ``flock`` belongs to the open file, which a forked worker shares; a worker that
+    outlived its parent would otherwise keep the directory locked."""
+    for fd in _HELD:
+        with contextlib.suppress(OSError):
+            os.close(fd)
+    _HELD.clear()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_forget_inherited_locks)
+
+
 class DirectoryLock:
     """An exclusive lock on a directory (the file ``.gyrocompass.lock`` in it), so that
     two runs cannot write into it at once.
 
     The lock is an advisory ``flock``: the operating system releases it when the holder
-    exits, even when killed, so a crashed run never leaves the directory locked.  The
-    lock file holds the holder's process id, for the error message.  Where ``flock`` is
-    not available, no lock is taken.
+    exits, even when killed, so a crashed run never leaves the directory locked; a
+    worker process forked by the holder does not keep it.  The lock file holds the
+    holder's process id, for the error message.  It is opened without following a
+    symbolic link and written only if it is a regular file of its own (one link), so
+    that the lock cannot be turned into a write of some other file.  Once the lock is
+    held, the temporary files that killed runs left in the directory are removed
+    (:func:`remove_dead_temporaries`).  Where ``flock`` is not available, no lock is
+    taken.
     """
 
     NAME = ".gyrocompass.lock"
 
     def __init__(self, directory: str | Path) -> None:
-        self.path = Path(directory) / self.NAME
+        self.directory = Path(directory)
+        self.path = self.directory / self.NAME
         self._fd: int | None = None
 
+    def _refuse(self, what: str) -> LockFileError:
+        return LockFileError(
+            errno.EPERM,
+            f"its lock file {self.NAME} is {what}, which a lock must not write; remove it",
+        )
+
+    def _open(self) -> int:
+        # Python opens descriptors non-inheritable: a process the holder starts gets none.
+        flags = os.O_RDWR | os.O_CREAT
+        flags |= getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_NONBLOCK", 0)
+        try:
+            fd = os.open(self.path, flags, 0o644)
+        except OSError as exc:
+            if self.path.is_symlink():
+                raise self._refuse(f"a symbolic link (to {os.readlink(self.path)!r})") from None
+            if exc.errno == errno.EISDIR:
+                raise self._refuse("a directory") from None
+            raise
+        info = os.fstat(fd)
+        if not stat.S_ISREG(info.st_mode):
+            os.close(fd)
+            raise self._refuse("not a regular file")
+        if info.st_nlink != 1:
+            os.close(fd)
+            raise self._refuse("a hard link (another name of another file)")
+        return fd
+
     def acquire(self) -> DirectoryLock:
-        """Take the lock or raise :class:`DirectoryBusyError` (naming the holder's pid)."""
-        fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+        """Take the lock or raise :class:`DirectoryBusyError` (naming the holder's pid),
+        or :class:`LockFileError`."""
+        fd = self._open()
         if fcntl is not None:
             try:
                 fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
@@ -113,14 +230,22 @@ class DirectoryLock:
                 holder = os.read(fd, 32).decode("ascii", "replace").strip() or "unknown"
                 os.close(fd)
                 raise DirectoryBusyError(f"locked by process {holder}") from None
-        os.ftruncate(fd, 0)
-        os.write(fd, f"{os.getpid()}\n".encode("ascii"))
+        try:
+            os.ftruncate(fd, 0)
+            os.write(fd, f"{os.getpid()}\n".encode("ascii"))
+        except OSError:
+            os.close(fd)
+            raise
         self._fd = fd
+        _HELD.add(fd)
+        remove_dead_temporaries(self.directory)
         return self
 
     def release(self) -> None:
         if self._fd is not None:
-            os.close(self._fd)  # closing the descriptor releases the flock
+            if self._fd in _HELD:  # not in a forked child, which closed its copy
+                _HELD.discard(self._fd)
+                os.close(self._fd)  # closing the descriptor releases the flock
             self._fd = None
 
     def __enter__(self) -> DirectoryLock:

@@ -15,7 +15,7 @@ from pathlib import Path
 from types import FrameType
 from typing import TYPE_CHECKING, Any, TextIO
 
-from gyrocompass._files import AtomicFile, DirectoryBusyError, DirectoryLock
+from gyrocompass._files import AtomicFile, DirectoryBusyError, DirectoryLock, LockFileError
 from gyrocompass.io.errors import ScenarioError
 from gyrocompass.model import InputError, Scenario
 
@@ -111,6 +111,8 @@ def prepare_output(directory: Path, names: Sequence[str], what: str) -> Director
         return DirectoryLock(directory).acquire()
     except DirectoryBusyError as exc:
         raise refuse(f"is in use by another gyrocompass run ({exc}); wait for it to end") from None
+    except LockFileError as exc:
+        raise refuse(f"cannot be locked: {exc.strerror}") from None
     except OSError as exc:
         raise refuse(f"must be a directory where files can be written ({exc.strerror})") from None
 

@@ -25,6 +25,12 @@ The handler contract:
   without a traceback.  A Ctrl-C that reaches :func:`main` exits with 130.
 * stdout carries the results only (with ``--json``, nothing but the JSON document);
   progress, notes and warnings go to stderr.  Warnings are shown as one line each.
+  A reader that closes stdout early (``| head``) ends the command quietly with the
+  status of a process killed by SIGPIPE (141), as a shell pipeline expects; stdout that
+  cannot be written (a full disk, ``> /dev/full``) is one line and exit status 1.
+* An :class:`OSError` that reaches :func:`main` (an output file that could not be
+  written) is one line naming the file, exit status 1; a command that can keep part
+  of its results catches it first and says where they are.
 * Commands use the public API (``gyrocompass``, ``gyrocompass.io``, ``gyrocompass.plots``,
   ...) and the helpers of :mod:`gyrocompass.cli._common`; heavy imports belong inside
   ``run`` so that a command's ``--help`` stays fast.
@@ -33,7 +39,9 @@ The handler contract:
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
+import os
 import signal
 import sys
 import warnings
@@ -149,6 +157,83 @@ def _exit_code(exc: SystemExit) -> int:
     return code if isinstance(code, int) else EXIT_USAGE
 
 
+#: The exit status of a process killed by SIGPIPE, which a shell reports for a writer
+#: whose reader went away.
+EXIT_BROKEN_PIPE = 128 + getattr(signal, "SIGPIPE", 13)
+
+
+class StdoutError(Exception):
+    """Writing the results on standard output failed (:attr:`error` says why).  Not an
+    :class:`OSError`, so that no command takes it for a failure of its own files."""
+
+    def __init__(self, error: OSError) -> None:
+        super().__init__(str(error))
+        self.error = error
+
+
+class _Stdout:
+    """``sys.stdout`` while a command runs: a failed write raises :class:`StdoutError`."""
+
+    def __init__(self, stream: TextIO) -> None:
+        self.stream = stream
+
+    def write(self, text: str) -> int:
+        try:
+            return self.stream.write(text)
+        except OSError as exc:
+            raise StdoutError(exc) from exc
+
+    def flush(self) -> None:
+        try:
+            self.stream.flush()
+        except OSError as exc:
+            raise StdoutError(exc) from exc
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.stream, name)
+
+
+def _silence_stdout(stream: TextIO) -> None:
+    """Point stdout's descriptor at the null device: what is still buffered would fail
+    again when the interpreter flushes it at exit and print a traceback-like report."""
+    with contextlib.suppress(AttributeError, OSError, ValueError):
+        fd = stream.fileno()
+        null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(null, fd)
+        os.close(null)
+
+
+def _stdout_failed(command: str, exc: StdoutError, stream: TextIO) -> int:
+    _silence_stdout(stream)
+    if isinstance(exc.error, BrokenPipeError):  # `| head`: the reader has what it wanted
+        return EXIT_BROKEN_PIPE
+    reason = exc.error.strerror or str(exc.error)
+    print(
+        f"gyrocompass {command}: error: the results could not be written to standard "
+        f"output ({reason})",
+        file=sys.stderr,
+    )
+    return EXIT_FAILED
+
+
+def _run_handler(handler: Any, args: argparse.Namespace) -> int:
+    """The command's exit status, stdout flushed (its failures raise here, not at exit)."""
+    stream = sys.stdout
+    sys.stdout = _Stdout(stream)  # type: ignore[assignment]
+    try:
+        code = int(handler(args))
+        sys.stdout.flush()
+        return code
+    except StdoutError as exc:
+        return _stdout_failed(args.command, exc, stream)
+    except OSError as exc:
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"gyrocompass {args.command}: error: {where}{exc.strerror or exc}", file=sys.stderr)
+        return EXIT_FAILED
+    finally:
+        sys.stdout = stream
+
+
 def _catch_interrupts() -> None:
     """From here on a Ctrl-C raises :class:`KeyboardInterrupt`, which :func:`main`
     catches: Python's handler replaces the one the console script installed for its
@@ -181,7 +266,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         warnings.simplefilter("default", UserWarning)  # physics warnings: show, once each
         warnings.showwarning = _one_line_warning
         try:
-            return int(handler(args))
+            return _run_handler(handler, args)
         except InputError as exc:
             print(f"gyrocompass {args.command}: error: {exc}", file=sys.stderr)
             return EXIT_USAGE

@@ -43,7 +43,7 @@ def remove_dead_temporaries(directory: str | Path) -> list[Path]:
     is no longer running (killed with SIGKILL, or the machine went down): nothing else
     would ever remove them, and on a full disk they keep it full.  A writer's files are
     kept while its process id is in use.  Returns the files removed."""
-    removed = []
+    removed: list[Path] = []
     try:
         entries = list(os.scandir(directory))
     except OSError:

@@ -219,7 +219,7 @@ def _stdout_failed(command: str, exc: StdoutError, stream: TextIO) -> int:
 def _run_handler(handler: Any, args: argparse.Namespace) -> int:
     """The command's exit status, stdout flushed (its failures raise here, not at exit)."""
     stream = sys.stdout
-    sys.stdout = _Stdout(stream)  # type: ignore[assignment]
+    sys.stdout = _Stdout(stream)
     try:
         code = int(handler(args))
         sys.stdout.flush()

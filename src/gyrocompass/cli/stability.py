@@ -293,16 +293,24 @@ def _chart(
             progress=lambda done, total: bar(float(done), float(total)),
         )
     files = {"csv": out / CSV_NAME, "npz": out / NPZ_NAME, "json": out / JSON_NAME}
-    write_chart_csv(chart, files["csv"])
-    write_chart_npz(chart, files["npz"])
-    write_chart_json(chart, files["json"])
-    if not args.no_plots:
-        from gyrocompass import plots
+    try:
+        write_chart_csv(chart, files["csv"])
+        write_chart_npz(chart, files["npz"])
+        write_chart_json(chart, files["json"])
+        if not args.no_plots:
+            from gyrocompass import plots
 
-        curves = _predicted(scenario, args.axis, freqs, amps)
-        files["plot"] = plots.plot_stability_chart(
-            chart, out / PLOT_NAME, title=scenario.name, predicted=curves
+            curves = _predicted(scenario, args.axis, freqs, amps)
+            files["plot"] = plots.plot_stability_chart(
+                chart, out / PLOT_NAME, title=scenario.name, predicted=curves
+            )
+    except OSError as exc:  # the checkpoint, written last by the chart, keeps the points
+        _common.note(
+            f"gyrocompass stability: error: {exc.filename or out} could not be written "
+            f"({exc.strerror}); the {chart.computed} points computed are in {checkpoint}, "
+            "from which a rerun writes the chart"
         )
+        return 1
     # A figure left by an earlier chart (this one run with --no-plots) is not this one's.
     written = [Path(v).name for v in files.values()]
     removed = _common.remove_stale(out, (CSV_NAME, NPZ_NAME, JSON_NAME, PLOT_NAME), written)

@@ -2,6 +2,7 @@
 
 from gyrocompass.analysis.stability.chart import (
     Boundary,
+    CheckpointError,
     Region,
     Resonance,
     StabilityChart,
@@ -34,6 +35,7 @@ from gyrocompass.analysis.stability.periodic import (
 __all__ = [
     "EXCITATION_AXES",
     "Boundary",
+    "CheckpointError",
     "Excitation",
     "FloquetError",
     "FloquetResult",

@@ -15,12 +15,15 @@ frequencies :math:`\omega_n` (nutation) and :math:`\omega_s` (north-seeking):
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import io
 import json
 import math
 import multiprocessing
 import time
+import warnings
+import zipfile
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import asdict, dataclass, field
@@ -360,6 +363,16 @@ def _key(inputs: dict[str, Any]) -> str:
     return hashlib.sha256(json.dumps(inputs, sort_keys=True).encode()).hexdigest()
 
 
+class _UnsavedError(Exception):
+    """Raised by the chart's checkpoint write to stop the computation."""
+
+
+class CheckpointError(OSError):
+    """A chart's checkpoint could not be written (a full disk, a directory turned
+    read-only): the chart stops, since what it computes from then on could not be
+    kept; the message says how many points the checkpoint still holds."""
+
+
 def _save(path: Path, key: str, arrays: dict[str, NDArray[Any]]) -> None:
     buf = io.BytesIO()
     payload: dict[str, Any] = {"key": np.array(key), **arrays}
@@ -367,19 +380,51 @@ def _save(path: Path, key: str, arrays: dict[str, NDArray[Any]]) -> None:
     atomic_write_bytes(path, buf.getvalue())
 
 
-def _load(path: Path, key: str) -> dict[str, NDArray[Any]] | None:
+def _invalid(stored: dict[str, NDArray[Any]], arrays: dict[str, NDArray[Any]]) -> str | None:
+    """Why the arrays read from a checkpoint cannot be resumed from, or None."""
+    for name, blank in arrays.items():
+        got = stored.get(name)
+        if got is None:
+            return f"it has no {name!r}"
+        if got.shape != blank.shape or got.dtype != blank.dtype:
+            want = f"{blank.dtype}{list(blank.shape)}"
+            return f"its {name!r} is {got.dtype}{list(got.shape)}, not {want}"
+    codes = stored["verdicts"]
+    if not np.all(np.isin(codes, list(VERDICTS))):
+        return "its verdicts are not verdict codes"
+    done = codes != NOT_COMPUTED
+    if np.any(np.isnan(stored["spectral_radius"][done])):
+        return "a point marked computed has no spectral radius"
+    return None
+
+
+def _load(path: Path, key: str, arrays: dict[str, NDArray[Any]]) -> dict[str, NDArray[Any]] | None:
+    """The checkpoint's arrays, or None when there is none or it cannot be used: one
+    that is damaged (truncated by a full disk, overwritten) is said so in a warning and
+    its points are computed again; one of another chart is refused."""
     if not path.exists():
         return None
     try:
         with np.load(path, allow_pickle=False) as data:
             stored = {name: data[name] for name in data.files}
-    except (OSError, ValueError) as exc:
-        raise InputError(f"checkpoint {path} cannot be read ({exc}); delete it") from None
-    if str(stored.get("key")) != key:
+        reason = None if "key" in stored else "it has no key"
+    # A damaged zip raises its own error, not an OSError; anything that fails to load
+    # is damaged.
+    except (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile) as exc:
+        stored, reason = {}, " ".join(str(exc).split()) or type(exc).__name__
+    if reason is None and str(stored["key"]) != key:
         raise InputError(
             f"checkpoint {path} belongs to another chart (other scenario, grid or tolerance); "
             "delete it or name another checkpoint"
         )
+    reason = reason or _invalid(stored, arrays)
+    if reason is not None:
+        warnings.warn(
+            f"checkpoint {path} is damaged ({reason}); its points are computed again",
+            UserWarning,
+            stacklevel=3,
+        )
+        return None
     return stored
 
 
@@ -419,7 +464,9 @@ def stability_chart(
         heyoka's tolerance of each integration over a period.
     checkpoint
         A file (``.npz``) rewritten atomically as results come in; a chart run again
-        with the same inputs and file resumes from it.
+        with the same inputs and file resumes from it.  A damaged one (unreadable, or
+        arrays of the wrong shape or content) is said so in a :class:`UserWarning` and
+        its points are computed again.
     refine
         If given, locate every stable/unstable edge along the frequency axis by
         bisection to this tolerance, rad/s.
@@ -436,6 +483,14 @@ def stability_chart(
     StabilityChart
         Interrupted by Ctrl-C, it returns the points computed so far with
         ``complete = False`` (and the checkpoint holds them).
+
+    Raises
+    ------
+    InputError
+        Bad inputs, or a checkpoint of another chart; before any work.
+    CheckpointError
+        The checkpoint could not be written: the chart stops there (the message says
+        how many points the file holds).
     """
     if axis not in EXCITATION_AXES:
         raise InputError(f"axis must be one of {', '.join(EXCITATION_AXES)}; got {axis!r}")
@@ -472,7 +527,7 @@ def stability_chart(
     path = None if checkpoint is None else Path(checkpoint)
     resumed = 0
     if path is not None:
-        stored = _load(path, key)
+        stored = _load(path, key, arrays)
         if stored is not None:
             for name in arrays:
                 arrays[name] = stored[name].copy()
@@ -488,6 +543,18 @@ def stability_chart(
     start = time.perf_counter()
     done = total - len(todo)
     last_save = time.perf_counter()
+    saved = resumed  # points the checkpoint holds
+    save_error: OSError | None = None
+
+    def save() -> None:
+        nonlocal saved, save_error
+        assert path is not None
+        try:
+            _save(path, key, arrays)
+        except OSError as exc:
+            save_error = save_error or exc
+            raise _UnsavedError from None
+        saved = int(np.sum(arrays["verdicts"] != NOT_COMPUTED))
 
     def store(batch: list[tuple[int, int, tuple]]) -> None:
         nonlocal done, last_save
@@ -501,7 +568,7 @@ def stability_chart(
         if progress is not None:
             progress(done, total)
         if path is not None and time.perf_counter() - last_save >= CHECKPOINT_EVERY:
-            _save(path, key, arrays)
+            save()
             last_save = time.perf_counter()
 
     complete = True
@@ -533,13 +600,25 @@ def stability_chart(
                     store(fut.result())
         if refine is not None:
             boundaries = _refine(arrays["verdicts"], freqs, amps, refine, pool)
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, _UnsavedError):
         complete = False
     finally:
         if pool is not None:
             pool.shutdown(wait=complete, cancel_futures=True)
         if path is not None:
-            _save(path, key, arrays)
+            with contextlib.suppress(_UnsavedError):  # the failure is reported below
+                save()
+    if save_error is not None:
+        raise CheckpointError(
+            save_error.errno,
+            f"the checkpoint {path} could not be written ({save_error.strerror}); the chart "
+            f"stopped after {int(np.sum(arrays['verdicts'] != NOT_COMPUTED))} of {total} points; "
+            + (
+                f"the checkpoint holds {saved} of them, which a rerun resumes from"
+                if saved
+                else "none could be kept"
+            ),
+        )
 
     regions, info = _regions(arrays["verdicts"], arrays["largest_exponent"], freqs, amps, w_n, w_s)
     return StabilityChart(

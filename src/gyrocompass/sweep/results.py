@@ -15,6 +15,8 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
+import pyarrow as pa
+import pyarrow.parquet as pq
 from numpy.typing import NDArray
 
 from gyrocompass.model import InputError
@@ -140,7 +142,7 @@ def read_sweep(path: str | Path) -> SweepTable:
     Raises
     ------
     InputError
-        ``path`` is not a sweep's results directory.
+        ``path`` is not a sweep's results directory, or one of its parts cannot be read.
     """
     root = Path(path)
     try:
@@ -150,7 +152,16 @@ def read_sweep(path: str | Path) -> SweepTable:
     if meta.get("format") != FORMAT:
         raise InputError(f"{path}: expected results of format {FORMAT}; got {meta.get('format')!r}")
     inputs, outputs = meta["inputs"], meta["outputs"]
-    if any(root.glob("part-*.parquet")):
+    parts = sorted(root.glob("part-*.parquet"))
+    for part in parts:  # one damaged file: say which, not a reader's traceback
+        try:
+            pq.read_metadata(part)
+        except (OSError, pa.ArrowException) as exc:
+            raise InputError(
+                f"{part} cannot be read ({' '.join(str(exc).split())}); run the sweep again, "
+                "which computes it again"
+            ) from None
+    if parts:
         frame = pd.read_parquet(root).sort_values(INDEX, kind="stable").reset_index(drop=True)
     else:
         frame = pd.DataFrame({INDEX: pd.Series(dtype="int64")})

@@ -9,8 +9,12 @@ The results are a directory that pandas, pyarrow and xarray read as one table::
 Every row is one scenario; every column an input or an output in SI, its unit in the
 Parquet field's metadata (``unit``).  A chunk's file exists only once all its rows are
 computed, so a sweep that stops (Ctrl-C, a lost cluster) keeps every finished chunk, and
-running it again computes only the missing ones.  Dask recomputes the chunks of a worker
-that dies; a chunk that still cannot be computed is reported and left for the next run.
+running it again computes only the missing ones; a part that does not read back with the
+sweep's columns and points (a damaged file) is removed, said so in a warning and computed
+again.  Dask recomputes the chunks of a worker that dies; a chunk that still cannot be
+computed is reported and left for the next run.  A part that cannot be written (a full
+disk) stops the sweep, keeping the parts written before it.  While a sweep runs, its
+directory is locked (``OUT/.gyrocompass.lock``): a second run into it is refused.
 """
 
 from __future__ import annotations
@@ -21,6 +25,7 @@ import logging
 import os
 import re
 import time
+import warnings
 from collections.abc import Callable, Generator, Iterator
 from dataclasses import dataclass
 from importlib.metadata import version
@@ -31,7 +36,14 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 from tqdm import tqdm
 
-from gyrocompass._files import atomic_write_bytes, atomic_write_text
+from gyrocompass._files import (
+    DirectoryBusyError,
+    DirectoryLock,
+    LockFileError,
+    atomic_write_bytes,
+    atomic_write_text,
+    remove_dead_temporaries,
+)
 from gyrocompass.model import InputError
 from gyrocompass.sweep.evaluate import ERROR, INDEX, WARNINGS, evaluate_chunk
 from gyrocompass.sweep.outputs import Value
@@ -135,6 +147,12 @@ class SweepRun:
         ``(chunk, reason)`` of the chunks that could not be computed.
     wall_time
         Seconds from the first chunk submitted to the last written.
+    write_error
+        Why a part could not be written (a full disk, a directory turned read-only),
+        which stopped the sweep (``status`` ``"incomplete"``); None if every part was.
+    recomputed
+        ``(chunk, reason)`` of the parts found damaged when the call began, removed and
+        computed again.
     """
 
     path: Path
@@ -145,6 +163,8 @@ class SweepRun:
     status: Status
     lost: tuple[tuple[int, str], ...]
     wall_time: float
+    write_error: str | None = None
+    recomputed: tuple[tuple[int, str], ...] = ()
 
     @property
     def rate(self) -> float:
@@ -157,18 +177,23 @@ class SweepRun:
         text = f"{done} of {self.total} scenarios in {self.path}"
         if self.status == "interrupted":
             return f"interrupted: {text}; run the same sweep again to resume"
+        if self.write_error is not None:
+            return f"incomplete: {text}; stopped: {self.write_error}; run again once it can be"
         if self.status == "incomplete":
             chunks = ", ".join(str(c) for c, _ in self.lost)
             return f"incomplete: {text}; chunks {chunks} failed ({self.lost[0][1]}); run again"
         return f"completed: {text}"
 
 
-def _prepare(sweep: Sweep, out: Path, lanes: int) -> set[int]:
-    """Create or check the results directory; the chunks already written."""
+def _prepare(sweep: Sweep, out: Path, lanes: int) -> DirectoryLock:
+    """Create or check the results directory and lock it against a second run; returns
+    the held lock."""
     meta = manifest(sweep, lanes)
     target = out / MANIFEST
     if out.exists() and not out.is_dir():
         raise InputError(f"out: {str(out)!r} is a file; the results need a directory")
+    if out.is_dir():
+        remove_dead_temporaries(out)  # a run killed before its manifest was written
     if target.exists():
         try:
             old = json.loads(target.read_text(encoding="utf-8"))
@@ -188,7 +213,7 @@ def _prepare(sweep: Sweep, out: Path, lanes: int) -> set[int]:
                 f"lane(s) and this run would use {lanes}; resume it as it was begun "
                 "(batch=False / --no-batch for 1) or choose another directory"
             )
-    elif out.exists() and any(out.iterdir()):
+    elif out.exists() and any(p.name != DirectoryLock.NAME for p in out.iterdir()):
         raise InputError(f"out: {str(out)!r} exists and is not a sweep's results directory")
     try:
         out.mkdir(parents=True, exist_ok=True)
@@ -196,9 +221,66 @@ def _prepare(sweep: Sweep, out: Path, lanes: int) -> set[int]:
         raise InputError(
             f"out: cannot create the directory {str(out)!r} ({exc.strerror})"
         ) from None
-    atomic_write_text(target, json.dumps(meta, indent=1))
-    done = {int(m.group(1)) for p in out.iterdir() if (m := _PART.match(p.name))}
-    return {c for c in done if c < sweep.n_chunks}
+    try:
+        lock = DirectoryLock(out).acquire()
+    except DirectoryBusyError as exc:
+        raise InputError(
+            f"out: {str(out)!r} is in use by another gyrocompass run ({exc}); wait for it to end"
+        ) from None
+    except LockFileError as exc:
+        raise InputError(f"out: {str(out)!r} cannot be locked: {exc.strerror}") from None
+    except OSError as exc:
+        raise InputError(f"out: {str(out)!r} cannot be locked ({exc.strerror})") from None
+    text = json.dumps(meta, indent=1)
+    try:
+        if not target.is_file() or target.read_text(encoding="utf-8") != text:
+            atomic_write_text(target, text)
+    except OSError as exc:
+        lock.release()
+        raise InputError(f"out: cannot write {target} ({exc.strerror})") from None
+    return lock
+
+
+def _part_problem(path: Path, expected: pa.Schema, rows: range) -> str | None:
+    """Why a part file cannot be trusted, or None: it must read, with the sweep's
+    columns and types, and hold its chunk's points in order."""
+    try:
+        table = pq.read_table(path)
+    except (OSError, pa.ArrowException) as exc:
+        return " ".join(str(exc).split())
+    if [(f.name, f.type) for f in table.schema] != [(f.name, f.type) for f in expected]:
+        return "its columns are not the sweep's"
+    if table.column(INDEX).to_pylist() != list(rows):
+        return f"it does not hold points {rows.start}-{rows.stop - 1}"
+    return None
+
+
+def _valid_parts(
+    sweep: Sweep, out: Path, expected: pa.Schema
+) -> tuple[set[int], list[tuple[int, str]]]:
+    """The chunks whose parts can be resumed from, and the damaged parts, which are
+    removed (and said so in one warning) so that they are computed again."""
+    done: set[int] = set()
+    damaged: list[tuple[int, str]] = []
+    for p in sorted(out.iterdir()):
+        m = _PART.match(p.name)
+        if m is None or int(m.group(1)) >= sweep.n_chunks:
+            continue
+        chunk = int(m.group(1))
+        problem = _part_problem(p, expected, sweep.chunk_range(chunk))
+        if problem is None:
+            done.add(chunk)
+        else:
+            damaged.append((chunk, problem))
+            p.unlink(missing_ok=True)
+    if damaged:
+        listed = "; ".join(f"{part_name(c)} ({why})" for c, why in damaged)
+        warnings.warn(
+            f"{len(damaged)} damaged part(s) in {out} are computed again: {listed}",
+            UserWarning,
+            stacklevel=3,
+        )
+    return done, damaged
 
 
 def _serial(sweep: Sweep, chunks: list[int], lanes: int) -> Chunks:
@@ -331,8 +413,9 @@ def sweep(
     Raises
     ------
     InputError
-        A bad sweep file, an ``out`` that holds something else, an unreachable
-        scheduler; before any scenario is computed.
+        A bad sweep file, an ``out`` that holds something else, that another run is
+        writing (locked) or that cannot be written, an unreachable scheduler; before any
+        scenario is computed.
 
     Notes
     -----
@@ -343,12 +426,46 @@ def sweep(
     check_workers(workers)
     path = Path(out)
     lanes = lanes_for(sw, batch)
-    done = _prepare(sw, path, lanes)
     table_schema = schema(sw, lanes)
+    lock = _prepare(sw, path, lanes)
+    try:
+        done, damaged = _valid_parts(sw, path, table_schema)
+        return _compute(
+            sw,
+            path,
+            lanes,
+            table_schema,
+            done,
+            damaged,
+            scheduler,
+            workers,
+            serial,
+            progress,
+            on_chunk,
+        )
+    finally:
+        lock.release()
+
+
+def _compute(
+    sw: Sweep,
+    path: Path,
+    lanes: int,
+    table_schema: pa.Schema,
+    done: set[int],
+    damaged: list[tuple[int, str]],
+    scheduler: str | None,
+    workers: int | None,
+    serial: bool,
+    progress: bool | None,
+    on_chunk: Callable[[int, int], None] | None,
+) -> SweepRun:
+    """The chunks not in ``done``, each written to its part as it comes in."""
     todo = [c for c in range(sw.n_chunks) if c not in done]
     resumed = sum(len(sw.chunk_range(c)) for c in done)
     computed = failed = 0
     lost: list[tuple[int, str]] = []
+    write_error = None
     status: Status = "completed"
     start = time.perf_counter()
     bar = tqdm(
@@ -371,7 +488,11 @@ def sweep(
                 table = pa.Table.from_pydict(columns, schema=table_schema)
                 sink = pa.BufferOutputStream()
                 pq.write_table(table, sink)
-                atomic_write_bytes(path / part_name(chunk), sink.getvalue().to_pybytes())
+                try:
+                    atomic_write_bytes(path / part_name(chunk), sink.getvalue().to_pybytes())
+                except OSError as exc:  # what follows could not be kept either
+                    write_error = f"{part_name(chunk)} could not be written ({exc.strerror})"
+                    break
                 computed += table.num_rows
                 failed += sum(e is not None for e in columns[ERROR])
                 bar.update(table.num_rows)
@@ -379,7 +500,7 @@ def sweep(
                     on_chunk(resumed + computed, sw.n_points)
     except KeyboardInterrupt:
         status = "interrupted"
-    if status == "completed" and lost:
+    if status == "completed" and (lost or write_error is not None):
         status = "incomplete"
     return SweepRun(
         path=path,
@@ -390,4 +511,6 @@ def sweep(
         status=status,
         lost=tuple(lost),
         wall_time=time.perf_counter() - start,
+        write_error=write_error,
+        recomputed=tuple(damaged),
     )

@@ -7,6 +7,7 @@ import errno
 import os
 import re
 import secrets
+import shutil
 import stat
 from pathlib import Path
 from types import TracebackType
@@ -39,7 +40,8 @@ def _alive(pid: int) -> bool:
 
 
 def remove_dead_temporaries(directory: str | Path) -> list[Path]:
-    """Remove the temporary files of :class:`AtomicFile` in ``directory`` whose writer
+    """Remove the temporary files of :class:`AtomicFile` (and the directories of
+    :func:`staging_directory`) in ``directory`` whose writer
     is no longer running (killed with SIGKILL, or the machine went down): nothing else
     would ever remove them, and on a full disk they keep it full.  A writer's files are
     kept while its process id is in use.  Returns the files removed."""
@@ -53,10 +55,21 @@ def remove_dead_temporaries(directory: str | Path) -> list[Path]:
         if m is None or _alive(int(m.group(1))):
             continue
         with contextlib.suppress(OSError):
-            if entry.is_file(follow_symlinks=False):
+            if entry.is_dir(follow_symlinks=False):
+                shutil.rmtree(entry.path)
+            else:
                 os.unlink(entry.path)
-                removed.append(Path(entry.path))
+            removed.append(Path(entry.path))
     return removed
+
+
+def staging_directory(target: str | Path) -> Path:
+    """A new hidden directory beside ``target`` (``.<name>.<pid>.<hex>.tmp``) where the
+    files of a report are written before they are moved into place together; the
+    caller removes it, or :func:`remove_dead_temporaries` once its process is gone."""
+    path = _temporary_name(Path(target))
+    path.mkdir()
+    return path
 
 
 def _name_target(exc: BaseException, path: Path) -> None:

@@ -15,7 +15,15 @@ from pathlib import Path
 from types import FrameType
 from typing import TYPE_CHECKING, Any, TextIO
 
-from gyrocompass._files import AtomicFile, DirectoryBusyError, DirectoryLock, LockFileError
+from gyrocompass._files import (
+    AtomicFile,
+    DirectoryBusyError,
+    DirectoryLock,
+    LockFileError,
+)
+from gyrocompass._files import (
+    staging_directory as staging_directory,  # for the commands that stage a report
+)
 from gyrocompass.io.errors import ScenarioError
 from gyrocompass.model import InputError, Scenario
 

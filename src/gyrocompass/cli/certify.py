@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
+import shutil
 from pathlib import Path
 from typing import Any
 
@@ -80,13 +82,55 @@ def run(args: argparse.Namespace) -> int:
     lock = None
     if args.report:
         # Checked before the minutes of work, not after them.
-        names = ("report.md", "report.html", *(f"{key}.png" for key in std.limits()))
-        lock = _common.prepare_output(Path(args.report), names, "--report")
+        lock = _common.prepare_output(Path(args.report), _report_files(), "--report")
     try:
         return _certify(args, scenario, std, options)
     finally:
         if lock is not None:
             lock.release()
+
+
+def _report_files() -> tuple[str, ...]:
+    """Every file a report can hold: the pages and a figure per clause of any standard
+    (a report of another standard or instrument, left in the directory, is replaced)."""
+    from gyrocompass.analysis.certification import standard
+
+    keys = dict.fromkeys(key for s in STANDARDS for key in standard(s).limits())
+    return ("report.md", "report.html", *(f"{key}.png" for key in keys))
+
+
+def _write_report(cert: Any, directory: Path) -> int:
+    """Write the report into a staging directory inside ``directory``, then move its
+    files into place together and remove the files of an earlier report that this one
+    has not (a figure of a clause it does not draw); ``directory`` keeps the earlier
+    report whole if the writing fails or is interrupted.  Returns the exit status (1:
+    not written; the results are still printed)."""
+    from gyrocompass.plots.certification import write_report
+
+    staging = None
+    try:
+        staging = _common.staging_directory(directory / "report")
+        files = write_report(cert, staging)
+        written = []
+        # Moving is quick: a signal now waits until every file is in place.
+        with _common.signals_deferred(_common.STOP_SIGNALS, "moving the report into place"):
+            for path in (*files.figures, files.markdown, files.html):
+                os.replace(path, directory / path.name)
+                written.append(path.name)
+            removed = _common.remove_stale(directory, _report_files(), written)
+    except OSError as exc:  # the results are still printed below
+        _common.note(
+            f"gyrocompass certify: the report could not be written into {directory} "
+            f"({exc.strerror}); the results follow on stdout"
+        )
+        return 1
+    finally:
+        if staging is not None:
+            shutil.rmtree(staging, ignore_errors=True)
+    _common.note(f"wrote {directory / 'report.md'} and {directory / 'report.html'}")
+    if removed:
+        _common.note(f"gyrocompass certify: removed {', '.join(removed)} of an earlier report")
+    return 0
 
 
 def _certify(args: argparse.Namespace, scenario: Any, std: Any, options: Any) -> int:
@@ -103,19 +147,7 @@ def _certify(args: argparse.Namespace, scenario: Any, std: Any, options: Any) ->
     cert = certify(scenario, std.key, options=options, progress=progress)
     for bar in bars:
         bar.close()
-    code = 0
-    if args.report:
-        from gyrocompass.plots.certification import write_report
-
-        try:
-            files = write_report(cert, args.report)
-            _common.note(f"wrote {files.markdown} and {files.html}")
-        except OSError as exc:  # the results are still printed below
-            _common.note(
-                f"gyrocompass certify: the report could not be written into {args.report} "
-                f"({exc.strerror}); the results follow on stdout"
-            )
-            code = 1
+    code = _write_report(cert, Path(args.report)) if args.report else 0
     if args.json:
         _common.print_json(cert.to_dict())
     else:

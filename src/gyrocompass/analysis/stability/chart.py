@@ -372,6 +372,9 @@ class CheckpointError(OSError):
     read-only): the chart stops, since what it computes from then on could not be
     kept; the message says how many points the checkpoint still holds."""
 
+    def __str__(self) -> str:
+        return str(self.strerror)
+
 
 def _save(path: Path, key: str, arrays: dict[str, NDArray[Any]]) -> None:
     buf = io.BytesIO()
@@ -405,7 +408,7 @@ def _load(path: Path, key: str, arrays: dict[str, NDArray[Any]]) -> dict[str, ND
     if not path.exists():
         return None
     try:
-        with np.load(path, allow_pickle=False) as data:
+        with open(path, "rb") as f, np.load(f, allow_pickle=False) as data:
             stored = {name: data[name] for name in data.files}
         reason = None if "key" in stored else "it has no key"
     # A damaged zip raises its own error, not an OSError; anything that fails to load

@@ -74,7 +74,11 @@ def staging_directory(target: str | Path) -> Path:
 
 def _name_target(exc: BaseException, path: Path) -> None:
     """An I/O error on the temporary file, named after the file the user asked for."""
-    if isinstance(exc, OSError) and (exc.filename is None or str(exc.filename).endswith(".tmp")):
+    if (
+        isinstance(exc, OSError)
+        and exc.errno is not None  # an error of the system, with its strerror
+        and (exc.filename is None or str(exc.filename).endswith(".tmp"))
+    ):
         exc.filename = str(path)
 
 

@@ -164,3 +164,15 @@ def test_stability_outputs_that_cannot_be_written_point_at_the_checkpoint(
     monkeypatch.undo()
     assert main([*argv, "--json"]) == 0
     assert '"resumed_cells": 6' in capsys.readouterr().out
+
+
+def test_a_complete_chart_whose_last_checkpoint_fails_is_returned(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, straight: Any
+) -> None:
+    path = tmp_path / "chart.npz"
+    _disk_fills_after(monkeypatch, 0)
+    monkeypatch.setattr(chart_module, "CHECKPOINT_EVERY", 1e9)  # only the final write
+    with pytest.warns(UserWarning, match=r"could not be written .*; the chart is complete"):
+        chart = _small_chart(checkpoint=path)
+    assert chart.complete and not path.exists()
+    _same(chart, straight)

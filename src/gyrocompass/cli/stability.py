@@ -305,10 +305,15 @@ def _chart(
                 chart, out / PLOT_NAME, title=scenario.name, predicted=curves
             )
     except OSError as exc:  # the checkpoint, written last by the chart, keeps the points
+        kept = (
+            f"the {chart.computed} points computed are in {checkpoint}, from which a rerun "
+            "writes the chart"
+            if checkpoint.is_file()
+            else "the points computed could not be kept"
+        )
         _common.note(
             f"gyrocompass stability: error: {exc.filename or out} could not be written "
-            f"({exc.strerror}); the {chart.computed} points computed are in {checkpoint}, "
-            "from which a rerun writes the chart"
+            f"({exc.strerror}); {kept}"
         )
         return 1
     # A figure left by an earlier chart (this one run with --no-plots) is not this one's.

@@ -493,7 +493,8 @@ def stability_chart(
         Bad inputs, or a checkpoint of another chart; before any work.
     CheckpointError
         The checkpoint could not be written: the chart stops there (the message says
-        how many points the file holds).
+        how many points the file holds).  Only its last write failing, once every
+        point is computed, is a :class:`UserWarning` and the chart is returned.
     """
     if axis not in EXCITATION_AXES:
         raise InputError(f"axis must be one of {', '.join(EXCITATION_AXES)}; got {axis!r}")
@@ -611,7 +612,14 @@ def stability_chart(
         if path is not None:
             with contextlib.suppress(_UnsavedError):  # the failure is reported below
                 save()
-    if save_error is not None:
+    if save_error is not None and complete:  # only the last write failed: nothing is lost
+        warnings.warn(
+            f"the checkpoint {path} could not be written ({save_error.strerror}); "
+            "the chart is complete without it",
+            UserWarning,
+            stacklevel=2,
+        )
+    elif save_error is not None:
         raise CheckpointError(
             save_error.errno,
             f"the checkpoint {path} could not be written ({save_error.strerror}); the chart "

@@ -123,3 +123,38 @@ def test_json_to_dev_full_is_one_line() -> None:
         "gyrocompass equilibrium: error: the results could not be written to standard output "
         "(No space left on device)"
     ]
+
+
+@pytest.mark.parametrize(
+    ("argv", "prefix"),
+    [
+        (["--version"], "gyrocompass"),
+        (["--help"], "gyrocompass"),
+        (["modes", "--help"], "gyrocompass modes"),
+    ],
+)
+def test_help_and_version_on_a_full_disk_are_one_line(
+    argv: list[str],
+    prefix: str,
+    capsys: pytest.CaptureFixture[str],
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    # --version was a 25-line traceback; --help ended with status 0, its text lost.
+    monkeypatch.setattr(sys, "stdout", _Unwritable(errno.ENOSPC))
+    assert main(argv) == 1
+    assert capsys.readouterr().err.splitlines() == [
+        f"{prefix}: error: the results could not be written to standard output "
+        "(No space left on device)"
+    ]
+
+
+def test_a_closed_stdout_descriptor_is_one_line(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # `gyrocompass equilibrium P >&-`: Python starts with sys.stdout None.
+    monkeypatch.setattr(sys, "stdout", None)
+    assert main(["equilibrium", str(PAPER)]) == 1
+    assert capsys.readouterr().err.splitlines() == [
+        "gyrocompass equilibrium: error: the results could not be written to standard output "
+        "(Bad file descriptor)"
+    ]

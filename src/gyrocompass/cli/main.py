@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import errno
 import importlib
 import os
 import signal
@@ -174,16 +175,23 @@ class StdoutError(Exception):
 class _Stdout:
     """``sys.stdout`` while a command runs: a failed write raises :class:`StdoutError`."""
 
-    def __init__(self, stream: TextIO) -> None:
+    def __init__(self, stream: TextIO | None) -> None:
         self.stream = stream
+
+    def _open(self) -> TextIO:
+        if self.stream is None:  # started with stdout closed (`>&-`)
+            raise StdoutError(OSError(errno.EBADF, os.strerror(errno.EBADF)))
+        return self.stream
 
     def write(self, text: str) -> int:
         try:
-            return self.stream.write(text)
+            return self._open().write(text)
         except OSError as exc:
             raise StdoutError(exc) from exc
 
     def flush(self) -> None:
+        if self.stream is None:
+            return
         try:
             self.stream.flush()
         except OSError as exc:
@@ -193,9 +201,11 @@ class _Stdout:
         return getattr(self.stream, name)
 
 
-def _silence_stdout(stream: TextIO) -> None:
+def _silence_stdout(stream: TextIO | None) -> None:
     """Point stdout's descriptor at the null device: what is still buffered would fail
     again when the interpreter flushes it at exit and print a traceback-like report."""
+    if stream is None:
+        return
     with contextlib.suppress(AttributeError, OSError, ValueError):
         fd = stream.fileno()
         null = os.open(os.devnull, os.O_WRONLY)
@@ -203,35 +213,27 @@ def _silence_stdout(stream: TextIO) -> None:
         os.close(null)
 
 
-def _stdout_failed(command: str, exc: StdoutError, stream: TextIO) -> int:
+def _stdout_failed(command: str | None, exc: StdoutError, stream: TextIO | None) -> int:
     _silence_stdout(stream)
     if isinstance(exc.error, BrokenPipeError):  # `| head`: the reader has what it wanted
         return EXIT_BROKEN_PIPE
     reason = exc.error.strerror or str(exc.error)
     print(
-        f"gyrocompass {command}: error: the results could not be written to standard "
-        f"output ({reason})",
+        f"gyrocompass{f' {command}' if command else ''}: error: the results could not be "
+        f"written to standard output ({reason})",
         file=sys.stderr,
     )
     return EXIT_FAILED
 
 
 def _run_handler(handler: Any, args: argparse.Namespace) -> int:
-    """The command's exit status, stdout flushed (its failures raise here, not at exit)."""
-    stream = sys.stdout
-    sys.stdout = _Stdout(stream)
+    """The command's exit status; an output file it could not write is one line."""
     try:
-        code = int(handler(args))
-        sys.stdout.flush()
-        return code
-    except StdoutError as exc:
-        return _stdout_failed(args.command, exc, stream)
+        return int(handler(args))
     except OSError as exc:
         where = f"{exc.filename}: " if exc.filename else ""
         print(f"gyrocompass {args.command}: error: {where}{exc.strerror or exc}", file=sys.stderr)
         return EXIT_FAILED
-    finally:
-        sys.stdout = stream
 
 
 def _catch_interrupts() -> None:
@@ -245,6 +247,19 @@ def _catch_interrupts() -> None:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line with ``argv`` (default ``sys.argv[1:]``); return the exit code."""
+    stream = sys.stdout
+    sys.stdout = _Stdout(stream)
+    try:
+        code = _main(argv)
+        sys.stdout.flush()  # a failure shows here, not in the interpreter's exit
+        return code
+    except StdoutError as exc:
+        return _stdout_failed(_command(sys.argv[1:] if argv is None else argv), exc, stream)
+    finally:
+        sys.stdout = stream
+
+
+def _main(argv: Sequence[str] | None) -> int:
     try:
         _catch_interrupts()
         words = sys.argv[1:] if argv is None else list(argv)

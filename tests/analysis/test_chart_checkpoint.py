@@ -5,7 +5,9 @@ its points computed again; a file that cannot be written stops the chart with on
 from __future__ import annotations
 
 import errno
+import io
 import os
+import re
 from pathlib import Path
 from typing import Any
 
@@ -176,3 +178,30 @@ def test_a_complete_chart_whose_last_checkpoint_fails_is_returned(
         chart = _small_chart(checkpoint=path)
     assert chart.complete and not path.exists()
     _same(chart, straight)
+
+
+def _npy() -> bytes:
+    """A plain ``.npy`` array, which ``numpy.load`` reads as well as an archive."""
+    buf = io.BytesIO()
+    np.save(buf, np.arange(3))
+    return buf.getvalue()
+
+
+@pytest.mark.parametrize(
+    ("content", "reason"),
+    [
+        (b"", "No data left in file"),
+        (b"hello\n", "This file contains pickled (object) data"),
+        (_npy(), "it is not a chart's checkpoint"),
+    ],
+    ids=["empty", "text", "npy"],
+)
+def test_a_checkpoint_that_is_not_one_is_computed_again(
+    tmp_path: Path, straight: Any, content: bytes, reason: str
+) -> None:
+    path = tmp_path / "chart.npz"
+    path.write_bytes(content)
+    with pytest.warns(UserWarning, match=rf"is damaged \({re.escape(reason)}\); its points"):
+        again = _small_chart(checkpoint=path)
+    assert again.complete and again.resumed == 0
+    _same(again, straight)

@@ -407,14 +407,18 @@ def _load(path: Path, key: str, arrays: dict[str, NDArray[Any]]) -> dict[str, ND
     its points are computed again; one of another chart is refused."""
     if not path.exists():
         return None
+    stored: dict[str, NDArray[Any]] = {}
     try:
-        with open(path, "rb") as f, np.load(f, allow_pickle=False) as data:
-            stored = {name: data[name] for name in data.files}
-        reason = None if "key" in stored else "it has no key"
+        with open(path, "rb") as f:
+            data = np.load(f, allow_pickle=False)
+            if isinstance(data, np.lib.npyio.NpzFile):
+                with data:
+                    stored = {name: data[name] for name in data.files}
+        reason = None if "key" in stored else "it is not a chart's checkpoint"
     # A damaged zip raises its own error, not an OSError; anything that fails to load
-    # is damaged.
+    # is damaged.  The reason is the error's first sentence.
     except (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile) as exc:
-        stored, reason = {}, " ".join(str(exc).split()) or type(exc).__name__
+        reason = " ".join(str(exc).split()).split(". ")[0] or type(exc).__name__
     if reason is None and str(stored["key"]) != key:
         raise InputError(
             f"checkpoint {path} belongs to another chart (other scenario, grid or tolerance); "

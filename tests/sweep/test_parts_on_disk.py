@@ -162,3 +162,29 @@ def test_plots_that_cannot_be_written_are_one_line(
         f"gyrocompass sweep: error: {plots}: Read-only file system"
     ]
     assert read_sweep(out).complete  # the results are kept
+
+
+def test_a_directory_in_a_parts_place_is_refused_before_any_part_is_removed(
+    grid_file: Path, tmp_path: Path
+) -> None:
+    out = tmp_path / "out"
+    sweep(grid_file, out, serial=True)
+    (out / "part-000001.parquet").write_bytes(b"")  # damaged
+    (out / "part-000004.parquet").unlink()
+    (out / "part-000004.parquet").mkdir()  # not the sweep's to remove
+    with pytest.raises(InputError, match=r"part-000004\.parquet' is not a part file"):
+        sweep(grid_file, out, serial=True)
+    assert (out / "part-000001.parquet").exists()  # left for the run that warns of it
+
+
+@pytest.mark.parametrize("text", ["[1, 2]", '"a string"'])
+def test_a_manifest_that_is_not_an_object_is_one_line(
+    grid_file: Path, tmp_path: Path, text: str
+) -> None:
+    out = tmp_path / "out"
+    sweep(grid_file, out, serial=True)
+    (out / "_sweep.json").write_text(text)
+    with pytest.raises(InputError, match=r"cannot read .*_sweep\.json \(not a sweep's manifest\)"):
+        sweep(grid_file, out, serial=True)
+    with pytest.raises(InputError, match="not a sweep's results directory"):
+        read_sweep(out)

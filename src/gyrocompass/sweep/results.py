@@ -149,6 +149,8 @@ def read_sweep(path: str | Path) -> SweepTable:
         meta = json.loads((root / MANIFEST).read_text(encoding="utf-8"))
     except (OSError, ValueError) as exc:
         raise InputError(f"{path}: not a sweep's results directory ({exc})") from None
+    if not isinstance(meta, dict):
+        raise InputError(f"{path}: not a sweep's results directory ({MANIFEST} is not one)")
     if meta.get("format") != FORMAT:
         raise InputError(f"{path}: expected results of format {FORMAT}; got {meta.get('format')!r}")
     inputs, outputs = meta["inputs"], meta["outputs"]

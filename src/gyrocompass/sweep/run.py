@@ -199,6 +199,8 @@ def _prepare(sweep: Sweep, out: Path, lanes: int) -> DirectoryLock:
             old = json.loads(target.read_text(encoding="utf-8"))
         except (OSError, ValueError) as exc:
             raise InputError(f"out: cannot read {target} ({exc})") from None
+        if not isinstance(old, dict):
+            raise InputError(f"out: cannot read {target} (not a sweep's manifest)")
         if old.get("fingerprint") != meta["fingerprint"]:
             raise InputError(
                 f"out: {str(out)!r} holds the results of a different sweep (the sweep file, "
@@ -262,11 +264,15 @@ def _valid_parts(
     removed (and said so in one warning) so that they are computed again."""
     done: set[int] = set()
     damaged: list[tuple[int, str]] = []
-    for p in sorted(out.iterdir()):
-        m = _PART.match(p.name)
-        if m is None or int(m.group(1)) >= sweep.n_chunks:
+    parts = {int(m.group(1)): p for p in sorted(out.iterdir()) if (m := _PART.match(p.name))}
+    for p in parts.values():  # before any is removed
+        if p.is_dir() or p.is_symlink():  # not a file the sweep wrote: the user's to remove
+            raise InputError(
+                f"out: {str(p)!r} is not a part file but takes a part's name; remove it"
+            )
+    for chunk, p in parts.items():
+        if chunk >= sweep.n_chunks:
             continue
-        chunk = int(m.group(1))
         problem = _part_problem(p, expected, sweep.chunk_range(chunk))
         if problem is None:
             done.add(chunk)

@@ -41,10 +41,10 @@ def _alive(pid: int) -> bool:
 
 def remove_dead_temporaries(directory: str | Path) -> list[Path]:
     """Remove the temporary files of :class:`AtomicFile` (and the directories of
-    :func:`staging_directory`) in ``directory`` whose writer
-    is no longer running (killed with SIGKILL, or the machine went down): nothing else
-    would ever remove them, and on a full disk they keep it full.  A writer's files are
-    kept while its process id is in use.  Returns the files removed."""
+    :func:`staging_directory`) in ``directory`` whose writer is no longer running
+    (killed with SIGKILL, or the machine went down): nothing else would ever remove
+    them, and on a full disk they keep it full.  A writer's files are kept while its
+    process id is in use.  Returns the files removed."""
     removed: list[Path] = []
     try:
         entries = list(os.scandir(directory))

@@ -260,6 +260,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def _main(argv: Sequence[str] | None) -> int:
+    """:func:`main` with stdout already guarded."""
     try:
         _catch_interrupts()
         words = sys.argv[1:] if argv is None else list(argv)

@@ -123,3 +123,19 @@ def test_an_output_file_that_cannot_be_written_is_one_line(
     code, _, err = run(capsys, "errors", str(scenario), "--plot", str(target))
     assert code == 1
     assert err.splitlines() == [f"gyrocompass errors: error: {target}: Read-only file system"]
+
+
+def test_a_killed_runs_temporary_figure_is_removed_by_the_next_run(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # errors --plot FILE takes no directory lock: the check of FILE's directory cleans.
+    import gyrocompass.plots.errors as figures
+
+    child = subprocess.Popen([sys.executable, "-c", "pass"])
+    child.wait()
+    left = tmp_path / f".speed.png.{child.pid}.0badc0de.tmp"
+    left.write_bytes(b"\x89PNG" * 1000)
+    monkeypatch.setattr(figures, "plot_speed_errors", lambda table, path: Path(path))
+    scenario = ROOT / "examples" / "certify-small.toml"
+    assert run(capsys, "errors", str(scenario), "--plot", str(tmp_path / "speed.png"))[0] == 0
+    assert temporaries(tmp_path) == []

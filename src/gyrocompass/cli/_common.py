@@ -20,6 +20,7 @@ from gyrocompass._files import (
     DirectoryBusyError,
     DirectoryLock,
     LockFileError,
+    remove_dead_temporaries,
 )
 from gyrocompass._files import (
     staging_directory as staging_directory,  # for the commands that stage a report
@@ -128,7 +129,8 @@ def prepare_output(directory: Path, names: Sequence[str], what: str) -> Director
 def output_file(text: str, option: str) -> Path:
     """The file ``option`` names, checked before any work: not a directory, in a
     directory that exists and takes new files (the file is written atomically beside
-    itself once the work is done)."""
+    itself once the work is done).  The temporary files that killed runs left in that
+    directory are removed."""
     path = Path(text)
 
     def refuse(rule: str) -> InputError:
@@ -145,6 +147,7 @@ def output_file(text: str, option: str) -> Path:
         raise refuse(
             f"must be in a directory where files can be written ({exc.strerror})"
         ) from None
+    remove_dead_temporaries(parent)  # what a killed run left of this file
     return path
 
 

@@ -92,3 +92,28 @@ def test_a_report_on_a_full_disk_leaves_the_directory_as_it_was(
     ]
     assert _contents(report) == EARLIER
     assert temporaries(report) == []  # no temporary figure left on the full disk
+
+
+def test_a_signal_while_the_report_moves_into_place_waits_for_it(
+    report: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import os
+    import signal
+
+    import gyrocompass.cli.certify as command
+
+    _writer(monkeypatch, None)
+    real = os.replace
+    sent = []
+
+    def replace(src: Any, dst: Any) -> None:
+        if not sent:  # SIGTERM as the first file moves
+            sent.append(True)
+            os.kill(os.getpid(), signal.SIGTERM)
+        real(src, dst)
+
+    monkeypatch.setattr(command.os, "replace", replace)
+    assert main(["certify", str(SMALL), "--report", str(report)]) == 130
+    # Every file of the report was moved, none of the earlier one is left beside it.
+    assert _contents(report) == {"report.md": "new", "report.html": "new", "settling.png": "new"}
+    assert "SIGTERM received while moving the report into place" in capsys.readouterr().err

@@ -113,7 +113,7 @@ def _write_report(cert: Any, directory: Path) -> int:
         files = write_report(cert, staging)
         written = []
         # Moving is quick: a signal now waits until every file is in place.
-        with _common.signals_deferred(_common.STOP_SIGNALS, "moving the report into place"):
+        with _common.signals_deferred(_common.STOP_SIGNALS, "moving the report into place") as seen:
             for path in (*files.figures, files.markdown, files.html):
                 os.replace(path, directory / path.name)
                 written.append(path.name)
@@ -130,6 +130,8 @@ def _write_report(cert: Any, directory: Path) -> int:
     _common.note(f"wrote {directory / 'report.md'} and {directory / 'report.html'}")
     if removed:
         _common.note(f"gyrocompass certify: removed {', '.join(removed)} of an earlier report")
+    if seen.signum is not None:  # the report is whole; the command stops as interrupted
+        raise KeyboardInterrupt
     return 0
 
 

@@ -244,7 +244,9 @@ class DirectoryLock:
             try:
                 fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
             except BlockingIOError:
-                holder = os.read(fd, 32).decode("ascii", "replace").strip() or "unknown"
+                text = os.read(fd, 32).decode("ascii", "replace").strip()
+                # Only a process id is printed: the file may hold anything, escape codes too.
+                holder = text if text.isdigit() else "unknown"
                 os.close(fd)
                 raise DirectoryBusyError(f"locked by process {holder}") from None
         try:

@@ -151,9 +151,8 @@ def test_a_forked_worker_does_not_keep_the_lock(tmp_path: Path) -> None:
 
 def test_a_busy_lock_names_only_a_process_id(tmp_path: Path) -> None:
     # The holder writes its pid; whatever else the file holds is not printed raw.
-    with DirectoryLock(tmp_path) as held:
-        assert held._fd is not None
-        os.ftruncate(held._fd, 0)
-        os.pwrite(held._fd, b"\x1b[2J\x1b]0;owned\x07", 0)
+    with DirectoryLock(tmp_path):
+        # Another descriptor of the file: closing it leaves the flock held.
+        (tmp_path / DirectoryLock.NAME).write_bytes(b"\x1b[2J\x1b]0;owned\x07")
         with pytest.raises(DirectoryBusyError, match=r"^locked by process unknown$"):
             DirectoryLock(tmp_path).acquire()

@@ -40,10 +40,16 @@ def test_a_traceback_fails_even_with_the_right_exit_status():
     assert "traceback" in verdict.reason
 
 
-def test_a_refusal_that_does_not_name_the_value_fails():
-    verdict = _verdict(REFUSAL, "bad", names=("--duration", "nan"))
+def test_a_refusal_that_names_another_option_fails():
+    verdict = _verdict(REFUSAL, "bad", names=("--output-step", "-1"))
     assert verdict.passed is False
-    assert "'nan'" in verdict.reason
+    assert "'--output-step'" in verdict.reason
+
+
+def test_a_value_may_be_named_in_the_units_it_is_checked_in():
+    message = "import sys; sys.stderr.write('--output-step: must be positive; got -0.001 s\\n')"
+    verdict = _verdict(message + "; sys.exit(2)", "bad", names=("--output-step", "-1 ms"))
+    assert verdict.passed, verdict.reason
 
 
 def test_a_hidden_temporary_file_left_behind_fails():

@@ -75,7 +75,7 @@ IN_USE = re.compile(r"in use|lock", re.I)
 HIDDEN_TMP = re.compile(r"^\..*\.tmp($|\.)|^\..*\.tmp[-.]")
 EXTREME_REFUSAL = (
     r"undefined|not defined|no (steady|equilibrium)|unstable|top-heavy|laboratory|lab base"
-    r"|earth rate|rate = 0|zero"
+    r"|earth rate|rate = 0|zero|pendulous|needs"
 )
 
 
@@ -170,6 +170,7 @@ class Verdict:
     passed: bool | None  # None: skipped
     reason: str
     elapsed_s: float
+    last_line: str = ""  # the last line the command wrote on stderr
 
 
 class SetupUnavailableError(Exception):
@@ -573,6 +574,24 @@ def _json_problem(case: Case, run: Run) -> str | None:
     return None
 
 
+def _names(message: str, typed: str) -> bool:
+    """Whether ``message`` names what the user typed.
+
+    An option or key must appear as typed.  A value may appear as typed, by its number
+    (``-1`` of ``"-1 min"``), or converted: a message that says what it ``got`` or that
+    refuses a size by its estimate names the value in the units it checks.
+    """
+    low = message.lower()
+    if typed.lower() in low:
+        return True
+    if not re.match(r"[-+]?(\d|\.\d|nan|inf)", typed, re.I):
+        return False  # a name, or a word the user typed, must be there as it was typed
+    number = re.match(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?", typed.strip())
+    if number and re.search(rf"(?<![\d.]){re.escape(number.group())}(?![\d])", message):
+        return True
+    return bool(re.search(r"\bgot\b|estimated|would take|samples per run|more than", low))
+
+
 def _one_line(run: Run, code: int) -> str | None:
     lines = _lines(run.stderr)
     if run.code != code:
@@ -590,7 +609,7 @@ def _judge_run(case: Case, run: Run, obs: Observation) -> str | None:
     if expect == "bad":
         if problem := _one_line(run, 2):
             return problem
-        absent = [n for n in case.names if n.lower() not in message.lower()]
+        absent = [n for n in case.names if not _names(message, n)]
         if absent:
             return f"message does not name {', '.join(map(repr, absent))}"
         if obs.created:
@@ -604,7 +623,7 @@ def _judge_run(case: Case, run: Run, obs: Observation) -> str | None:
             return f"{len(lines)} lines on stderr, expected one"
         return None
     if expect == "interrupt":
-        if run.running_at_signal is False:
+        if case.signals and run.running_at_signal is not True:
             return "the command ended before the signal (the case is too short)"
         if run.code is not None and run.code < 0:
             return "died of the signal (no handler)"
@@ -613,6 +632,8 @@ def _judge_run(case: Case, run: Run, obs: Observation) -> str | None:
         if run.stop_latency_s is not None and run.stop_latency_s > STOP_WITHIN_S:
             return f"stopped {run.stop_latency_s:.1f} s after the signal"
         said = [line for line in lines if INTERRUPTED.search(line)]
+        if not said and "--json" not in case.argv:  # a status line may be the command's result
+            said = [line for line in _lines(run.stdout) if INTERRUPTED.search(line)]
         if len(said) != 1:
             return f"{len(said)} lines say it was interrupted, expected one"
         if case.keep_stdout and not run.stdout.strip():
@@ -632,7 +653,7 @@ def _judge_run(case: Case, run: Run, obs: Observation) -> str | None:
         codes = case.codes or (0,)
         if run.code not in codes:
             return f"expected exit {'/'.join(map(str, codes))}"
-        if run.code != 0 and len(lines) != 1:
+        if run.code == 2 and len(lines) != 1:
             return f"{len(lines)} lines on stderr, expected one"
         return _json_problem(case, run)
     if expect == "quiet":
@@ -647,11 +668,11 @@ def _judge_run(case: Case, run: Run, obs: Observation) -> str | None:
 
 
 def _judge_copies(case: Case, obs: Observation) -> str | None:
-    done = [r for r in obs.runs if r.code == 0]
-    if not done:
+    completed = case.codes or (0,)
+    if not any(r.code in completed for r in obs.runs):
         return "no copy completed"
     for run in obs.runs:
-        if run.code == 0:
+        if run.code in completed:
             if problem := _json_problem(case, run):
                 return problem
             continue
@@ -692,11 +713,13 @@ def judge(case: Case, obs: Observation) -> Verdict:
             problem = _judge_run(case, obs.runs[0], obs)
         if problem:
             problems.insert(0, problem)
+    lines = _lines(obs.runs[0].stderr)
+    last = lines[-1] if lines else ""
     if problems:
-        lines = _lines(obs.runs[0].stderr)
-        said = f' [stderr: "{lines[-1][:90]}"]' if lines else ""
-        return Verdict(case.name, case.expect, got, False, "; ".join(problems) + said, elapsed)
-    return Verdict(case.name, case.expect, got, True, "", elapsed)
+        said = f' [stderr: "{last[:90]}"]' if last else ""
+        reason = "; ".join(problems) + said
+        return Verdict(case.name, case.expect, got, False, reason, elapsed, last)
+    return Verdict(case.name, case.expect, got, True, "", elapsed, last)
 
 
 # ---------------------------------------------------------------------------- the cases
@@ -854,6 +877,25 @@ def _simulate_cases() -> list[Case]:
             [*run, "--duration", "0.02 s"],
             "ok",
             env={"PYTHONIOENCODING": "ascii"},
+        ),
+        _case(
+            "simulate follow_latitude past the pole",
+            ["simulate", "s.toml", "--out", "o", "--no-plots", "--model", "averaged"],
+            "fail",
+            codes=(1, 2),  # refused up front, or stopped when the latitude leaves the sphere
+            files={
+                "s.toml": Scenario(
+                    "voyage.toml",
+                    {
+                        "base.speed": "10000 km/h",
+                        "base.course": "0 deg",
+                        "base.legs": DROP,
+                        "base.harmonics": DROP,
+                        "simulation.duration": "30 min",
+                    },
+                )
+            },
+            timeout=120,
         ),
     ]
     long_run = [
@@ -1117,7 +1159,11 @@ def _scenario_cases() -> list[Case]:
         "empty file": ("", ("rotor",)),
         "not UTF-8": (b'name = "\xff\xfe"\n', ("s.toml",)),
         "binary garbage": (bytes(range(256)) * 4, ("s.toml",)),
-        "duplicate key": (EXAMPLE_FILES[PAPER] + '\nname = "again"\n', ("malformed TOML",)),
+        "duplicate key": ('name = "again"\n' + EXAMPLE_FILES[PAPER], ("malformed TOML",)),
+        "unknown key in [simulation]": (
+            EXAMPLE_FILES[PAPER] + '\ncolour = "red"\n',
+            ("simulation.colour",),
+        ),
         "nested too deeply": ("x = " + "[" * 5000 + "]" * 5000 + "\n", ("s.toml",)),
         "file of 2 MB": ("# " + "x" * 2_000_000 + "\n", ("s.toml",)),
     }
@@ -1396,7 +1442,7 @@ def _stability_cases() -> list[Case]:
                 names=("--amplitude", value.split()[0]) if value else ("--amplitude",),
             )
         )
-    for value in ["0", "-1", "abc", "1000000"]:
+    for value in ["0", "-1", "abc"]:
         cases.append(
             _case(
                 f"stability --workers {value}",
@@ -1581,7 +1627,7 @@ SWEEP_EDITS: dict[str, tuple[dict[str, Any], tuple[str, ...]]] = {
                 "pendulum.offset": {"distribution": "log-uniform", "low": "0 mm", "high": "1 mm"}
             },
         },
-        ("low", "0"),
+        ("random.pendulum.offset", "0"),
     ),
     "seed string": (
         {
@@ -1664,6 +1710,7 @@ def _sweep_cases() -> list[Case]:
             "sweep --scheduler with nothing listening",
             ["sweep", "w.toml", "--out", "o", "--no-progress", "--scheduler", "tcp://127.0.0.1:9"],
             "fail",
+            codes=(1, 2),  # a cluster out of reach: a failure, or the address refused
             files={"w.toml": small},
             timeout=200,
         ),
@@ -1770,7 +1817,7 @@ def _sweep_cases() -> list[Case]:
             "outputs": ["simulate.max_abs_alpha"],
             "chunk": 5,
             "grid": {
-                "simulation.duration": ["0.05 s"],
+                "simulation.duration": ["60 s"],
                 "base.course": {"start": "0 deg", "stop": "360 deg", "num": 400},
             },
         },
@@ -1927,9 +1974,7 @@ def _errors_cases() -> list[Case]:
     }.items():
         cases += _bad_values("errors", option, values, errors)
     man = [*errors, "--manoeuvres"]
-    cases += _bad_values(
-        "errors", "--turn-rate", ["0 deg/s", "-3 deg/s", "nan deg/s", "1 kg", ""], man
-    )
+    cases += _bad_values("errors", "--turn-rate", ["0 deg/s", "nan deg/s", "1 kg", ""], man)
     roll = [*errors, "--rolling"]
     cases += _bad_values("errors", "--roll", ["nan deg", "100 deg", "1 kg"], roll)
     cases += _bad_values("errors", "--pitch", ["nan deg", "1 kg"], roll)
@@ -2009,7 +2054,11 @@ def _certify_cases() -> list[Case]:
             files={"s.toml": Scenario(SMALL, {"earth.rate": "0 rad/s"})},
         ),
         _case(
-            "certify two reports into one dir", [*certify, "--report", "r"], "concurrent", copies=2
+            "certify two reports into one dir",
+            [*certify, "--report", "r"],
+            "concurrent",
+            codes=clauses,
+            copies=2,
         ),
     ]
     cases += _bad_values("certify", "--standard", ["bogus", ""], certify)

@@ -75,7 +75,7 @@ IN_USE = re.compile(r"in use|lock", re.I)
 HIDDEN_TMP = re.compile(r"^\..*\.tmp($|\.)|^\..*\.tmp[-.]")
 EXTREME_REFUSAL = (
     r"undefined|not defined|no (steady|equilibrium)|unstable|top-heavy|laboratory|lab base"
-    r"|earth rate|rate = 0|zero|pendulous|needs"
+    r"|earth rate|rate = 0|pendulous instrument|no north-seeking"
 )
 
 

@@ -78,7 +78,8 @@ HANDLER = (
     ("code", "passed"), [(HANDLER, True), ("import time; time.sleep(20)", False)]
 )
 def test_an_interruption_needs_a_handler_and_exit_130(code, passed):
-    verdict = _verdict(code, "interrupt", signals=((0.5, signal.SIGTERM),), timeout=20)
+    # 2 s: long after the stand-in has set its handler (a bare interpreter starts in ~50 ms)
+    verdict = _verdict(code, "interrupt", signals=((2.0, signal.SIGTERM),), timeout=20)
     assert verdict.passed is passed, verdict.reason
     if not passed:
         assert "died of the signal" in verdict.reason

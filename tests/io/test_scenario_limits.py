@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import pytest
@@ -25,8 +26,22 @@ def test_a_huge_file_is_not_read_whole(tmp_path: Path) -> None:
     big.write_bytes(b"# " + b"x" * MAX_FILE_BYTES)
     with pytest.raises(ScenarioError, match=r"larger than the 1,000,000 bytes"):
         load_scenario(big)
-    with pytest.raises(ScenarioError, match=r"^/dev/zero: cannot read the file: larger than"):
-        load_scenario("/dev/zero")  # endless: read up to the limit only
+    with pytest.raises(ScenarioError, match=r"^/dev/zero: cannot read the file: not a regular"):
+        load_scenario("/dev/zero")  # endless: refused before reading
+
+
+def test_a_fifo_is_refused_without_waiting_for_a_writer(tmp_path: Path) -> None:
+    # Opening a FIFO for reading blocks until a writer comes; nothing ever writes here.
+    fifo = tmp_path / "f.toml"
+    os.mkfifo(fifo)
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(fifo)
+    assert str(info.value) == (
+        f"{fifo}: cannot read the file: not a regular file (a FIFO); give the path of a "
+        "scenario file"
+    )
+    with pytest.raises(ScenarioError, match=r"not a regular file \(a directory\)"):
+        load_scenario(tmp_path)
 
 
 def test_deep_nesting() -> None:

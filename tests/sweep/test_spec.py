@@ -182,7 +182,7 @@ def _refers_to(tmp_path: Path, scenario: Path) -> Path:
 
 def test_sweep_files_are_read_as_carefully_as_scenario_files(tmp_path: Path) -> None:
     # The scenario loader's guards hold for a sweep file and for the scenario it names:
-    # a size cap (/dev/zero is refused, not read into memory) and TOML nested too deeply
+    # only regular files (/dev/zero is refused, not read) and TOML nested too deeply
     # for the parser, each one line naming the file at fault.
     deep = tmp_path / "deep.toml"
     deep.write_text("x = " + "[" * 5000 + "]" * 5000 + "\n", encoding="utf-8")
@@ -190,9 +190,9 @@ def test_sweep_files_are_read_as_carefully_as_scenario_files(tmp_path: Path) -> 
     nested = "malformed TOML: arrays or tables nested too deeply"
     cases = [
         (deep, f"{deep}: {nested}"),
-        (zero, f"{zero}: cannot read the file: larger than the 1,000,000 bytes a sweep file"),
+        (zero, f"{zero}: cannot read the file: not a regular file (a character device)"),
         (_refers_to(tmp_path, deep), f"{deep}: {nested}"),
-        (_refers_to(tmp_path, zero), f"{zero}: cannot read the file: larger than the 1,000,000"),
+        (_refers_to(tmp_path, zero), f"{zero}: cannot read the file: not a regular file"),
     ]
     for path, start in cases:
         with pytest.raises(ScenarioError) as info:

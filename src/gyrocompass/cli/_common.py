@@ -50,6 +50,17 @@ def quantity(text: str | None, kind: Kind, option: str) -> float | None:
 MAX_RUN_TIME, MAX_RUN_TIME_TEXT = 86_400.0, "24 h"
 
 
+def max_run_time(text: str | None) -> float:
+    """``--max-run-time`` in s (:data:`MAX_RUN_TIME` when not given); a limit that no
+    run can meet (zero, negative, not finite) is refused naming the option."""
+    limit = quantity(text, "time", "--max-run-time")
+    if limit is None:
+        return MAX_RUN_TIME
+    if not (math.isfinite(limit) and limit > 0.0):
+        raise InputError(f"--max-run-time must be a positive, finite duration; got {text!r}")
+    return limit
+
+
 def wall_time(seconds: float) -> str:
     """A wall-clock duration in the unit a person reads best."""
     if not math.isfinite(seconds):

@@ -66,12 +66,19 @@ def _numbers(text: str, option: str) -> list[float]:
 def run(args: argparse.Namespace) -> int:
     from gyrocompass.analysis.schuler import ballistic_deflection
     from gyrocompass.analysis.speed_error import speed_error_table
-    from gyrocompass.model import Leg
+    from gyrocompass.model import InputError, Leg
 
     lat = [math.radians(x) for x in _numbers(args.latitudes, "--latitudes")]
     spd = [x * 1852.0 / 3600.0 for x in _numbers(args.speeds, "--speeds")]
     crs = [math.radians(x) for x in _numbers(args.courses, "--courses")]
     rate = _common.quantity(args.turn_rate, "angular_rate", "--turn-rate")
+    assert rate is not None  # the option has a default
+    if args.manoeuvres and not (math.isfinite(rate) and rate != 0.0):
+        # A turn at no rate never ends: there is no 180 deg turn to simulate.
+        raise InputError(
+            f"--turn-rate must be a finite rate other than 0 (a turn at 0 never ends); "
+            f"got {args.turn_rate!r}"
+        )
     rolling = _rolling_options(args) if args.rolling else None
     # The figures' files are checked before the work, not after it.
     plot = _common.output_file(args.plot, "--plot") if args.plot else None
@@ -87,7 +94,7 @@ def run(args: argparse.Namespace) -> int:
         top = max(spd)
         moving = replace(scenario, base=replace(scenario.base, speed=top, course=0.0, legs=()))
         stop = ballistic_deflection(moving, Leg.speed_change(0.0, 0.5))
-        turn = ballistic_deflection(moving, Leg.turn(math.pi, rate or math.radians(3.0)))
+        turn = ballistic_deflection(moving, Leg.turn(math.pi, rate))
         out["stop"] = stop.to_dict()
         out["turn_180"] = turn.to_dict()
     if plot is not None:

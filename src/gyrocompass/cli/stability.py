@@ -131,7 +131,7 @@ def _check_cost(
     from gyrocompass.analysis.stability import Excitation
     from gyrocompass.analysis.stability.cost import floquet_cost
 
-    limit = _common.quantity(args.max_run_time, "time", "--max-run-time") or _common.MAX_RUN_TIME
+    limit = _common.max_run_time(args.max_run_time)
     costs = [
         floquet_cost(scenario, Excitation(args.axis, amplitude, nu), slow=args.slow)
         for nu in frequencies

@@ -9,8 +9,10 @@ the key's path.  :func:`scenario_to_toml` writes a scenario back in SI units suc
 from __future__ import annotations
 
 import json
+import os
 import re
 import reprlib
+import stat
 import tomllib
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
@@ -490,9 +492,23 @@ def load_scenario(path: str | Path, *, simulation: bool = True) -> Scenario:
     return parse_scenario(text, source=str(path), default_name=p.stem, simulation=simulation)
 
 
+def _file_type(mode: int) -> str:
+    for test, name in (
+        (stat.S_ISDIR, "directory"),
+        (stat.S_ISFIFO, "FIFO"),
+        (stat.S_ISSOCK, "socket"),
+        (stat.S_ISCHR, "character device"),
+        (stat.S_ISBLK, "block device"),
+    ):
+        if test(mode):
+            return name
+    return "special file"
+
+
 def read_file(path: str | Path, kind: str = "scenario") -> str:
     """The text of a ``kind`` file (a scenario or a sweep, UTF-8), read no further than
-    :data:`MAX_FILE_BYTES` (so that ``/dev/zero`` is refused, not read into memory).
+    :data:`MAX_FILE_BYTES`; a path that is not a regular file (a FIFO, which would wait
+    for a writer for ever, ``/dev/zero``, a directory) is refused before reading.
 
     Raises
     ------
@@ -500,7 +516,18 @@ def read_file(path: str | Path, kind: str = "scenario") -> str:
         ``"cannot read the file: ..."``, its source the path.
     """
     try:
-        with Path(path).open("rb") as f:
+        # Opened without blocking and checked before reading: a FIFO or a terminal
+        # would wait for a writer for ever, a device may never end.
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        mode = os.fstat(fd).st_mode
+        if not stat.S_ISREG(mode):
+            os.close(fd)
+            raise ScenarioError(
+                f"cannot read the file: not a regular file (a {_file_type(mode)}); "
+                f"give the path of a {kind} file",
+                source=str(path),
+            )
+        with os.fdopen(fd, "rb") as f:
             data = f.read(MAX_FILE_BYTES + 1)
         if len(data) > MAX_FILE_BYTES:
             raise ScenarioError(

@@ -19,8 +19,8 @@ chunk = 2
 base.course = ["0 deg", "90 deg", "180 deg", "4.5 rad"]
 """
 
-# 2 rates x 3 draws: the 1e160 rad/s rows overflow the integrator at its first step.
-# With chunks of 6 and 4 lanes the batches are points 0-3 (one failing lane), then 4-5.
+# 2 rates x 3 draws: the 1e160 rad/s rows (points 3-5) are refused before they are
+# integrated (a run estimated at 1e158 steps); the others integrate in one batch.
 SIMULATE = f"""
 scenario = {PAPER!r}
 outputs = ["simulate", "modes.nutation_frequency"]

@@ -43,9 +43,10 @@ def test_batch_rows_mean_what_the_one_by_one_rows_mean(
 
     monkeypatch.setattr(batch_module, "_integrate", spy)
     batched = sweep(spec, tmp_path / "batch", serial=True)
-    # Points 0-3 (3 fails: 0-2 again without it), then 4-5 (both fail): the failed
-    # lanes are integrated one by one.
-    assert sizes == [4, 3, 2]
+    # Points 3-5 (1e160 rad/s) are refused before any integration, as simulate refuses
+    # such a run: one batch of the three others.  (A lane failing inside a batch:
+    # tests/solvers/test_batch_integrator.py.)
+    assert sizes == [3]
     monkeypatch.undo()
     single = sweep(spec, tmp_path / "single", serial=True, batch=False)
     assert (batched.status, batched.failed, single.failed) == ("completed", 3, 3)
@@ -55,7 +56,11 @@ def test_batch_rows_mean_what_the_one_by_one_rows_mean(
     same = [c for c in a.columns if not c.startswith("simulate.")]
     pd.testing.assert_frame_equal(a[same], b[same], check_exact=True)
     bad = a["initial.alpha_rate"] > 1.0
-    assert a.loc[bad, "error"].str.startswith("simulate: RuntimeError: heyoka stopped").all()
+    assert (
+        a.loc[bad, "error"]
+        .str.startswith("simulate: initial.alpha_rate: the run is estimated at")
+        .all()
+    )
     assert a.loc[bad, [f"simulate.{c}" for c in RUN]].isna().all().all()
     assert a.loc[~bad, "error"].isna().all()
     # The integrated columns agree within twice the global error either integrator may

@@ -393,16 +393,28 @@ def _simulation(t: _Table | None) -> SimulationSettings:
         return SimulationSettings(duration, step, solver, tolerance)
 
 
-def _scenario(data: Mapping[str, Any], default_name: str, simulation: bool = True) -> Scenario:
-    top = _Table(data, "")
-    name = top.string("name", default_name)
-    if not name.strip():
-        raise ScenarioError("expected a non-empty name; got ''", key="name")
+def check_name(name: Any, key: str = "name") -> str:
+    """A scenario's or a sweep's ``name``: a non-empty string without control characters
+    (it is printed on the terminal and in titles, where escapes would act).
+
+    Raises
+    ------
+    ScenarioError
+        Naming ``key``.
+    """
+    if not isinstance(name, str) or not name.strip():
+        raise ScenarioError(f"expected a non-empty name; got {_shown(name)}", key=key)
     if _CONTROL.search(name):
         raise ScenarioError(
             f"must not contain control characters (such as terminal escapes); got {_shown(name)}",
-            key="name",
+            key=key,
         )
+    return name
+
+
+def _scenario(data: Mapping[str, Any], default_name: str, simulation: bool = True) -> Scenario:
+    top = _Table(data, "")
+    name = check_name(top.string("name", default_name))
     earth = _earth(top.table("earth", required=False))
     rotor_table = top.table("rotor", required=True)
     assert rotor_table is not None  # required=True

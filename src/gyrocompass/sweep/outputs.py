@@ -22,9 +22,16 @@ from typing import Literal
 
 from gyrocompass.analysis import equilibrium, modes
 from gyrocompass.analysis.certification import HOUR, STANDARDS, certify
-from gyrocompass.analysis.settling import settle_point, simulated_settling
+from gyrocompass.analysis.settling import (
+    READING_STEP,
+    SETTLE_INTERVAL,
+    SETTLE_READINGS,
+    settle_point,
+    simulated_settling,
+)
 from gyrocompass.model import InputError, Scenario
 from gyrocompass.solvers import Trajectory, simulate, simulate_batch
+from gyrocompass.sweep.limits import check_run
 
 Value = float | bool | str | None
 Compute = Callable[[Scenario], Mapping[str, Value]]
@@ -52,7 +59,11 @@ class Output:
     ``compute`` returns a mapping with exactly the names of ``columns``; the results
     table names them ``"<output>.<column>"``.  ``batch``, where given, computes the
     same values for many scenarios at once, ``lanes`` at a time (heyoka's batch mode);
-    a sweep uses it for the scenarios of a chunk when batching is on.
+    a sweep uses it for the scenarios of a chunk when batching is on.  ``check``, where
+    given, refuses a scenario whose computation is out of reach (an
+    :class:`~gyrocompass.model.InputError` naming the scenario key); ``compute`` and
+    ``batch`` apply it to every scenario, and reading a sweep file applies it to the
+    base scenario and to each grid value before any work.
     """
 
     name: str
@@ -60,6 +71,7 @@ class Output:
     columns: tuple[Column, ...]
     compute: Compute
     batch: BatchCompute | None = None
+    check: Callable[[Scenario], None] | None = None
 
     def column(self, name: str) -> Column:
         for c in self.columns:
@@ -82,12 +94,16 @@ def register_output(out: Output) -> Output:
 
 
 def output(
-    name: str, description: str, *columns: Column, batch: BatchCompute | None = None
+    name: str,
+    description: str,
+    *columns: Column,
+    batch: BatchCompute | None = None,
+    check: Callable[[Scenario], None] | None = None,
 ) -> Callable[[Compute], Compute]:
     """Decorator form of :func:`register_output`."""
 
     def wrap(compute: Compute) -> Compute:
-        register_output(Output(name, description, tuple(columns), compute, batch))
+        register_output(Output(name, description, tuple(columns), compute, batch, check))
         return compute
 
     return wrap
@@ -211,11 +227,19 @@ def _simulate_batch(
     scenarios: Sequence[Scenario], lanes: int
 ) -> list[Mapping[str, Value] | Exception]:
     out: list[Mapping[str, Value] | Exception] = []
-    for tr in simulate_batch(scenarios, lanes=lanes, keep=1):
+    for sc in scenarios:
         try:
-            out.append(_run_values(tr))
-        except RuntimeError as exc:
+            check_run(sc)
+            out.append({})  # replaced by its run's values below
+        except InputError as exc:
             out.append(exc)
+    runnable = [k for k, value in enumerate(out) if not isinstance(value, Exception)]
+    trajectories = simulate_batch([scenarios[k] for k in runnable], lanes=lanes, keep=1)
+    for k, tr in zip(runnable, trajectories, strict=True):
+        try:
+            out[k] = _run_values(tr)
+        except RuntimeError as exc:
+            out[k] = exc
     return out
 
 
@@ -230,11 +254,20 @@ def _simulate_batch(
     Column("max_abs_beta", "rad", "largest |beta| over the output samples"),
     Column("steps", "", "integrator steps taken"),
     batch=_simulate_batch,
+    check=check_run,
 )
 def _simulate(scenario: Scenario) -> Mapping[str, Value]:
+    check_run(scenario)
     # keep=1: the first and last samples in memory; the largest |alpha|, |beta| are
     # taken over every sample as they are computed (Trajectory.stats).
     return _run_values(simulate(scenario, keep=1))
+
+
+def _settling_check(scenario: Scenario) -> None:
+    # The run simulated_settling makes: readings every READING_STEP, model auto (a
+    # duration too short to settle in is refused by simulated_settling itself).
+    if scenario.simulation.duration >= (SETTLE_READINGS - 1) * SETTLE_INTERVAL:
+        check_run(scenario, output_step=READING_STEP, model="auto")
 
 
 @output(
@@ -254,8 +287,10 @@ def _simulate(scenario: Scenario) -> Mapping[str, Value]:
     Column("damped_period", "s", "2 pi/Im lambda of the slow pair (inf if aperiodic)"),
     Column("damping_ratio", "", "-Re lambda/|lambda| of the slow pair"),
     Column("model", "", "the model of the run: exact or averaged (model auto)", "string"),
+    check=_settling_check,
 )
 def _settling(scenario: Scenario) -> Mapping[str, Value]:
+    _settling_check(scenario)
     point = settle_point(scenario)
     run = simulated_settling(scenario)
     _completed(run.trajectory)

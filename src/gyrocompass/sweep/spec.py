@@ -22,7 +22,7 @@ import hashlib
 import json
 import math
 import re
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Literal
@@ -30,9 +30,10 @@ from typing import Any, Literal
 import numpy as np
 
 from gyrocompass.io import ScenarioError, parse_scenario
-from gyrocompass.io.scenario import parse_toml, read_file
+from gyrocompass.io.scenario import check_name, parse_toml, read_file
 from gyrocompass.io.units import registry
 from gyrocompass.model import InputError, Scenario
+from gyrocompass.sweep.limits import MAX_POINTS, check_size, is_run_setting
 from gyrocompass.sweep.outputs import DType, Selection, Value, select
 
 Distribution = Literal["uniform", "normal", "log-uniform"]
@@ -230,6 +231,11 @@ def _grid_axis(key: str, spec: Any, where: str) -> GridAxis:
     if isinstance(num, bool) or not isinstance(num, int) or num < 1:
         raise ScenarioError(
             f"expected a whole number of points, at least 1; got {num!r}", key=f"{where}.num"
+        )
+    if num > MAX_POINTS:  # before the values are made
+        raise ScenarioError(
+            f"expected at most the {MAX_POINTS:,} points a sweep may have; got {num:,}",
+            key=f"{where}.num",
         )
     start, stop, unit = _pair(spec, "start", "stop", where)
     scale = spec.get("scale", "linear")
@@ -483,11 +489,23 @@ def _base_table(data: Mapping[str, Any], folder: Path | None) -> tuple[dict[str,
     return table, str(path)
 
 
-def _check(sweep: Sweep, axis: str, section: str, value: Any) -> None:
-    """The base with one value put in, read by the scenario loader."""
+Check = Callable[[Scenario], None]
+
+
+def _check(sweep: Sweep, axis: str, section: str, value: Any, checks: Sequence[Check]) -> None:
+    """The base with one value put in, read by the scenario loader and checked by the
+    outputs' checks (a run out of reach because of its settings)."""
     key = f"{section}.{axis}"
     try:
-        parse_scenario(sweep.table({axis: value}))
+        scenario = parse_scenario(sweep.table({axis: value}))
+        for check in checks:
+            try:
+                check(scenario)
+            except ScenarioError as exc:
+                # A physical value out of reach is the error of the points that have
+                # it (their rows say why); a run setting makes every point unbounded.
+                if is_run_setting(exc.key):
+                    raise
     except InputError as exc:
         if isinstance(exc, ScenarioError):
             detail = exc.detail if exc.key in (axis, None) else f"{exc.key}: {exc.detail}"
@@ -549,9 +567,7 @@ def _sweep(
     data: Mapping[str, Any], folder: Path | None, default_name: str, chunk: int | None
 ) -> Sweep:
     _unknown(data, _TOP_KEYS, "")
-    name = data.get("name", default_name)
-    if not isinstance(name, str) or not name.strip():
-        raise ScenarioError(f"expected a non-empty name; got {name!r}", key="name")
+    name = check_name(data.get("name", default_name))
     base, base_source = _base_table(data, folder)
     parse_scenario(base, source=base_source)  # the base itself must be valid
     grid_spec = _flatten(data.get("grid", {}), _GRID_KEYS, "", "grid")
@@ -586,12 +602,14 @@ def _sweep(
         outputs=select(outputs),
         chunk=chunk if chunk is not None else _integer(data, "chunk", DEFAULT_CHUNK, 1),
     )
+    check_size(sweep.shape, sweep.samples, sweep.chunk)
+    checks = [out.check for out, _ in sweep.outputs.items if out.check is not None]
     for g in grid:
         for value in dict.fromkeys(g.overrides):  # each distinct value once
-            _check(sweep, g.key, "grid", value)
+            _check(sweep, g.key, "grid", value, checks)
     for r in random:
         for end in r.ends():
-            _check(sweep, r.key, "random", r.override(end))
+            _check(sweep, r.key, "random", r.override(end), checks)
     return sweep
 
 

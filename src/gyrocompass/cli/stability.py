@@ -103,6 +103,7 @@ def parse_range(text: str, kind: Any, option: str) -> tuple[float, float | None]
 
 def _grid(text: str | None) -> tuple[int, int]:
     from gyrocompass import InputError
+    from gyrocompass.analysis.stability import CELL_BYTES, MAX_CHART_CELLS
 
     if text is None:
         raise InputError("--grid: ranges need a grid size NxM (frequencies x amplitudes)")
@@ -112,6 +113,12 @@ def _grid(text: str | None) -> tuple[int, int]:
     n, m = int(match.group(1)), int(match.group(2))
     if n < 1 or m < 1:
         raise InputError(f"--grid: sizes must be positive integers; got {n}x{m}")
+    if n * m > MAX_CHART_CELLS:
+        raise InputError(
+            f"--grid: a chart may have at most {MAX_CHART_CELLS:,} cells (about "
+            f"{MAX_CHART_CELLS * CELL_BYTES / 1e9:.1f} GB of arrays; e.g. 2000x2000); got "
+            f"{n}x{m} = {n * m:,}; use a coarser grid or chart a narrower range"
+        )
     return n, m
 
 

@@ -3,13 +3,12 @@ metadata with every input (all written atomically)."""
 
 from __future__ import annotations
 
-import io
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from gyrocompass._files import atomic_write_bytes, atomic_write_text
+from gyrocompass._files import AtomicFile, atomic_write_text
 from gyrocompass.analysis.stability.chart import VERDICTS, StabilityChart
 from gyrocompass.io.export import to_json
 
@@ -26,23 +25,27 @@ CHART_COLUMNS = (
 
 
 def write_chart_csv(chart: StabilityChart, path: str | Path) -> Path:
-    """One row per cell (:data:`CHART_COLUMNS`); amplitudes in m/s² or rad."""
+    """One row per cell (:data:`CHART_COLUMNS`); amplitudes in m/s² or rad.  Written a
+    row of the grid at a time, so that a large chart's text is never held whole."""
     names = {r.index: ("" if r.resonance is None else r.resonance.label) for r in chart.region_info}
-    lines = [",".join(CHART_COLUMNS)]
-    for i, amp in enumerate(chart.amplitudes):
-        for j, nu in enumerate(chart.frequencies):
-            region = int(chart.regions[i, j])
-            lines.append(
-                f"{nu!r},{amp!r},{VERDICTS[int(chart.verdicts[i, j])]},"
-                f"{chart.spectral_radius[i, j]!r},{chart.largest_exponent[i, j]!r},"
-                f"{chart.margin[i, j]!r},{region},{names.get(region, '')}"
-            )
-    return atomic_write_text(path, "\n".join(lines) + "\n")
+    with AtomicFile(path, "w") as out:
+        out.file.write(",".join(CHART_COLUMNS) + "\n")
+        for i, amp in enumerate(chart.amplitudes):
+            lines = []
+            for j, nu in enumerate(chart.frequencies):
+                region = int(chart.regions[i, j])
+                lines.append(
+                    f"{nu!r},{amp!r},{VERDICTS[int(chart.verdicts[i, j])]},"
+                    f"{chart.spectral_radius[i, j]!r},{chart.largest_exponent[i, j]!r},"
+                    f"{chart.margin[i, j]!r},{region},{names.get(region, '')}\n"
+                )
+            out.file.write("".join(lines))
+    return Path(path)
 
 
 def write_chart_npz(chart: StabilityChart, path: str | Path) -> Path:
-    """The chart's arrays (``frequencies``, ``amplitudes``, ``multipliers``, ...)."""
-    buf = io.BytesIO()
+    """The chart's arrays (``frequencies``, ``amplitudes``, ``multipliers``, ...),
+    streamed into the file (no copy of them in memory)."""
     arrays: dict[str, Any] = {
         "frequencies": chart.frequencies,
         "amplitudes": chart.amplitudes,
@@ -53,8 +56,9 @@ def write_chart_npz(chart: StabilityChart, path: str | Path) -> Path:
         "verdicts": chart.verdicts,
         "regions": chart.regions,
     }
-    np.savez(buf, **arrays)
-    return atomic_write_bytes(path, buf.getvalue())
+    with AtomicFile(path, "wb") as out:
+        np.savez(out.file, **arrays)
+    return Path(path)
 
 
 def chart_metadata(chart: StabilityChart) -> dict[str, Any]:

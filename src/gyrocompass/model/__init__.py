@@ -1,7 +1,14 @@
 """Instrument, Earth and base motion: frozen, validated dataclasses in SI units."""
 
 from gyrocompass.model._checks import InputError
-from gyrocompass.model.base import BaseMotion, Harmonic, Leg, Oscillation, Segment
+from gyrocompass.model.base import (
+    BaseMotion,
+    Harmonic,
+    LatitudeExtreme,
+    Leg,
+    Oscillation,
+    Segment,
+)
 from gyrocompass.model.damping import Damping, NeglectedParts
 from gyrocompass.model.earth import Earth
 from gyrocompass.model.rotor import Gyrocompass, Rotor
@@ -15,6 +22,7 @@ __all__ = [
     "Harmonic",
     "InitialState",
     "InputError",
+    "LatitudeExtreme",
     "Leg",
     "NeglectedParts",
     "Oscillation",

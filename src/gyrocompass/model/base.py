@@ -157,6 +157,22 @@ class Segment:
 
 
 @dataclass(frozen=True)
+class LatitudeExtreme:
+    """The latitude furthest from the equator on a voyage that follows its latitude.
+
+    Attributes
+    ----------
+    latitude
+        :math:`\\varphi`, rad (the largest :math:`|\\varphi|`, with its sign).
+    time
+        When it is reached, s.
+    """
+
+    latitude: float
+    time: float
+
+
+@dataclass(frozen=True)
 class BaseMotion:
     """The ship: where it is, how it moves, and what accelerates it.
 
@@ -244,6 +260,65 @@ class BaseMotion:
                 f"base.speed reaches {top:g} m/s, not below the Earth's surface rotation speed "
                 f"{surface_speed:g} m/s at this latitude: the gyrocompass may lose its "
                 "north-seeking moment"
+            )
+
+    def latitude_extreme(self, t_end: float, radius: float) -> LatitudeExtreme:
+        """The latitude furthest from the equator over ``[0, t_end]``, with
+        :math:`\\dot\\varphi = v\\cos K/R` when :attr:`follow_latitude` (else the
+        start latitude), integrated in closed form over each segment: on a steady leg
+        or a speed change the course is fixed and :math:`\\varphi` monotonic, on a turn
+        :math:`\\varphi = \\varphi_0 + v(\\sin K - \\sin K_0)/(R\\dot K)`, extreme also
+        where the course crosses east or west."""
+        best = LatitudeExtreme(self.latitude, 0.0)
+        if not self.follow_latitude:
+            return best
+        phi, v, k = self.latitude, self.speed, self.course
+        for seg in self.segments(t_end):
+            d = seg.end - seg.start
+            if seg.course_rate == 0.0:
+                times = [d]
+                phi_at = [phi + math.cos(k) * (v * d + 0.5 * seg.speed_rate * d * d) / radius]
+            else:
+                kr = seg.course_rate
+                # Where cos(K) = 0 inside the turn: K = pi/2 + n pi.
+                lo, hi = sorted((k, k + kr * d))
+                crossings = [
+                    (math.pi / 2 + n * math.pi - k) / kr
+                    for n in range(
+                        math.ceil((lo - math.pi / 2) / math.pi),
+                        1 + math.floor((hi - math.pi / 2) / math.pi),
+                    )
+                ]
+                times = [t for t in crossings if 0.0 < t < d] + [d]
+                phi_at = [
+                    phi + v * (math.sin(k + kr * t) - math.sin(k)) / (radius * kr) for t in times
+                ]
+            for t, value in zip(times, phi_at, strict=True):
+                if abs(value) > abs(best.latitude):
+                    best = LatitudeExtreme(value, seg.start + t)
+            phi = phi_at[-1]
+            v += seg.speed_rate * d
+            k += seg.course_rate * d
+        return best
+
+    def check_track(self, t_end: float, radius: float) -> None:
+        """Refuse a voyage whose latitude, followed over ``[0, t_end]``, would reach
+        :math:`\\pm 89^\\circ`: the track passes the pole there (a course held towards
+        it spirals into it), and the equations divide by :math:`\\cos\\varphi`.
+
+        Raises
+        ------
+        InputError
+            Naming ``base.follow_latitude``, ``base.speed`` and ``simulation.duration``.
+        """
+        extreme = self.latitude_extreme(t_end, radius)
+        if abs(extreme.latitude) >= MAX_LATITUDE:
+            raise InputError(
+                "base.follow_latitude: the voyage would reach latitude "
+                f"{math.degrees(extreme.latitude):.4g} deg at t = {extreme.time:.6g} s "
+                f"(base.speed {self.speed:g} m/s); the track must stay within |latitude| < "
+                "89 deg (it passes the pole there, and the equations divide by cos(latitude)): "
+                "shorten simulation.duration, slow the ship or steer away from the pole"
             )
 
     def segments(self, t_end: float) -> tuple[Segment, ...]:

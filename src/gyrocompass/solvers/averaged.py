@@ -511,6 +511,7 @@ def simulate_averaged(
         tolerance=base.tolerance if tolerance is None else tolerance,
     )
     scenario = replace(scenario, simulation=settings)
+    scenario.base.check_track(settings.duration, scenario.earth.radius)
     if choice is None:
         choice = choose_model(scenario, "averaged")
     t_end = settings.duration

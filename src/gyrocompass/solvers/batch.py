@@ -107,6 +107,8 @@ def simulate_batch(
     n_lanes = recommended_lanes() if lanes is None else lanes
     if isinstance(n_lanes, bool) or not isinstance(n_lanes, int) or n_lanes < 1:
         raise InputError(f"lanes must be a whole number of at least 1; got {lanes!r}")
+    for sc in scenarios:  # every one before any work
+        sc.base.check_track(sc.simulation.duration, sc.earth.radius)
     out: list[Trajectory | None] = [None] * len(scenarios)
     groups: dict[Hashable, list[int]] = {}
     for i, sc in enumerate(scenarios):

@@ -248,6 +248,7 @@ def simulate(
         solver=base_settings.solver if solver is None else solver,
         tolerance=base_settings.tolerance if tolerance is None else tolerance,
     )
+    scenario.base.check_track(settings.duration, scenario.earth.radius)
     reason = f"{check_model(model)} model as requested"
     if model != "exact":
         asked = replace(scenario, simulation=settings)

@@ -18,7 +18,7 @@ import math
 from dataclasses import dataclass, replace
 
 from gyrocompass.io import ScenarioError
-from gyrocompass.model import Scenario
+from gyrocompass.model import InputError, Scenario
 
 #: Most points of one sweep.
 MAX_POINTS = 10_000_000
@@ -109,6 +109,12 @@ def check_run(
     from gyrocompass.solvers.estimate import estimate_run
 
     sim = scenario.simulation
+    try:
+        scenario.base.check_track(sim.duration, scenario.earth.radius)
+    except InputError as exc:
+        raise ScenarioError(
+            str(exc).removeprefix("base.follow_latitude: "), key="base.follow_latitude"
+        ) from None
     step = sim.step() if output_step is None else output_step
     est = estimate_run(scenario, output_step=output_step, calibrate=False)
     if est.n_samples > limits.max_samples:

@@ -1,6 +1,8 @@
 """Stability on a periodically moving base: Floquet analysis and stability charts."""
 
 from gyrocompass.analysis.stability.chart import (
+    CELL_BYTES,
+    MAX_CHART_CELLS,
     Boundary,
     Region,
     Resonance,
@@ -32,7 +34,9 @@ from gyrocompass.analysis.stability.periodic import (
 )
 
 __all__ = [
+    "CELL_BYTES",
     "EXCITATION_AXES",
+    "MAX_CHART_CELLS",
     "Boundary",
     "Excitation",
     "FloquetError",

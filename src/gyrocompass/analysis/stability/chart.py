@@ -16,12 +16,11 @@ frequencies :math:`\omega_n` (nutation) and :math:`\omega_s` (north-seeking):
 from __future__ import annotations
 
 import hashlib
-import io
 import json
 import math
 import multiprocessing
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -30,7 +29,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from gyrocompass._files import atomic_write_bytes
+from gyrocompass._files import AtomicFile
 from gyrocompass.analysis.stability.floquet import FloquetError, FloquetResult, VariationalFlow
 from gyrocompass.analysis.stability.periodic import (
     EXCITATION_AXES,
@@ -56,7 +55,19 @@ VERDICTS = {
 CHUNK = 16
 LOCAL_CHUNK = 4  # in this process: progress (and Ctrl-C) seen every few points
 CHECKPOINT_EVERY = 2.0
+# A checkpoint is written again only after this many times as long as the last write
+# took, so that a large chart spends at most a tenth of its time rewriting it.
+CHECKPOINT_SHARE = 10.0
+# Tasks waiting per worker: the pool is kept fed while the points not yet handed out
+# stay indices into the chart's arrays, not queued Python objects.
+IN_FLIGHT = 2
 MAX_ORDER = 3
+#: Most cells of a chart: its arrays take about :data:`CELL_BYTES` each (2000 x 2000
+#: cells, 0.4 GB), finer than any figure of it shows.
+MAX_CHART_CELLS = 4_000_000
+#: Bytes of the chart's arrays per cell: four complex multipliers, three reals, the
+#: verdict and the region label.
+CELL_BYTES = 4 * 16 + 3 * 8 + 8 + 8
 
 
 @dataclass(frozen=True)
@@ -361,10 +372,10 @@ def _key(inputs: dict[str, Any]) -> str:
 
 
 def _save(path: Path, key: str, arrays: dict[str, NDArray[Any]]) -> None:
-    buf = io.BytesIO()
+    # Streamed into the file: no second copy of the arrays in memory.
     payload: dict[str, Any] = {"key": np.array(key), **arrays}
-    np.savez(buf, **payload)
-    atomic_write_bytes(path, buf.getvalue())
+    with AtomicFile(path, "wb") as f:
+        np.savez(f.file, **payload)
 
 
 def _load(path: Path, key: str) -> dict[str, NDArray[Any]] | None:
@@ -381,6 +392,22 @@ def _load(path: Path, key: str) -> dict[str, NDArray[Any]] | None:
             "delete it or name another checkpoint"
         )
     return stored
+
+
+def _tasks(
+    verdicts: NDArray[np.int64], freqs: NDArray[np.float64], amps: NDArray[np.float64], size: int
+) -> Iterator[list[tuple[int, int, float, float]]]:
+    """The cells not computed yet, ``size`` at a time, as ``(i, j, nu, amplitude)``,
+    made as they are asked for (a row of the grid at a time)."""
+    batch: list[tuple[int, int, float, float]] = []
+    for i in range(len(amps)):
+        for j in np.flatnonzero(verdicts[i] == NOT_COMPUTED):
+            batch.append((i, int(j), float(freqs[j]), float(amps[i])))
+            if len(batch) == size:
+                yield batch
+                batch = []
+    if batch:
+        yield batch
 
 
 # --- the chart ---------------------------------------------------------------------
@@ -445,6 +472,13 @@ def stability_chart(
         raise InputError(f"amplitudes must not be negative; got {float(amps.min()):g}")
     if refine is not None and not (math.isfinite(refine) and refine > 0.0):
         raise InputError(f"refine must be a positive tolerance in rad/s; got {refine!r}")
+    cells = len(freqs) * len(amps)
+    if cells > MAX_CHART_CELLS:
+        raise InputError(
+            f"frequencies x amplitudes must be at most {MAX_CHART_CELLS:,} cells (about "
+            f"{MAX_CHART_CELLS * CELL_BYTES / 1e9:.1f} GB of arrays); got {len(freqs):,} x "
+            f"{len(amps):,} = {cells:,}"
+        )
     if workers is None:
         workers = multiprocessing.cpu_count()
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
@@ -478,19 +512,14 @@ def stability_chart(
                 arrays[name] = stored[name].copy()
             resumed = int(np.sum(arrays["verdicts"] != NOT_COMPUTED))
 
-    todo = [
-        (i, j, float(freqs[j]), float(amps[i]))
-        for i in range(shape[0])
-        for j in range(shape[1])
-        if arrays["verdicts"][i, j] == NOT_COMPUTED
-    ]
     total = shape[0] * shape[1]
     start = time.perf_counter()
-    done = total - len(todo)
-    last_save = time.perf_counter()
+    done = int(np.sum(arrays["verdicts"] != NOT_COMPUTED))
+    remaining = total - done
+    last_save, save_interval = time.perf_counter(), CHECKPOINT_EVERY
 
     def store(batch: list[tuple[int, int, tuple]]) -> None:
-        nonlocal done, last_save
+        nonlocal done, last_save, save_interval
         for i, j, (code, mu, rho, lam, margin) in batch:
             arrays["verdicts"][i, j] = code
             arrays["multipliers"][i, j] = mu
@@ -500,18 +529,20 @@ def stability_chart(
         done += len(batch)
         if progress is not None:
             progress(done, total)
-        if path is not None and time.perf_counter() - last_save >= CHECKPOINT_EVERY:
+        if path is not None and time.perf_counter() - last_save >= save_interval:
+            took = time.perf_counter()
             _save(path, key, arrays)
             last_save = time.perf_counter()
+            save_interval = max(CHECKPOINT_EVERY, CHECKPOINT_SHARE * (last_save - took))
 
     complete = True
     boundaries: tuple[Boundary, ...] = ()
     pool: ProcessPoolExecutor | None = None
     try:
-        if workers == 1 or len(todo) <= CHUNK:
+        if workers == 1 or remaining <= CHUNK:
             _worker_init(template, tolerance, slow_modes)
-            for k in range(0, len(todo), LOCAL_CHUNK):
-                store(_work(todo[k : k + LOCAL_CHUNK]))
+            for points in _tasks(arrays["verdicts"], freqs, amps, LOCAL_CHUNK):
+                store(_work(points))
         else:
             # Compile here, then fork: the workers inherit the imported modules and the
             # compiled code (a fresh interpreter would spend seconds importing heyoka
@@ -524,10 +555,16 @@ def stability_chart(
                 initializer=_worker_init,
                 initargs=(template, tolerance, slow_modes),
             )
-            futures: set[Future[Any]] = {
-                pool.submit(_work, todo[k : k + CHUNK]) for k in range(0, len(todo), CHUNK)
-            }
-            while futures:
+            tasks = _tasks(arrays["verdicts"], freqs, amps, CHUNK)
+            futures: set[Future[Any]] = set()
+            while True:
+                # A few tasks per worker at a time: memory does not grow with the grid.
+                for points in tasks:
+                    futures.add(pool.submit(_work, points))
+                    if len(futures) >= IN_FLIGHT * workers:
+                        break
+                if not futures:
+                    break
                 finished, futures = wait(futures, return_when=FIRST_COMPLETED)
                 for fut in finished:
                     store(fut.result())
@@ -601,11 +638,15 @@ def _regions(
     from scipy import ndimage
 
     unstable = (verdicts == UNSTABLE) | (verdicts == NO_PERIODIC_MOTION)
-    labels, count = ndimage.label(unstable)
+    labels, _ = ndimage.label(unstable)
     candidates = resonances(w_n, w_s)
     info = []
-    for k in range(1, count + 1):
-        rows, cols = np.nonzero(labels == k)
+    # Each region looked at inside its bounding box: a noisy chart of many regions
+    # costs the cells once, not once per region.
+    for k, box in enumerate(ndimage.find_objects(labels), start=1):
+        assert box is not None  # labels run from 1 to count without gaps
+        rows, cols = np.nonzero(labels[box] == k)
+        rows, cols = rows + box[0].start, cols + box[1].start
         i = int(rows.min())
         at_tip = np.sort(cols[rows == i])
         j = int(at_tip[len(at_tip) // 2])

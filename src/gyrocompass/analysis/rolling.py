@@ -234,7 +234,8 @@ class RollingError:
         Newton iterations of the harmonic balance.
     states
         The periodic motion, ``(4, N)``: :math:`\\alpha, \\beta, \\dot\\alpha,
-        \\dot\\beta` at :math:`t_j = jT/N`.
+        \\dot\\beta` at :math:`t_j = jT/N` (``(5, N)`` with a liquid ballistic, its
+        imbalance :math:`x` last).
     """
 
     course: float
@@ -289,7 +290,8 @@ def periodic_motion(
     -------
     (y, iterations)
         ``y`` is ``(4, samples)``: :math:`\\alpha, \\beta, \\dot\\alpha, \\dot\\beta` at
-        :math:`t_j = jT/N`.
+        :math:`t_j = jT/N`, and a fifth row, the liquid's imbalance :math:`x`, for an
+        instrument with a liquid ballistic.
 
     Raises
     ------
@@ -313,25 +315,26 @@ def periodic_motion(
         return np.array(system.rhs(np, t, list(state), p), dtype=float)
 
     idx = np.arange(n)
+    m = len(y)  # 4, or 5 with a liquid ballistic's imbalance
     for it in range(1, _NEWTON_ITERATIONS + 1):
         residual = (d @ y.T).T - f(y)
-        jac = np.zeros((4, n, 4, n))
-        for i in range(4):
+        jac = np.zeros((m, n, m, n))
+        for i in range(m):
             jac[i, :, i, :] += d
-        for j in range(4):
+        for j in range(m):
             # The Jacobian only steers Newton's steps; the residual is exact.
-            step = np.zeros((4, 1))
+            step = np.zeros((m, 1))
             step[j] = 1e-7
             column = (f(y + step) - f(y - step)) / 2e-7
-            for i in range(4):
+            for i in range(m):
                 jac[i, idx, j, idx] -= column[i]
         with warnings.catch_warnings():
             warnings.simplefilter("error", LinAlgWarning)
             try:
-                lu = lu_factor(jac.reshape(4 * n, 4 * n), check_finite=False)
+                lu = lu_factor(jac.reshape(m * n, m * n), check_finite=False)
             except LinAlgWarning:  # a singular step: no periodic motion from here
                 break
-        delta = lu_solve(lu, residual.reshape(-1), check_finite=False).reshape(4, n)
+        delta = lu_solve(lu, residual.reshape(-1), check_finite=False).reshape(m, n)
         y = y - delta
         if not np.all(np.isfinite(y)):
             break

@@ -133,8 +133,22 @@ def schuler_design(
         raise InputError(
             f"--schuler-latitude must satisfy |latitude| < 89 deg; got {math.degrees(latitude):g}"
         )
+    # Undefined, not failed, where there is no period to tune: no gravity (Schuler's
+    # period is infinite), no Earth rate (no north-seeking motion), a top-heavy pendulum
+    # (its slow pair is real at any spin).
+    if not earth.gravity > 0.0:
+        raise InputError(
+            "Schuler tuning needs earth.gravity > 0 (the Schuler period 2 pi sqrt(R/g) is "
+            f"infinite without gravity); got {earth.gravity:g} m/s^2"
+        )
+    if earth.rate == 0.0:
+        raise InputError(
+            "Schuler tuning needs earth.rate other than 0 (on a laboratory base the "
+            "instrument has no north-seeking period to tune); got 0 rad/s"
+        )
     t_s = schuler_period(earth)
-    horizontal = earth.rate * earth.radius * math.cos(latitude)
+    # The period does not depend on the sense of the Earth's rotation.
+    horizontal = abs(earth.rate) * earth.radius * math.cos(latitude)
     h = instrument.angular_momentum
     if keep == "spin":
         classical_ml = abs(h) / horizontal
@@ -143,6 +157,12 @@ def schuler_design(
     else:
         if instrument.pendulosity == 0.0:
             raise InputError("keep='pendulosity' needs pendulum.offset > 0; got 0")
+        if instrument.pendulosity < 0.0:
+            raise InputError(
+                "keep='pendulosity' needs pendulum.offset > 0: a top-heavy pendulum has no "
+                "north-seeking period at any spin (its slow pair is real); got "
+                f"{instrument.offset:g} m (keep the spin to choose the offset)"
+            )
         classical_ml = instrument.pendulosity
         classical_spin = math.copysign(
             classical_ml * horizontal / instrument.rotor.axial_inertia, instrument.rotor.spin_rate

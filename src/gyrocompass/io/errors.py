@@ -2,7 +2,18 @@
 
 from __future__ import annotations
 
+import re
+
 from gyrocompass.model import InputError
+
+#: Control characters (C0, DEL, C1): printed raw, they act on the terminal.
+CONTROL_CHARACTERS = re.compile(r"[\x00-\x1f\x7f-\x9f]")
+
+
+def printable(text: str) -> str:
+    """``text`` with its control characters (terminal escapes, newlines) written as
+    Python escapes (``\\x1b``), so that printing it cannot act on the terminal."""
+    return CONTROL_CHARACTERS.sub(lambda m: repr(m.group())[1:-1], text)
 
 
 class ScenarioError(InputError):
@@ -33,7 +44,9 @@ class ScenarioError(InputError):
         self.detail = one_line
         self.key = key
         self.source = source
-        super().__init__(": ".join(p for p in (source, key, self.detail) if p))
+        # A key or a file name comes from the user as typed: shown, never acted on.
+        shown = (None if x is None else printable(x) for x in (source, key))
+        super().__init__(": ".join(p for p in (*shown, printable(self.detail)) if p))
 
     def with_source(self, source: str | None) -> ScenarioError:
         """The same error, attributed to ``source``."""

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from gyrocompass.io.errors import ScenarioError
+from gyrocompass.io.errors import CONTROL_CHARACTERS, ScenarioError
 from gyrocompass.io.units import Kind, format_quantity, parse_quantity
 from gyrocompass.model import (
     BaseMotion,
@@ -49,7 +49,6 @@ _REPR = reprlib.Repr()  # (keyword arguments need Python 3.12)
 _REPR.maxlevel, _REPR.maxlist, _REPR.maxdict = 3, 6, 6
 _REPR.maxstring = _REPR.maxother = 80
 # Control characters (terminal escapes among them) have no place in a name.
-_CONTROL = re.compile(r"[\x00-\x1f\x7f-\x9f]")
 
 
 #: Longest quantity string read, characters ("20000 rpm" has 9; the unit parser's time
@@ -404,7 +403,7 @@ def check_name(name: Any, key: str = "name") -> str:
     """
     if not isinstance(name, str) or not name.strip():
         raise ScenarioError(f"expected a non-empty name; got {_shown(name)}", key=key)
-    if _CONTROL.search(name):
+    if CONTROL_CHARACTERS.search(name):
         raise ScenarioError(
             f"must not contain control characters (such as terminal escapes); got {_shown(name)}",
             key=key,

@@ -77,16 +77,17 @@ def test_a_point_whose_run_is_out_of_reach_is_refused_before_any_work(
     assert refused(sweep(grid)).startswith(start)
 
 
-def test_the_base_scenario_is_checked_with_each_grid_value(tmp_path: Path) -> None:
+def test_the_base_scenario_s_own_settings_are_checked_naming_its_file(tmp_path: Path) -> None:
     base = tmp_path / "long.toml"
     text = Path(PAPER).read_text(encoding="utf-8")
     base.write_text(text.replace('duration = "1 s"', 'duration = "1e12 s"'), encoding="utf-8")
     grid = '"base.course" = ["0 deg", "90 deg"]'
     message = refused(sweep(grid).replace(repr(PAPER), repr(str(base))))
-    # The key at fault is the base's, named after the grid value it was checked with.
-    assert message.startswith(
-        "s.toml: grid.base.course: simulation.duration: the run is estimated at 1.7"
-    )
+    # The key at fault is the base file's: no axis of the sweep sets it.
+    assert message.startswith(f"{base}: simulation.duration: the run is estimated at 1.7")
+    # An axis that sets it replaces the base's value: the sweep is within reach.
+    axis = '"simulation.duration" = ["1 s", "2 s"]'
+    parse_sweep(sweep(axis).replace(repr(PAPER), repr(str(base))), source="s.toml")
 
 
 def test_settling_runs_are_checked_with_their_own_reading_step() -> None:

@@ -492,6 +492,22 @@ def _base_table(data: Mapping[str, Any], folder: Path | None) -> tuple[dict[str,
 Check = Callable[[Scenario], None]
 
 
+def _check_base(sweep: Sweep, source: str, checks: Sequence[Check]) -> None:
+    """The outputs' checks of the base scenario as it is: a run setting out of reach
+    that no axis of the sweep varies is the base file's (its key named there)."""
+    varied = {a.key for a in (*sweep.grid, *sweep.random)}
+    scenario = parse_scenario(sweep.table({}))
+    for check in checks:
+        try:
+            check(scenario)
+        except ScenarioError as exc:
+            if not is_run_setting(exc.key) or exc.key in varied:
+                continue
+            if source == "scenario":  # inline: a key of the sweep file
+                raise ScenarioError(exc.detail, key=f"scenario.{exc.key}") from None
+            raise ScenarioError(exc.detail, key=exc.key, source=source) from None
+
+
 def _check(sweep: Sweep, axis: str, section: str, value: Any, checks: Sequence[Check]) -> None:
     """The base with one value put in, read by the scenario loader and checked by the
     outputs' checks (a run out of reach because of its settings)."""
@@ -604,6 +620,7 @@ def _sweep(
     )
     check_size(sweep.shape, sweep.samples, sweep.chunk)
     checks = [out.check for out, _ in sweep.outputs.items if out.check is not None]
+    _check_base(sweep, base_source, checks)
     for g in grid:
         for value in dict.fromkeys(g.overrides):  # each distinct value once
             _check(sweep, g.key, "grid", value, checks)

@@ -40,3 +40,43 @@ def test_a_max_run_time_no_run_can_meet_is_refused(
         f"got {limit!r}\n"
     )
     assert not (tmp_path / "out").exists()
+
+
+def test_a_refinement_finer_than_floating_point_is_refused(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # At 7296.7 rad/s doubles are 9.1e-13 apart: a bracket never gets below 1e-20 rad/s,
+    # and the bisection would halve it for ever.
+    argv = ["stability", PAPER, "--frequency", "7296.6..7296.7 rad/s", "--amplitude"]
+    argv += ["0..10 m/s^2", "--grid", "4x3", "--refine", "1e-20 rad/s"]
+    assert main([*argv, "--out", str(tmp_path / "out")]) == 2
+    assert capsys.readouterr().err == (
+        "gyrocompass stability: error: --refine must be at least 3.64e-12 rad/s, what "
+        "floating point resolves at 7296.7 rad/s (a finer bisection never ends); got "
+        "'1e-20 rad/s'\n"
+    )
+
+
+@pytest.mark.parametrize(
+    ("lists", "message"),
+    [
+        (
+            ["--latitudes", " ".join(["45"] * 401), "--speeds", " ".join(["1"] * 250)],
+            "--latitudes, --speeds, --courses: the speed error table would have 401 "
+            "--latitudes x 250 --speeds x 1 --courses = 100,250 rows, more than 100,000",
+        ),
+        (
+            ["--rolling", "--periods", " ".join(["6"] * 10_001)],
+            "--periods, --courses: the rolling table would have 10,001 --periods x 1 "
+            "--courses = 10,001 rows, more than 10,000",
+        ),
+    ],
+)
+def test_a_table_too_large_is_refused_before_any_work(
+    lists: list[str], message: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    argv = ["errors", str(EXAMPLES / "certify-small.toml"), "--courses", "0"]
+    defaults = ["--latitudes", "45", "--speeds", "0"]
+    assert main([*argv, *defaults, *lists]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"gyrocompass errors: error: {message}") and err.count("\n") == 1

@@ -121,9 +121,10 @@ def test_bad_inputs_one_line(
             ["--frequency", "100 rad/s", "--amplitude", "1e30 m/s^2"],
             "--amplitude: the analysis is estimated to take",
         ),
-        # 1e10 points of 9e4 Taylor steps each (this grid once ran out of memory).
+        # 4e6 points of 9e4 Taylor steps each (a grid beyond 4e6 cells is refused for
+        # its memory: tests/analysis/test_chart_memory.py).
         (
-            ["--frequency", "1..2 rad/s", "--amplitude", "0..1 m/s^2", "--grid", "100000x100000"],
+            ["--frequency", "1..2 rad/s", "--amplitude", "0..1 m/s^2", "--grid", "2000x2000"],
             "--grid: the analysis is estimated to take",
         ),
         # The scaled instrument's nutation still runs 1e30 times over one period.

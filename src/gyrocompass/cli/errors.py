@@ -51,6 +51,25 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.set_defaults(handler=run)
 
 
+#: Most rows of the speed error table (an equilibrium each, about a millisecond) and of
+#: the rolling table (a harmonic balance each, about a tenth of a second).
+MAX_TABLE_ROWS, MAX_ROLLING_ROWS = 100_000, 10_000
+
+
+def _check_size(counts: dict[str, int], limit: int, what: str) -> None:
+    """Refuse, before any work, a table of more than ``limit`` rows, naming the options
+    whose lists make it (``counts``: option → number of values)."""
+    from gyrocompass.model import InputError
+
+    rows = math.prod(counts.values())
+    if rows > limit:
+        sizes = " x ".join(f"{n:,} {option}" for option, n in counts.items())
+        raise InputError(
+            f"{', '.join(counts)}: the {what} would have {sizes} = {rows:,} rows, more than "
+            f"{limit:,}; give fewer values"
+        )
+
+
 def _numbers(text: str, option: str) -> list[float]:
     from gyrocompass.model import InputError
 
@@ -80,6 +99,13 @@ def run(args: argparse.Namespace) -> int:
             f"got {args.turn_rate!r}"
         )
     rolling = _rolling_options(args) if args.rolling else None
+    counts = {"--latitudes": len(lat), "--speeds": len(spd), "--courses": len(crs)}
+    _check_size(counts, MAX_TABLE_ROWS, "speed error table")
+    if rolling is not None:
+        periods = rolling["periods"]
+        assert isinstance(periods, list)
+        counts = {"--periods": len(periods), "--courses": len(crs)}
+        _check_size(counts, MAX_ROLLING_ROWS, "rolling table")
     # The figures' files are checked before the work, not after it.
     plot = _common.output_file(args.plot, "--plot") if args.plot else None
     rolling_plot = (

@@ -244,7 +244,7 @@ def _predicted(scenario: Any, axis: str, freqs: Any, amps: Any) -> list[Any]:
 def run(args: argparse.Namespace) -> int:
     """Parse and check every input, then compute, write and report."""
     from gyrocompass import InputError
-    from gyrocompass.analysis.stability import chart_grid
+    from gyrocompass.analysis.stability import chart_grid, finest_refinement
 
     scenario = _common.load(args.scenario)
     amp_kind = "angle" if args.axis in ("roll", "pitch", "yaw") else "acceleration"
@@ -262,6 +262,12 @@ def run(args: argparse.Namespace) -> int:
     n, m = _grid(args.grid)
     freqs = chart_grid(f_lo, f_hi, n, "--frequency")
     amps = chart_grid(a_lo, a_hi, m, "--amplitude")
+    if refine is not None and refine < finest_refinement(f_hi):
+        raise InputError(
+            f"--refine must be at least {finest_refinement(f_hi):.3g} rad/s, what floating "
+            f"point resolves at {f_hi:.9g} rad/s (a finer bisection never ends); got "
+            f"{args.refine!r}"
+        )
     largest = a_hi if abs(a_hi) >= abs(a_lo) else a_lo
     _check_cost(scenario, args, (f_lo, f_hi), largest, n * m)
     out = Path(args.out) if args.out else _common.output_dir(scenario.name)

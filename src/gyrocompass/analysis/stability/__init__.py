@@ -8,6 +8,7 @@ from gyrocompass.analysis.stability.chart import (
     Resonance,
     StabilityChart,
     chart_grid,
+    finest_refinement,
     resonances,
     stability_chart,
 )
@@ -53,6 +54,7 @@ __all__ = [
     "chart_grid",
     "classify",
     "excited",
+    "finest_refinement",
     "floquet",
     "largest_floquet_exponent",
     "linear_periodic_system",

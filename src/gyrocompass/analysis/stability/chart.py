@@ -287,6 +287,12 @@ def _grid(
     return arr
 
 
+def finest_refinement(frequency: float) -> float:
+    """The finest bisection tolerance at ``frequency`` (rad/s): four units in the last
+    place, below which the midpoint of a bracket is one of its ends."""
+    return 4.0 * math.ulp(abs(frequency))
+
+
 def chart_grid(lower: float, upper: float, count: int, name: str) -> NDArray[np.float64]:
     """``count`` evenly spaced values from ``lower`` to ``upper`` (a single value when
     ``count`` is 1, then ``lower`` must equal ``upper`` or ``upper`` is ignored)."""
@@ -472,6 +478,12 @@ def stability_chart(
         raise InputError(f"amplitudes must not be negative; got {float(amps.min()):g}")
     if refine is not None and not (math.isfinite(refine) and refine > 0.0):
         raise InputError(f"refine must be a positive tolerance in rad/s; got {refine!r}")
+    if refine is not None and refine < finest_refinement(float(freqs[-1])):
+        # Finer than the numbers can tell apart: the bisection would never end.
+        raise InputError(
+            f"refine must be at least {finest_refinement(float(freqs[-1])):.3g} rad/s, what "
+            f"floating point resolves at {float(freqs[-1]):.9g} rad/s; got {refine:.3g}"
+        )
     cells = len(freqs) * len(amps)
     if cells > MAX_CHART_CELLS:
         raise InputError(

@@ -495,7 +495,7 @@ Check = Callable[[Scenario], None]
 def _check_base(sweep: Sweep, source: str, checks: Sequence[Check]) -> None:
     """The outputs' checks of the base scenario as it is: a run setting out of reach
     that no axis of the sweep varies is the base file's (its key named there)."""
-    varied = {a.key for a in (*sweep.grid, *sweep.random)}
+    varied = {a.key for a in sweep.grid} | {r.key for r in sweep.random}
     scenario = parse_scenario(sweep.table({}))
     for check in checks:
         try:

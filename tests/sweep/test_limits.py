@@ -44,13 +44,17 @@ def test_a_sweep_of_a_million_million_points_is_refused_naming_the_grid() -> Non
     )
     # One axis of 1e12 values is refused before its values are made (no MemoryError).
     one = '"base.latitude" = { start = "1 deg", stop = "2 deg", num = 1000000000000 }'
-    assert refused(sweep(one, '["modes"]')).startswith(
-        "s.toml: grid.base.latitude.num: expected at most the 10,000,000 points"
+    assert refused(sweep(one, '["modes"]')) == (
+        "s.toml: grid.base.latitude.num: expected at most the 1,000,000 values a grid axis "
+        "may have; got 1,000,000,000,000"
     )
 
 
 def test_more_chunks_than_part_files_can_be_numbered_is_refused_naming_chunk() -> None:
-    axis = '"base.latitude" = { start = "1 deg", stop = "2 deg", num = 2000000 }'
+    axis = (
+        '"base.latitude" = { start = "1 deg", stop = "2 deg", num = 1000 }\n'
+        '"base.course" = { start = "1 deg", stop = "2 deg", num = 2000 }'
+    )
     assert refused(sweep(axis, '["modes"]', "chunk = 1")).startswith(
         "s.toml: chunk: the sweep's 2,000,000 points make 2,000,000 chunks of 1, more than "
         "the 1,000,000"

@@ -8,8 +8,8 @@ compilation would take longer than :data:`MAX_COMPILE`: a run setting out of rea
 (duration, output step, harmonics) refuses the sweep when its file is read, a physical
 value (a rate) the points that have it, each with its error in its row.  The sweep as
 a whole may have at most :data:`MAX_POINTS` points (its inputs alone fill memory
-beyond that) and :data:`MAX_CHUNKS` chunks (the part files are numbered with six
-digits).
+beyond that), :data:`MAX_AXIS_VALUES` values along one grid axis and :data:`MAX_CHUNKS`
+chunks (the part files are numbered with six digits).
 """
 
 from __future__ import annotations
@@ -22,6 +22,9 @@ from gyrocompass.model import InputError, Scenario
 
 #: Most points of one sweep.
 MAX_POINTS = 10_000_000
+#: Most values of one grid axis: each is kept as the file's text and in SI, and checked
+#: by the scenario loader before any work (a quarter of a millisecond each).
+MAX_AXIS_VALUES = 1_000_000
 #: Most chunks of one sweep: ``part-000000.parquet`` to ``part-999999.parquet``.
 MAX_CHUNKS = 1_000_000
 #: A point's run: the limits of a single ``gyrocompass simulate`` run by default.

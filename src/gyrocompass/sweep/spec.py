@@ -33,7 +33,7 @@ from gyrocompass.io import ScenarioError, parse_scenario
 from gyrocompass.io.scenario import check_name, parse_toml, read_file
 from gyrocompass.io.units import registry
 from gyrocompass.model import InputError, Scenario
-from gyrocompass.sweep.limits import MAX_POINTS, check_size, is_run_setting
+from gyrocompass.sweep.limits import MAX_AXIS_VALUES, check_size, is_run_setting
 from gyrocompass.sweep.outputs import DType, Selection, Value, select
 
 Distribution = Literal["uniform", "normal", "log-uniform"]
@@ -232,9 +232,9 @@ def _grid_axis(key: str, spec: Any, where: str) -> GridAxis:
         raise ScenarioError(
             f"expected a whole number of points, at least 1; got {num!r}", key=f"{where}.num"
         )
-    if num > MAX_POINTS:  # before the values are made
+    if num > MAX_AXIS_VALUES:  # before the values are made
         raise ScenarioError(
-            f"expected at most the {MAX_POINTS:,} points a sweep may have; got {num:,}",
+            f"expected at most the {MAX_AXIS_VALUES:,} values a grid axis may have; got {num:,}",
             key=f"{where}.num",
         )
     start, stop, unit = _pair(spec, "start", "stop", where)

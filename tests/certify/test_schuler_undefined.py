@@ -25,6 +25,13 @@ LAT = math.radians(45.0)
         ({"rate": 0.0}, "pendulosity", "Schuler tuning needs earth.rate other than 0"),
         ({"gravity": 0.0}, "spin", "Schuler tuning needs earth.gravity > 0"),
         ({"gravity": 0.0}, "pendulosity", "Schuler tuning needs earth.gravity > 0"),
+        # The horizontal Earth rate alone (1e10 cos 45 deg rad/s, or 5.2e-5 rad/s under
+        # 1e-30 m/s^2 of gravity) is faster than sqrt(g/R): no design reaches T_S.
+        ({"rate": 1e10}, "spin", "Schuler tuning needs the Earth's horizontal rate"),
+        ({"gravity": 1e-30}, "pendulosity", "Schuler tuning needs the Earth's horizontal rate"),
+        # Just below it (9.2e-4 against 1.25e-3 rad/s) the exact period never comes down
+        # to T_S for any pendulosity: said so, not a root finder's traceback.
+        ({"rate": 1.3e-3}, "spin", "no pendulosity found within a factor"),
     ],
 )
 def test_no_earth_rate_or_no_gravity_has_no_period_to_tune(

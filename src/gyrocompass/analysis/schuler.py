@@ -33,6 +33,8 @@ from gyrocompass.model.base import MAX_LATITUDE
 from gyrocompass.solvers import simulate
 
 Keep = Literal["spin", "pendulosity"]
+# Widenings of the root's bracket, by e^2 each side, before the design gives up.
+_WIDENINGS = 8
 
 
 def schuler_period(earth: Earth) -> float:
@@ -149,6 +151,17 @@ def schuler_design(
     t_s = schuler_period(earth)
     # The period does not depend on the sense of the Earth's rotation.
     horizontal = abs(earth.rate) * earth.radius * math.cos(latitude)
+    # omega_s^2 ~ omega_h (m l g/H + omega_h) >= omega_h^2 whatever m l/H: no design
+    # reaches Schuler's frequency sqrt(g/R) if the Earth's horizontal rate exceeds it.
+    w_h, w_schuler = horizontal / earth.radius, 2.0 * math.pi / t_s
+    if not w_h < w_schuler:
+        raise InputError(
+            f"Schuler tuning needs the Earth's horizontal rate |earth.rate| cos(latitude) = "
+            f"{w_h:.3g} rad/s below Schuler's frequency sqrt(g/R) = {w_schuler:.3g} rad/s (its "
+            "gyroscopic stiffness alone makes the north-seeking period shorter than "
+            f"{t_s / 60.0:.3g} min); got earth.rate {earth.rate:g} rad/s, earth.gravity "
+            f"{earth.gravity:g} m/s^2"
+        )
     h = instrument.angular_momentum
     if keep == "spin":
         classical_ml = abs(h) / horizontal
@@ -175,8 +188,20 @@ def schuler_design(
         x = math.copysign(math.exp(log_x), x0)
         return math.log(undamped_period(_with(instrument, keep, x), earth, latitude) / t_s)
 
-    # The period goes as (H/ml)^(1/2): a bracket of a factor 1.5 each side holds it.
+    # The period goes as (H/ml)^(1/2): a bracket of a factor 1.5 each side holds it,
+    # widened where the Earth rate's stiffness is near Schuler's (the period then
+    # moves slowly with m l/H).
     lo, hi = math.log(abs(x0)) - 0.4, math.log(abs(x0)) + 0.4
+    for _ in range(_WIDENINGS):
+        if mismatch(lo) * mismatch(hi) < 0.0:
+            break
+        lo, hi = lo - 2.0, hi + 2.0
+    else:
+        raise InputError(
+            f"no {'pendulosity' if keep == 'spin' else 'spin'} found within a factor "
+            f"{math.exp(hi - math.log(abs(x0))):.3g} of the classical design that gives "
+            f"Schuler's period at latitude {math.degrees(latitude):g} deg"
+        )
     x = math.copysign(math.exp(brentq(mismatch, lo, hi, xtol=1e-13, rtol=1e-13)), x0)
     tuned = _with(instrument, keep, x)
     return SchulerDesign(

@@ -9,6 +9,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -39,6 +40,30 @@ def _amplitude_unit(axis: str) -> str:
     return "rad" if axis in ("roll", "pitch", "yaw") else "m/s²"
 
 
+def _uniform(x: NDArray[np.float64]) -> bool:
+    if len(x) < 2:
+        return False
+    step = np.diff(x)
+    return bool(np.allclose(step, step[0], rtol=1e-6, atol=0.0))
+
+
+def _cells(ax: Any, f: NDArray[np.float64], a: NDArray[np.float64], z: Any, cmap: Any) -> Any:
+    """The cells ``z[amplitude, frequency]`` centred on the grid's points.  An evenly
+    spaced grid (every chart the command line draws) is an image, resampled to the
+    figure's pixels: a mesh of millions of cells would take a gigabyte to draw."""
+    if _uniform(f) and _uniform(a):
+        df, da = 0.5 * (f[1] - f[0]), 0.5 * (a[1] - a[0])
+        return ax.imshow(
+            z,
+            cmap=cmap,
+            origin="lower",
+            aspect="auto",
+            interpolation="nearest",
+            extent=(f[0] - df, f[-1] + df, a[0] - da, a[-1] + da),
+        )
+    return ax.pcolormesh(f, a, z, cmap=cmap, shading="nearest")
+
+
 def stability_figure(
     chart: StabilityChart, predicted: Sequence[BoundaryCurve] = (), *, title: str = ""
 ) -> Figure:
@@ -52,13 +77,9 @@ def stability_figure(
     unstable = (chart.verdicts == UNSTABLE) | (chart.verdicts == NO_PERIODIC_MOTION)
     lam = np.where(unstable, chart.largest_exponent, np.nan)
     computed = chart.verdicts >= 0
-    ax.pcolormesh(
-        f, a, np.where(computed, 0.0, np.nan), cmap=ListedColormap(["#e8f1e4"]), shading="nearest"
-    )
+    _cells(ax, f, a, np.where(computed, 0.0, np.nan), ListedColormap(["#e8f1e4"]))
     if np.any(np.isfinite(lam) & (lam > 0)):
-        mesh = ax.pcolormesh(
-            f, a, np.log10(np.where(lam > 0, lam, np.nan)), cmap="inferno_r", shading="nearest"
-        )
+        mesh = _cells(ax, f, a, np.log10(np.where(lam > 0, lam, np.nan)), "inferno_r")
         fig.colorbar(mesh, ax=ax, label="log10 largest exponent [1/s]")
     for region in chart.region_info:
         label = "?" if region.resonance is None else region.resonance.label

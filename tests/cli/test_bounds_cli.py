@@ -26,6 +26,21 @@ def test_a_zero_turn_rate_is_refused_not_replaced_by_3_deg_per_s(
     )
 
 
+def test_a_turn_too_slow_to_simulate_is_refused_before_any_work(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    # 180 deg at 1e-12 deg/s lasts 1.8e14 s: 8.6e14 steps of the 10 rad/s nutation (3 a
+    # period).  It used to run without end (and a turn beyond 1e12 s was cut there).
+    argv = ["errors", str(EXAMPLES / "certify-small.toml"), "--latitudes", "45"]
+    argv += ["--speeds", "10", "--courses", "0", "--manoeuvres", "--turn-rate", "1e-12 deg/s"]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(
+        "gyrocompass errors: error: --turn-rate: a 180 deg turn at 1e-12 deg/s lasts 1.8e+14 s"
+    )
+    assert "more than the 24 h a run may take" in err and err.count("\n") == 1
+
+
 @pytest.mark.parametrize("command", ["simulate", "stability"])
 @pytest.mark.parametrize("limit", ["-1 s", "0 s", "-0 h"])
 def test_a_max_run_time_no_run_can_meet_is_refused(

@@ -295,7 +295,7 @@ def ballistic_deflection(scenario: Scenario, leg: Leg) -> BallisticDeflection:
     if leg.kind == "steady":
         raise InputError("ballistic_deflection needs a speed change or a turn; got a steady leg")
     start = manoeuvre_start(scenario, leg)
-    t1 = start.base.segments(1e12)[0].end
+    t1 = start.base.segments(math.inf)[0].end  # the whole manoeuvre, however long
     run = simulate(start, duration=t1, output_step=t1)
     if not run.completed:
         raise InputError(f"the manoeuvre's simulation did not complete: {run.message}")

@@ -70,6 +70,25 @@ def _check_size(counts: dict[str, int], limit: int, what: str) -> None:
         )
 
 
+def _check_turn(scenario: Any, rate: float, text: str) -> None:
+    """Refuse a 180 deg turn whose exact run would take longer than a ``simulate`` run
+    may (the integrator's steps estimated from the scenario alone), naming --turn-rate."""
+    from dataclasses import replace
+
+    from gyrocompass.model import InputError
+    from gyrocompass.solvers.estimate import estimate_run
+
+    duration = math.pi / abs(rate)
+    quiet = replace(scenario, base=replace(scenario.base, legs=(), harmonics=()))
+    est = estimate_run(quiet, duration=duration, output_step=duration, calibrate=False)
+    if not est.integration_seconds <= _common.MAX_RUN_TIME:
+        raise InputError(
+            f"--turn-rate: a 180 deg turn at {text} lasts {duration:.3g} s, about "
+            f"{est.steps:.2g} integrator steps ({_common.wall_time(est.integration_seconds)}), "
+            f"more than the {_common.MAX_RUN_TIME_TEXT} a run may take; turn faster"
+        )
+
+
 def _numbers(text: str, option: str) -> list[float]:
     from gyrocompass.model import InputError
 
@@ -112,6 +131,8 @@ def run(args: argparse.Namespace) -> int:
         _common.output_file(args.rolling_plot, "--rolling-plot") if args.rolling_plot else None
     )
     scenario = _common.load(args.scenario)
+    if args.manoeuvres:
+        _check_turn(scenario, rate, args.turn_rate)
     table = speed_error_table(scenario, lat, spd, crs)
     out: dict[str, object] = {"scenario": scenario.name, "speed_error": table.rows()}
     if args.manoeuvres:

@@ -89,8 +89,9 @@ def test_the_base_scenario_s_own_settings_are_checked_naming_its_file(tmp_path: 
     message = refused(sweep(grid).replace(repr(PAPER), repr(str(base))))
     # The key at fault is the base file's: no axis of the sweep sets it.
     assert message.startswith(f"{base}: simulation.duration: the run is estimated at 1.7")
-    # An axis that sets it replaces the base's value: the sweep is within reach.
-    axis = '"simulation.duration" = ["1 s", "2 s"]'
+    # An axis that sets it replaces the base's value: the sweep is within reach, and
+    # the other axes' values are not blamed for the base's duration.
+    axis = '"simulation.duration" = ["1 s", "2 s"]\n"base.course" = ["0 deg"]'
     parse_sweep(sweep(axis).replace(repr(PAPER), repr(str(base))), source="s.toml")
 
 

@@ -512,6 +512,7 @@ def _check(sweep: Sweep, axis: str, section: str, value: Any, checks: Sequence[C
     """The base with one value put in, read by the scenario loader and checked by the
     outputs' checks (a run out of reach because of its settings)."""
     key = f"{section}.{axis}"
+    varied = {a.key for a in sweep.grid} | {r.key for r in sweep.random}
     try:
         scenario = parse_scenario(sweep.table({axis: value}))
         for check in checks:
@@ -519,8 +520,9 @@ def _check(sweep: Sweep, axis: str, section: str, value: Any, checks: Sequence[C
                 check(scenario)
             except ScenarioError as exc:
                 # A physical value out of reach is the error of the points that have
-                # it (their rows say why); a run setting makes every point unbounded.
-                if is_run_setting(exc.key):
+                # it (their rows say why); a run setting makes every point unbounded,
+                # unless another axis sets it at every point.
+                if is_run_setting(exc.key) and (exc.key == axis or exc.key not in varied):
                     raise
     except InputError as exc:
         if isinstance(exc, ScenarioError):

@@ -526,7 +526,7 @@ def stability_chart(
 
     total = shape[0] * shape[1]
     start = time.perf_counter()
-    done = int(np.sum(arrays["verdicts"] != NOT_COMPUTED))
+    done = resumed
     remaining = total - done
     last_save, save_interval = time.perf_counter(), CHECKPOINT_EVERY
 

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from gyrocompass import InputError, simulate
+from gyrocompass.cli.main import main
 from gyrocompass.io import load_scenario
 from gyrocompass.model import BaseMotion, Leg, Scenario
 
@@ -88,3 +89,26 @@ def test_a_voyage_that_stays_off_the_pole_runs_and_keeps_its_latitude() -> None:
     expected = 60.0 + math.degrees(10_000 / 3.6 * 600.0 / R)
     # The averaged model integrates phi' = v cos K / R with the Taylor tolerance 1e-14.
     assert math.degrees(float(run.latitude[-1])) == pytest.approx(expected, rel=1e-9)
+
+
+def test_the_command_refuses_it_before_making_its_output_directory(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    text = PAPER.read_text(encoding="utf-8")
+    text = text.replace('course = "30 deg"', 'course = "0 deg"\nfollow_latitude = true')
+    text = text.replace('speed = "100 km/h"', 'speed = "10000 km/h"')
+    text = text.replace('duration = "1 s"', 'duration = "30 min"\noutput_step = "60 s"')
+    path = tmp_path / "north.toml"
+    path.write_text(text, encoding="utf-8")
+    out = tmp_path / "out"
+    for model in ("exact", "averaged"):
+        assert main(["simulate", str(path), "--model", model, "--out", str(out)]) == 2
+        err = [line for line in capsys.readouterr().err.splitlines() if "warning" not in line]
+        assert err == [
+            "gyrocompass simulate: error: base.follow_latitude: the voyage would reach latitude "
+            "105.5 deg at t = 1800 s (base.speed 2777.78 m/s); the track must stay within "
+            "|latitude| < 89 deg (it passes the pole there, and the equations divide by "
+            "cos(latitude)): shorten simulation.duration, slow the ship or steer away from the "
+            "pole"
+        ]
+        assert not out.exists()

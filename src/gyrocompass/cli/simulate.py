@@ -332,6 +332,7 @@ def _run(args: argparse.Namespace) -> int:
     }
     settings = _check_overrides(scenario.simulation, overrides)
     _common.max_run_time(args.max_run_time)  # a limit no run can meet, refused first
+    scenario.base.check_track(settings.duration, scenario.earth.radius)  # not past a pole
     if args.model not in MODELS:
         raise gyrocompass.InputError(
             f"--model must be one of {', '.join(MODELS)}; got {args.model!r}"

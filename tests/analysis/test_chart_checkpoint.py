@@ -88,17 +88,18 @@ def _disk_fills_after(monkeypatch: pytest.MonkeyPatch, writes: int) -> None:
     """The checkpoint's first ``writes`` writes fit; the disk is full from then on.
     Every batch of points is saved (not every 2 s), so that the test does not depend
     on the machine's speed."""
-    real = chart_module.atomic_write_bytes
+    real = chart_module._save
     left = [writes]
 
-    def write(path: Any, data: bytes) -> Any:
+    def write(path: Any, key: str, arrays: Any) -> None:
         if left[0] == 0:
             raise OSError(errno.ENOSPC, NO_SPACE)
         left[0] -= 1
-        return real(path, data)
+        real(path, key, arrays)
 
     monkeypatch.setattr(chart_module, "CHECKPOINT_EVERY", 0.0)
-    monkeypatch.setattr(chart_module, "atomic_write_bytes", write)
+    monkeypatch.setattr(chart_module, "CHECKPOINT_SHARE", 0.0)
+    monkeypatch.setattr(chart_module, "_save", write)
 
 
 def test_a_checkpoint_that_cannot_be_written_stops_the_chart_keeping_the_last_one(

@@ -51,6 +51,44 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.set_defaults(handler=run)
 
 
+#: Most rows of the speed error table (an equilibrium each, about a millisecond) and of
+#: the rolling table (a harmonic balance each, about a tenth of a second).
+MAX_TABLE_ROWS, MAX_ROLLING_ROWS = 100_000, 10_000
+
+
+def _check_size(counts: dict[str, int], limit: int, what: str) -> None:
+    """Refuse, before any work, a table of more than ``limit`` rows, naming the options
+    whose lists make it (``counts``: option → number of values)."""
+    from gyrocompass.model import InputError
+
+    rows = math.prod(counts.values())
+    if rows > limit:
+        sizes = " x ".join(f"{n:,} {option}" for option, n in counts.items())
+        raise InputError(
+            f"{', '.join(counts)}: the {what} would have {sizes} = {rows:,} rows, more than "
+            f"{limit:,}; give fewer values"
+        )
+
+
+def _check_turn(scenario: Any, rate: float, text: str) -> None:
+    """Refuse a 180 deg turn whose exact run would take longer than a ``simulate`` run
+    may (the integrator's steps estimated from the scenario alone), naming --turn-rate."""
+    from dataclasses import replace
+
+    from gyrocompass.model import InputError
+    from gyrocompass.solvers.estimate import estimate_run
+
+    duration = math.pi / abs(rate)
+    quiet = replace(scenario, base=replace(scenario.base, legs=(), harmonics=()))
+    est = estimate_run(quiet, duration=duration, output_step=duration, calibrate=False)
+    if not est.reference_seconds <= _common.MAX_RUN_TIME:
+        raise InputError(
+            f"--turn-rate: a 180 deg turn at {text} lasts {duration:.3g} s, about "
+            f"{est.steps:.2g} integrator steps ({_common.wall_time(est.reference_seconds)}), "
+            f"more than the {_common.MAX_RUN_TIME_TEXT} a run may take; turn faster"
+        )
+
+
 def _numbers(text: str, option: str) -> list[float]:
     from gyrocompass.model import InputError
 
@@ -66,19 +104,35 @@ def _numbers(text: str, option: str) -> list[float]:
 def run(args: argparse.Namespace) -> int:
     from gyrocompass.analysis.schuler import ballistic_deflection
     from gyrocompass.analysis.speed_error import speed_error_table
-    from gyrocompass.model import Leg
+    from gyrocompass.model import InputError, Leg
 
     lat = [math.radians(x) for x in _numbers(args.latitudes, "--latitudes")]
     spd = [x * 1852.0 / 3600.0 for x in _numbers(args.speeds, "--speeds")]
     crs = [math.radians(x) for x in _numbers(args.courses, "--courses")]
     rate = _common.quantity(args.turn_rate, "angular_rate", "--turn-rate")
+    assert rate is not None  # the option has a default
+    if args.manoeuvres and not (math.isfinite(rate) and rate != 0.0):
+        # A turn at no rate never ends: there is no 180 deg turn to simulate.
+        raise InputError(
+            f"--turn-rate must be a finite rate other than 0 (a turn at 0 never ends); "
+            f"got {args.turn_rate!r}"
+        )
     rolling = _rolling_options(args) if args.rolling else None
+    counts = {"--latitudes": len(lat), "--speeds": len(spd), "--courses": len(crs)}
+    _check_size(counts, MAX_TABLE_ROWS, "speed error table")
+    if rolling is not None:
+        periods = rolling["periods"]
+        assert isinstance(periods, list)
+        counts = {"--periods": len(periods), "--courses": len(crs)}
+        _check_size(counts, MAX_ROLLING_ROWS, "rolling table")
     # The figures' files are checked before the work, not after it.
     plot = _common.output_file(args.plot, "--plot") if args.plot else None
     rolling_plot = (
         _common.output_file(args.rolling_plot, "--rolling-plot") if args.rolling_plot else None
     )
     scenario = _common.load(args.scenario)
+    if args.manoeuvres:
+        _check_turn(scenario, rate, args.turn_rate)
     table = speed_error_table(scenario, lat, spd, crs)
     out: dict[str, object] = {"scenario": scenario.name, "speed_error": table.rows()}
     if args.manoeuvres:
@@ -87,7 +141,7 @@ def run(args: argparse.Namespace) -> int:
         top = max(spd)
         moving = replace(scenario, base=replace(scenario.base, speed=top, course=0.0, legs=()))
         stop = ballistic_deflection(moving, Leg.speed_change(0.0, 0.5))
-        turn = ballistic_deflection(moving, Leg.turn(math.pi, rate or math.radians(3.0)))
+        turn = ballistic_deflection(moving, Leg.turn(math.pi, rate))
         out["stop"] = stop.to_dict()
         out["turn_180"] = turn.to_dict()
     if plot is not None:

@@ -183,7 +183,7 @@ def _check_cost(
         raise _common.InputError(
             f"--max-samples must be a positive integer; got {args.max_samples}"
         )
-    max_time = _common.quantity(args.max_run_time, "time", "--max-run-time") or _common.MAX_RUN_TIME
+    max_time = _common.max_run_time(args.max_run_time)
     limits = not args.no_limits
     source = args.scenario
     sim = scenario.simulation
@@ -337,6 +337,8 @@ def _run(args: argparse.Namespace) -> int:
         "tolerance": args.tolerance,
     }
     settings = _check_overrides(scenario.simulation, overrides)
+    _common.max_run_time(args.max_run_time)  # a limit no run can meet, refused first
+    scenario.base.check_track(settings.duration, scenario.earth.radius)  # not past a pole
     if args.model not in MODELS:
         raise gyrocompass.InputError(
             f"--model must be one of {', '.join(MODELS)}; got {args.model!r}"

@@ -103,6 +103,7 @@ def parse_range(text: str, kind: Any, option: str) -> tuple[float, float | None]
 
 def _grid(text: str | None) -> tuple[int, int]:
     from gyrocompass import InputError
+    from gyrocompass.analysis.stability import CELL_BYTES, MAX_CHART_CELLS
 
     if text is None:
         raise InputError("--grid: ranges need a grid size NxM (frequencies x amplitudes)")
@@ -112,6 +113,12 @@ def _grid(text: str | None) -> tuple[int, int]:
     n, m = int(match.group(1)), int(match.group(2))
     if n < 1 or m < 1:
         raise InputError(f"--grid: sizes must be positive integers; got {n}x{m}")
+    if n * m > MAX_CHART_CELLS:
+        raise InputError(
+            f"--grid: a chart may have at most {MAX_CHART_CELLS:,} cells (about "
+            f"{MAX_CHART_CELLS * CELL_BYTES / 1e9:.1f} GB of arrays; e.g. 2000x2000); got "
+            f"{n}x{m} = {n * m:,}; use a coarser grid or chart a narrower range"
+        )
     return n, m
 
 
@@ -131,7 +138,7 @@ def _check_cost(
     from gyrocompass.analysis.stability import Excitation
     from gyrocompass.analysis.stability.cost import floquet_cost
 
-    limit = _common.quantity(args.max_run_time, "time", "--max-run-time") or _common.MAX_RUN_TIME
+    limit = _common.max_run_time(args.max_run_time)
     costs = [
         floquet_cost(scenario, Excitation(args.axis, amplitude, nu), slow=args.slow)
         for nu in frequencies
@@ -237,7 +244,7 @@ def _predicted(scenario: Any, axis: str, freqs: Any, amps: Any) -> list[Any]:
 def run(args: argparse.Namespace) -> int:
     """Parse and check every input, then compute, write and report."""
     from gyrocompass import InputError
-    from gyrocompass.analysis.stability import chart_grid
+    from gyrocompass.analysis.stability import chart_grid, finest_refinement
 
     scenario = _common.load(args.scenario)
     amp_kind = "angle" if args.axis in ("roll", "pitch", "yaw") else "acceleration"
@@ -255,6 +262,12 @@ def run(args: argparse.Namespace) -> int:
     n, m = _grid(args.grid)
     freqs = chart_grid(f_lo, f_hi, n, "--frequency")
     amps = chart_grid(a_lo, a_hi, m, "--amplitude")
+    if refine is not None and refine < finest_refinement(f_hi):
+        raise InputError(
+            f"--refine must be at least {finest_refinement(f_hi):.3g} rad/s, what floating "
+            f"point resolves at {f_hi:.9g} rad/s (a finer bisection never ends); got "
+            f"{args.refine!r}"
+        )
     largest = a_hi if abs(a_hi) >= abs(a_lo) else a_lo
     _check_cost(scenario, args, (f_lo, f_hi), largest, n * m)
     out = Path(args.out) if args.out else _common.output_dir(scenario.name)

@@ -9,8 +9,10 @@ the key's path.  :func:`scenario_to_toml` writes a scenario back in SI units suc
 from __future__ import annotations
 
 import json
+import os
 import re
 import reprlib
+import stat
 import tomllib
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
@@ -18,7 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from gyrocompass.io.errors import ScenarioError
+from gyrocompass.io.errors import CONTROL_CHARACTERS, ScenarioError
 from gyrocompass.io.units import Kind, format_quantity, parse_quantity
 from gyrocompass.model import (
     BaseMotion,
@@ -47,7 +49,6 @@ _REPR = reprlib.Repr()  # (keyword arguments need Python 3.12)
 _REPR.maxlevel, _REPR.maxlist, _REPR.maxdict = 3, 6, 6
 _REPR.maxstring = _REPR.maxother = 80
 # Control characters (terminal escapes among them) have no place in a name.
-_CONTROL = re.compile(r"[\x00-\x1f\x7f-\x9f]")
 
 
 #: Longest quantity string read, characters ("20000 rpm" has 9; the unit parser's time
@@ -391,16 +392,28 @@ def _simulation(t: _Table | None) -> SimulationSettings:
         return SimulationSettings(duration, step, solver, tolerance)
 
 
-def _scenario(data: Mapping[str, Any], default_name: str, simulation: bool = True) -> Scenario:
-    top = _Table(data, "")
-    name = top.string("name", default_name)
-    if not name.strip():
-        raise ScenarioError("expected a non-empty name; got ''", key="name")
-    if _CONTROL.search(name):
+def check_name(name: Any, key: str = "name") -> str:
+    """A scenario's or a sweep's ``name``: a non-empty string without control characters
+    (it is printed on the terminal and in titles, where escapes would act).
+
+    Raises
+    ------
+    ScenarioError
+        Naming ``key``.
+    """
+    if not isinstance(name, str) or not name.strip():
+        raise ScenarioError(f"expected a non-empty name; got {_shown(name)}", key=key)
+    if CONTROL_CHARACTERS.search(name):
         raise ScenarioError(
             f"must not contain control characters (such as terminal escapes); got {_shown(name)}",
-            key="name",
+            key=key,
         )
+    return name
+
+
+def _scenario(data: Mapping[str, Any], default_name: str, simulation: bool = True) -> Scenario:
+    top = _Table(data, "")
+    name = check_name(top.string("name", default_name))
     earth = _earth(top.table("earth", required=False))
     rotor_table = top.table("rotor", required=True)
     assert rotor_table is not None  # required=True
@@ -490,9 +503,23 @@ def load_scenario(path: str | Path, *, simulation: bool = True) -> Scenario:
     return parse_scenario(text, source=str(path), default_name=p.stem, simulation=simulation)
 
 
+def _file_type(mode: int) -> str:
+    for test, name in (
+        (stat.S_ISDIR, "directory"),
+        (stat.S_ISFIFO, "FIFO"),
+        (stat.S_ISSOCK, "socket"),
+        (stat.S_ISCHR, "character device"),
+        (stat.S_ISBLK, "block device"),
+    ):
+        if test(mode):
+            return name
+    return "special file"
+
+
 def read_file(path: str | Path, kind: str = "scenario") -> str:
     """The text of a ``kind`` file (a scenario or a sweep, UTF-8), read no further than
-    :data:`MAX_FILE_BYTES` (so that ``/dev/zero`` is refused, not read into memory).
+    :data:`MAX_FILE_BYTES`; a path that is not a regular file (a FIFO, which would wait
+    for a writer for ever, ``/dev/zero``, a directory) is refused before reading.
 
     Raises
     ------
@@ -500,7 +527,18 @@ def read_file(path: str | Path, kind: str = "scenario") -> str:
         ``"cannot read the file: ..."``, its source the path.
     """
     try:
-        with Path(path).open("rb") as f:
+        # Opened without blocking and checked before reading: a FIFO or a terminal
+        # would wait for a writer for ever, a device may never end.
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        mode = os.fstat(fd).st_mode
+        if not stat.S_ISREG(mode):
+            os.close(fd)
+            raise ScenarioError(
+                f"cannot read the file: not a regular file (a {_file_type(mode)}); "
+                f"give the path of a {kind} file",
+                source=str(path),
+            )
+        with os.fdopen(fd, "rb") as f:
             data = f.read(MAX_FILE_BYTES + 1)
         if len(data) > MAX_FILE_BYTES:
             raise ScenarioError(

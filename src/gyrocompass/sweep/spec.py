@@ -22,7 +22,7 @@ import hashlib
 import json
 import math
 import re
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Literal
@@ -30,9 +30,10 @@ from typing import Any, Literal
 import numpy as np
 
 from gyrocompass.io import ScenarioError, parse_scenario
-from gyrocompass.io.scenario import parse_toml, read_file
+from gyrocompass.io.scenario import check_name, parse_toml, read_file
 from gyrocompass.io.units import registry
 from gyrocompass.model import InputError, Scenario
+from gyrocompass.sweep.limits import MAX_AXIS_VALUES, check_size, is_run_setting
 from gyrocompass.sweep.outputs import DType, Selection, Value, select
 
 Distribution = Literal["uniform", "normal", "log-uniform"]
@@ -230,6 +231,11 @@ def _grid_axis(key: str, spec: Any, where: str) -> GridAxis:
     if isinstance(num, bool) or not isinstance(num, int) or num < 1:
         raise ScenarioError(
             f"expected a whole number of points, at least 1; got {num!r}", key=f"{where}.num"
+        )
+    if num > MAX_AXIS_VALUES:  # before the values are made
+        raise ScenarioError(
+            f"expected at most the {MAX_AXIS_VALUES:,} values a grid axis may have; got {num:,}",
+            key=f"{where}.num",
         )
     start, stop, unit = _pair(spec, "start", "stop", where)
     scale = spec.get("scale", "linear")
@@ -483,11 +489,41 @@ def _base_table(data: Mapping[str, Any], folder: Path | None) -> tuple[dict[str,
     return table, str(path)
 
 
-def _check(sweep: Sweep, axis: str, section: str, value: Any) -> None:
-    """The base with one value put in, read by the scenario loader."""
+Check = Callable[[Scenario], None]
+
+
+def _check_base(sweep: Sweep, source: str, checks: Sequence[Check]) -> None:
+    """The outputs' checks of the base scenario as it is: a run setting out of reach
+    that no axis of the sweep varies is the base file's (its key named there)."""
+    varied = {a.key for a in sweep.grid} | {r.key for r in sweep.random}
+    scenario = parse_scenario(sweep.table({}))
+    for check in checks:
+        try:
+            check(scenario)
+        except ScenarioError as exc:
+            if not is_run_setting(exc.key) or exc.key in varied:
+                continue
+            if source == "scenario":  # inline: a key of the sweep file
+                raise ScenarioError(exc.detail, key=f"scenario.{exc.key}") from None
+            raise ScenarioError(exc.detail, key=exc.key, source=source) from None
+
+
+def _check(sweep: Sweep, axis: str, section: str, value: Any, checks: Sequence[Check]) -> None:
+    """The base with one value put in, read by the scenario loader and checked by the
+    outputs' checks (a run out of reach because of its settings)."""
     key = f"{section}.{axis}"
+    varied = {a.key for a in sweep.grid} | {r.key for r in sweep.random}
     try:
-        parse_scenario(sweep.table({axis: value}))
+        scenario = parse_scenario(sweep.table({axis: value}))
+        for check in checks:
+            try:
+                check(scenario)
+            except ScenarioError as exc:
+                # A physical value out of reach is the error of the points that have
+                # it (their rows say why); a run setting makes every point unbounded,
+                # unless another axis sets it at every point.
+                if is_run_setting(exc.key) and (exc.key == axis or exc.key not in varied):
+                    raise
     except InputError as exc:
         if isinstance(exc, ScenarioError):
             detail = exc.detail if exc.key in (axis, None) else f"{exc.key}: {exc.detail}"
@@ -549,9 +585,7 @@ def _sweep(
     data: Mapping[str, Any], folder: Path | None, default_name: str, chunk: int | None
 ) -> Sweep:
     _unknown(data, _TOP_KEYS, "")
-    name = data.get("name", default_name)
-    if not isinstance(name, str) or not name.strip():
-        raise ScenarioError(f"expected a non-empty name; got {name!r}", key="name")
+    name = check_name(data.get("name", default_name))
     base, base_source = _base_table(data, folder)
     parse_scenario(base, source=base_source)  # the base itself must be valid
     grid_spec = _flatten(data.get("grid", {}), _GRID_KEYS, "", "grid")
@@ -586,12 +620,15 @@ def _sweep(
         outputs=select(outputs),
         chunk=chunk if chunk is not None else _integer(data, "chunk", DEFAULT_CHUNK, 1),
     )
+    check_size(sweep.shape, sweep.samples, sweep.chunk)
+    checks = [out.check for out, _ in sweep.outputs.items if out.check is not None]
+    _check_base(sweep, base_source, checks)
     for g in grid:
         for value in dict.fromkeys(g.overrides):  # each distinct value once
-            _check(sweep, g.key, "grid", value)
+            _check(sweep, g.key, "grid", value, checks)
     for r in random:
         for end in r.ends():
-            _check(sweep, r.key, "random", r.override(end))
+            _check(sweep, r.key, "random", r.override(end), checks)
     return sweep
 
 

@@ -1,12 +1,15 @@
 """Stability on a periodically moving base: Floquet analysis and stability charts."""
 
 from gyrocompass.analysis.stability.chart import (
+    CELL_BYTES,
+    MAX_CHART_CELLS,
     Boundary,
     CheckpointError,
     Region,
     Resonance,
     StabilityChart,
     chart_grid,
+    finest_refinement,
     resonances,
     stability_chart,
 )
@@ -33,7 +36,9 @@ from gyrocompass.analysis.stability.periodic import (
 )
 
 __all__ = [
+    "CELL_BYTES",
     "EXCITATION_AXES",
+    "MAX_CHART_CELLS",
     "Boundary",
     "CheckpointError",
     "Excitation",
@@ -51,6 +56,7 @@ __all__ = [
     "chart_grid",
     "classify",
     "excited",
+    "finest_refinement",
     "floquet",
     "largest_floquet_exponent",
     "linear_periodic_system",

@@ -16,6 +16,7 @@ if TYPE_CHECKING:
     from gyrocompass.equations import base_kinematics
     from gyrocompass.model import (
         BaseMotion,
+        ComputationError,
         Damping,
         Earth,
         Gyrocompass,
@@ -44,6 +45,7 @@ _LAZY = {
     "modes": "gyrocompass.analysis",
     "base_kinematics": "gyrocompass.equations",
     "BaseMotion": "gyrocompass.model",
+    "ComputationError": "gyrocompass.model",
     "Damping": "gyrocompass.model",
     "Earth": "gyrocompass.model",
     "Gyrocompass": "gyrocompass.model",
@@ -81,6 +83,7 @@ def __dir__() -> list[str]:
 
 __all__ = [
     "BaseMotion",
+    "ComputationError",
     "Damping",
     "Earth",
     "Equilibrium",

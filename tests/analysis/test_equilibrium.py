@@ -19,7 +19,7 @@ from gyrocompass import (
     base_kinematics,
     simulate,
 )
-from gyrocompass.analysis import equilibrium, modes
+from gyrocompass.analysis import EquilibriumError, equilibrium, modes
 from gyrocompass.model import Harmonic
 from paper_variants import scenario
 
@@ -213,10 +213,14 @@ def test_to_dict_is_json_with_degrees() -> None:
 def test_bad_input_is_reported() -> None:
     with pytest.raises(InputError, match=r"scenario must be a gyrocompass\.Scenario; got str"):
         equilibrium("paper.toml")  # type: ignore[arg-type]
+
+
+def test_no_equilibrium_is_a_failed_computation_not_bad_input() -> None:
     # A free gyroscope (l = 0) points along the Earth's axis, beta* = latitude: at 85 deg
-    # that is beyond the suspension's 80 deg.
-    with pytest.raises(InputError, match=r"no equilibrium with \|beta\| < 80 deg"):
+    # that is beyond the suspension's 80 deg.  The scenario is valid; the search failed.
+    with pytest.raises(EquilibriumError, match=r"no equilibrium with \|beta\| < 80 deg") as err:
         equilibrium(scenario(latitude=85.0, speed=0.0, offset=0.0))
+    assert not isinstance(err.value, InputError)
 
 
 def test_lab_base_has_no_steady_position() -> None:

@@ -9,7 +9,7 @@ first use, so that ``import gyrocompass`` stays light.
 from importlib import import_module
 from typing import Any
 
-from gyrocompass.analysis.equilibrium import Equilibrium, equilibrium
+from gyrocompass.analysis.equilibrium import Equilibrium, EquilibriumError, equilibrium
 from gyrocompass.analysis.modes import Modes, modes
 
 _LAZY = {
@@ -47,6 +47,7 @@ __all__ = [
     "ClosedForm",
     "DriftMeasurement",
     "Equilibrium",
+    "EquilibriumError",
     "FirstApproximation",
     "Modes",
     "SecondApproximation",

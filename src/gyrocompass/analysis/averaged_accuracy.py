@@ -31,7 +31,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from gyrocompass.analysis.modes import modes
-from gyrocompass.model import InputError, Scenario
+from gyrocompass.model import ComputationError, InputError, Scenario
 from gyrocompass.solvers import Trajectory, choose_model, simulate
 
 #: Samples per nutation period of the nutation mean.
@@ -100,11 +100,12 @@ class AveragedComparison:
 
 def _nutation_frequency(scenario: Scenario) -> float:
     """:math:`\\omega_n` of the linearised equations at the equilibrium; where that is
-    undefined (no north to seek: a laboratory base), :math:`\\sqrt{\\det B_0}`, which
-    leaves out the stiffness's relative :math:`3\\cdot10^{-7}`."""
+    undefined (no north to seek: a laboratory base) or not found,
+    :math:`\\sqrt{\\det B_0}`, which leaves out the stiffness's relative
+    :math:`3\\cdot10^{-7}`."""
     try:
         return modes(scenario).nutation_angular_frequency
-    except InputError:
+    except (InputError, ComputationError):
         return choose_model(scenario, "averaged").nutation_angular_frequency
 
 

@@ -33,7 +33,14 @@ from gyrocompass.analysis.settling import (
     heading_corrections,
     settling_time,
 )
-from gyrocompass.model import InitialState, InputError, Leg, Oscillation, Scenario
+from gyrocompass.model import (
+    ComputationError,
+    InitialState,
+    InputError,
+    Leg,
+    Oscillation,
+    Scenario,
+)
 from gyrocompass.model.base import MAX_LATITUDE
 from gyrocompass.model.scenario import MAX_TILT
 from gyrocompass.solvers import Trajectory, simulate
@@ -849,7 +856,7 @@ def rolling_clause(
     start = time.perf_counter()
     try:
         scan: RollingScan | None = rolling_scan(scenario, phi)
-    except InputError as exc:
+    except (InputError, ComputationError) as exc:
         scan, scan_note = None, f"the scan of periods found no periodic motion ({exc}); "
     periods = sorted({*ROLL_PERIODS, scan.worst_period} if scan else {*ROLL_PERIODS, 10.5})
     if scan is not None:

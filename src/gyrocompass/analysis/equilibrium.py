@@ -16,12 +16,17 @@ from typing import Any
 import numpy as np
 
 from gyrocompass.analysis._linearise import Conditions, rest_accelerations
-from gyrocompass.model import InputError, Scenario
+from gyrocompass.model import ComputationError, InputError, Scenario
 from gyrocompass.model.scenario import MAX_TILT
 
 # Newton polishing steps after SciPy's root finder: each one squares the error, and two
 # reach rounding from the ~1e-10 a hybrid step leaves.
 _POLISH = 3
+
+
+class EquilibriumError(ComputationError):
+    """No steady position was found: the root finder's search from the classical guess
+    did not reach one with :math:`|\\beta| < 80^\\circ` (the scenario itself is valid)."""
 
 
 @dataclass(frozen=True)
@@ -148,9 +153,11 @@ def equilibrium(scenario: Scenario) -> Equilibrium:
         On a base with no horizontal rotation (a laboratory base at rest): nothing
         points north, so the steady azimuth is undefined.
     InputError
-        If ``scenario`` is not a :class:`~gyrocompass.model.Scenario`, or no equilibrium
-        with :math:`|\\beta| < 80^\\circ` is found near the classical guess (for instance
-        when the horizontal base rate :math:`\\omega_h` vanishes).
+        If ``scenario`` is not a :class:`~gyrocompass.model.Scenario`.
+    EquilibriumError
+        If no equilibrium with :math:`|\\beta| < 80^\\circ` is found near the classical
+        guess (for instance a free gyroscope at a high latitude, whose axis would point
+        along the Earth's); the command line exits with 1, a computation that failed.
 
     Notes
     -----
@@ -238,7 +245,7 @@ def equilibrium(scenario: Scenario) -> Equilibrium:
     control = abs(cond.ml) + abs(cond.ml - cond.control_pendulosity)  # pendulum and liquid
     scale = abs(cond.h) * math.hypot(*cond.rates) / cond.je + control * cond.g / cond.je
     if not (np.all(np.isfinite(q)) and residual <= 1e-9 * scale and abs(q[1]) < MAX_TILT):
-        raise InputError(
+        raise EquilibriumError(
             "no equilibrium with |beta| < 80 deg found near the classical guess "
             f"(alpha = {math.degrees(alpha0):.6g} deg, beta = {math.degrees(beta0):.6g} deg); "
             f"the root finder reached alpha = {math.degrees(q[0]):.6g} deg, "

@@ -144,7 +144,7 @@ def modes(scenario: Scenario) -> Modes:
 
     Raises
     ------
-    InputError
+    InputError, EquilibriumError
         As :func:`equilibrium`.
 
     Notes

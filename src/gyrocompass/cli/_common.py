@@ -23,12 +23,13 @@ if TYPE_CHECKING:
     from gyrocompass.io.units import Kind
 
 
-def load(path: str | Path) -> Scenario:
-    """Read a scenario file; a bad file raises :class:`ScenarioError` (one line, which
+def load(path: str | Path, *, simulation: bool = True) -> Scenario:
+    """Read a scenario file (without its ``[simulation]`` table if not ``simulation``);
+    a bad file raises :class:`ScenarioError` (one line, which
     :func:`gyrocompass.cli.main.main` prints before exiting with 2)."""
     from gyrocompass.io import load_scenario  # pint: only for the commands that read files
 
-    return load_scenario(path)
+    return load_scenario(named(str(path), "SCENARIO.toml"), simulation=simulation)
 
 
 def quantity(text: str | None, kind: Kind, option: str) -> float | None:
@@ -44,6 +45,40 @@ def quantity(text: str | None, kind: Kind, option: str) -> float | None:
         return parse_quantity(text, kind, key=option)
     except ScenarioError as exc:
         raise ScenarioError(exc.detail, key=option) from None
+
+
+def named(text: str, option: str, kind: str = "file") -> Path:
+    """The ``kind`` (file, directory) that ``option`` names; an empty name is refused
+    (it would otherwise mean the current directory, or no file at all)."""
+    if not text.strip():
+        raise InputError(f"{option} must name a {kind}; got {text!r}")
+    return Path(text)
+
+
+def out_option(text: str | None, option: str, default: Path) -> tuple[Path, str]:
+    """The directory ``option`` names, or ``default`` when it is not given, with what
+    to call it in an error (:func:`prepare_output`'s ``what``)."""
+    if text is None:
+        what = "the default output directory (from the scenario's name; choose one with --out)"
+        return default, what
+    return named(text, option, "directory"), option
+
+
+@contextmanager
+def options_named(keys: Mapping[str, str]) -> Iterator[None]:
+    """Within the block, an :class:`InputError` that the model raises about one of the
+    keys of ``keys`` (``"excitation.angular_frequency must be positive; got 0 rad/s"``)
+    names instead the option that set it (``"--frequency: must be positive; got 0
+    rad/s"``): the user typed the option, not the key."""
+    try:
+        yield
+    except InputError as exc:
+        message = str(exc)
+        for key, option in keys.items():
+            if message.startswith((key + " ", key + ":")):
+                rule = message[len(key) :].lstrip(": ")
+                raise InputError(f"{option}: {rule}") from None
+        raise
 
 
 #: The default --max-run-time of the commands that estimate their cost first, s.

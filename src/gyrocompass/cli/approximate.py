@@ -254,9 +254,16 @@ def run(args: argparse.Namespace) -> int:
             tolerance=args.tolerance,
         )
     except InputError as exc:
-        # The drift window's rules, checked before its runs: --duration sets it here.
-        if duration is not None and str(exc).startswith(("duration ", "drift window ")):
-            raise InputError(f"--duration: {exc}") from None
+        # The drift window's rules, checked before its runs: --duration sets it, or
+        # else the scenario's simulation.duration.
+        if str(exc).startswith(("duration ", "drift window ")):
+            if duration is not None:
+                raise InputError(f"--duration: {exc}") from None
+            raise InputError(
+                f"{args.scenario}: simulation.duration: {str(exc).removeprefix('duration ')} "
+                "(the window of the exact runs; choose another with --duration, or skip "
+                "them with --no-exact)"
+            ) from None
         raise
     if args.json:
         _common.print_json(data)

@@ -72,6 +72,8 @@ def run(args: argparse.Namespace) -> int:
     from gyrocompass.analysis.certification import Options, standard
 
     std = standard(args.standard)  # bad input: one line, before any work
+    if args.report is not None:
+        _common.named(args.report, "--report", "directory")
     run_up = _common.quantity(args.run_up_error, "angle", "--run-up-error")
     latitude = _common.quantity(args.latitude, "angle", "--latitude")
     assert run_up is not None

@@ -66,19 +66,25 @@ def _numbers(text: str, option: str) -> list[float]:
 def run(args: argparse.Namespace) -> int:
     from gyrocompass.analysis.schuler import ballistic_deflection
     from gyrocompass.analysis.speed_error import speed_error_table
-    from gyrocompass.model import Leg
+    from gyrocompass.model import InputError, Leg
 
     lat = [math.radians(x) for x in _numbers(args.latitudes, "--latitudes")]
-    spd = [x * 1852.0 / 3600.0 for x in _numbers(args.speeds, "--speeds")]
+    knots = _numbers(args.speeds, "--speeds")
+    if min(knots) < 0.0:  # said in the knots typed, not in the model's m/s
+        raise InputError(f"--speeds must not be negative; got {args.speeds!r} kn")
+    spd = [x * 1852.0 / 3600.0 for x in knots]
     crs = [math.radians(x) for x in _numbers(args.courses, "--courses")]
     rate = _common.quantity(args.turn_rate, "angular_rate", "--turn-rate")
     rolling = _rolling_options(args) if args.rolling else None
     # The figures' files are checked before the work, not after it.
-    plot = _common.output_file(args.plot, "--plot") if args.plot else None
+    plot = _common.output_file(args.plot, "--plot") if args.plot is not None else None
     rolling_plot = (
-        _common.output_file(args.rolling_plot, "--rolling-plot") if args.rolling_plot else None
+        _common.output_file(args.rolling_plot, "--rolling-plot")
+        if args.rolling_plot is not None
+        else None
     )
     scenario = _common.load(args.scenario)
+    _check_bases(scenario, lat, spd, crs, rolling)
     table = speed_error_table(scenario, lat, spd, crs)
     out: dict[str, object] = {"scenario": scenario.name, "speed_error": table.rows()}
     if args.manoeuvres:
@@ -128,6 +134,37 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _check_bases(
+    scenario: Any,
+    latitudes: list[float],
+    speeds: list[float],
+    courses: list[float],
+    rolling: dict[str, object] | None,
+) -> None:
+    """Each latitude, speed and course of the tables as the model checks a base, before
+    any work; an error names the option that gave the value, not the model's key."""
+    import warnings
+    from dataclasses import replace
+
+    base = replace(
+        scenario.base, legs=(), harmonics=(), acceleration=(0.0, 0.0, 0.0), follow_latitude=False
+    )
+    options = {
+        "--latitudes": ("latitude", latitudes),
+        "--speeds": ("speed", speeds),
+        "--courses": ("course", courses),
+    }
+    latitude = None if rolling is None else rolling["latitude"]
+    if isinstance(latitude, float):
+        options["--latitude"] = ("latitude", [latitude])
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the tables' own warnings are shown as they run
+        for option, (key, values) in options.items():
+            with _common.options_named({f"base.{key}": option}):
+                for value in values:
+                    replace(base, **{key: value})
+
+
 def _rolling_options(args: argparse.Namespace) -> dict[str, object]:
     """The rolling table's options in SI, checked before any work."""
     from gyrocompass.model import InputError
@@ -152,6 +189,9 @@ def _rolling_options(args: argparse.Namespace) -> dict[str, object]:
             raise InputError(
                 f"--{key} must satisfy |amplitude| < 90 deg; got {getattr(args, key)!r}"
             )
+    acceleration = options["acceleration"]
+    if acceleration is not None and not acceleration >= 0.0:  # type: ignore[operator]
+        raise InputError(f"--acceleration must not be negative; got {args.acceleration!r}")
     if options["roll"] == 0.0 and options["pitch"] == 0.0:
         raise InputError("--rolling needs --roll or --pitch other than 0; got both 0")
     return options

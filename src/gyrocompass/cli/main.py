@@ -22,7 +22,14 @@ The handler contract:
 * Bad input raises :class:`gyrocompass.InputError` (a scenario file's
   :class:`gyrocompass.io.ScenarioError` is one): :func:`main` prints its one-line
   message as ``gyrocompass <command>: error: <message>`` on stderr and exits with 2,
-  without a traceback.  A Ctrl-C that reaches :func:`main` exits with 130.
+  without a traceback.  A message about a model key that an option set names the
+  option (:func:`gyrocompass.cli._common.options_named`).  Valid input for which the
+  computation finds no result (no equilibrium) raises
+  :class:`gyrocompass.ComputationError`: ``gyrocompass <command>: failed: <message>``,
+  exit 1.  A Ctrl-C that reaches :func:`main` exits with 130.
+* A usage error (an unknown option, a missing value) is one line too, ending with
+  ``see gyrocompass <command> --help`` (:class:`Parser`); a value may start with ``-``
+  (``--grid -3x3``, ``--schuler-latitude -45deg``).
 * stdout carries the results only (with ``--json``, nothing but the JSON document);
   progress, notes and warnings go to stderr.  Warnings are shown as one line each.
 * Commands use the public API (``gyrocompass``, ``gyrocompass.io``, ``gyrocompass.plots``,
@@ -34,11 +41,12 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import re
 import signal
 import sys
 import warnings
 from collections.abc import Sequence
-from typing import Any, TextIO
+from typing import Any, NoReturn, TextIO
 
 #: The command modules, in the order ``--help`` lists them, with the commands each one
 #: registers and their one-line summaries.
@@ -86,6 +94,33 @@ EXIT_STATUS = (
 )
 
 
+#: A word that is a value, not an option, although it starts with '-': a negative number
+#: with or without a unit or a grid ("-45deg", "-3x3", "-.5 m").
+_NEGATIVE_VALUE = re.compile(r"-\.?\d")
+
+
+class Parser(argparse.ArgumentParser):
+    """The parser of ``gyrocompass`` and of each command.
+
+    A usage error is one line on stderr that names the argument and ends with where to
+    read the usage (``gyrocompass stability: error: argument --grid: ...; see gyrocompass
+    stability --help``), and exits with 2.  A word that starts with ``-`` and a digit or
+    ``.`` (``--grid -3x3``, ``--schuler-latitude -45deg``) is a value: argparse alone takes
+    it for an unknown option unless it is a bare number, and then blames the option for
+    missing its value instead of the value for its sign.
+    """
+
+    def error(self, message: str) -> NoReturn:
+        """Print ``message`` as one line naming the command and exit with 2."""
+        line = " ".join(message.split())
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {line}; see {self.prog} --help\n")
+
+    def _parse_optional(self, arg_string: str) -> Any:
+        if _NEGATIVE_VALUE.match(arg_string):
+            return None  # a positional word, or the value of the option before it
+        return super()._parse_optional(arg_string)
+
+
 class _Version(argparse.Action):
     """``--version``: the installed version, looked up only when asked for."""
 
@@ -109,7 +144,7 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     full; the other commands are listed by their summaries.  Without, every module of
     :data:`COMMANDS` is registered.
     """
-    parser = argparse.ArgumentParser(
+    parser = Parser(
         prog="gyrocompass",
         description="Dynamics of a pendulous gyrocompass on a moving base.",
         epilog=EXIT_STATUS,
@@ -165,17 +200,18 @@ def main(argv: Sequence[str] | None = None) -> int:
         words = sys.argv[1:] if argv is None else list(argv)
         parser = build_parser(words)
         args = parser.parse_args(words)
+        handler = getattr(args, "handler", None)
+        if handler is None:
+            names = ", ".join(name for commands in COMMANDS.values() for name in commands)
+            parser.error(f"a command is required, one of {names}")
     except SystemExit as exc:  # --help, --version and usage errors: argparse has printed
         return _exit_code(exc)
     except KeyboardInterrupt:  # Ctrl-C while the command modules load
         print("gyrocompass: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED
-    handler = getattr(args, "handler", None)
-    if handler is None:
-        parser.print_help(sys.stderr)
-        return EXIT_USAGE
 
-    from gyrocompass.model import InputError  # after parsing: --help needs no numerics
+    # After parsing: --help needs no numerics.
+    from gyrocompass.model import ComputationError, InputError
 
     with warnings.catch_warnings():
         warnings.simplefilter("default", UserWarning)  # physics warnings: show, once each
@@ -185,6 +221,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         except InputError as exc:
             print(f"gyrocompass {args.command}: error: {exc}", file=sys.stderr)
             return EXIT_USAGE
+        except ComputationError as exc:  # valid input without a result, such as no equilibrium
+            print(f"gyrocompass {args.command}: failed: {exc}", file=sys.stderr)
+            return EXIT_FAILED
         except KeyboardInterrupt:
             print(f"gyrocompass {args.command}: interrupted", file=sys.stderr)
             return EXIT_INTERRUPTED

@@ -190,6 +190,8 @@ def run(args: argparse.Namespace) -> int:
     from gyrocompass.io.export import to_json
 
     lock = None
+    if args.report is not None:
+        _common.named(args.report, "--report", "directory")
     if args.report:
         # Checked before the minutes of work, not after them.
         lock = _common.prepare_output(Path(args.report), REPORT_FILES, "--report")

@@ -337,11 +337,7 @@ def _run(args: argparse.Namespace) -> int:
         )
     model = choose_model(replace(scenario, simulation=settings), args.model)
     estimate = _check_cost(args, scenario, overrides, exact=model.model == "exact")
-    if args.out:
-        out, what = Path(args.out), "--out"
-    else:
-        out = _common.output_dir(scenario.name)
-        what = "the default output directory (from the scenario's name; choose one with --out)"
+    out, what = _common.out_option(args.out, "--out", _common.output_dir(scenario.name))
     lock = _common.prepare_output(out, OUTPUTS, what)
     try:
         stop = threading.Event()

@@ -220,13 +220,13 @@ def _predicted(scenario: Any, axis: str, freqs: Any, amps: Any) -> list[Any]:
     """The first-order averaging boundaries (Krylov-Bogolyubov) inside the chart, to draw
     over it; none, with a note, where the averaging is undefined (a damped instrument,
     a base without a steady position)."""
-    from gyrocompass import InputError
+    from gyrocompass import ComputationError, InputError
     from gyrocompass.analysis.vibration import predicted_boundaries, vibration_analysis
     from gyrocompass.plots import BoundaryCurve
 
     try:
         analysis = vibration_analysis(scenario, axis)
-    except InputError as exc:
+    except (InputError, ComputationError) as exc:
         _common.note(f"gyrocompass stability: no averaging boundaries drawn: {exc}")
         return []
     positive = [a for a in amps if a > 0.0]
@@ -234,8 +234,30 @@ def _predicted(scenario: Any, axis: str, freqs: Any, amps: Any) -> list[Any]:
     return [BoundaryCurve(b.label, *b.outline()) for b in bounds]
 
 
+#: The model's keys that --frequency and --amplitude set: their errors name the option.
+OPTION_KEYS = {
+    "excitation.angular_frequency": "--frequency",
+    "harmonic.amplitude": "--amplitude",
+    "oscillation.amplitude": "--amplitude",
+}
+
+
 def run(args: argparse.Namespace) -> int:
     """Parse and check every input, then compute, write and report."""
+    try:
+        with _common.options_named(OPTION_KEYS):
+            return _run(args)
+    except _common.InputError as exc:
+        # The library's advice names its function; here the choice is the option.
+        message = str(exc)
+        if args.slow and message.endswith("use floquet()"):
+            raise _common.InputError(
+                message.removesuffix("use floquet()") + "drop --slow"
+            ) from None
+        raise
+
+
+def _run(args: argparse.Namespace) -> int:
     from gyrocompass import InputError
     from gyrocompass.analysis.stability import chart_grid
 
@@ -248,6 +270,8 @@ def run(args: argparse.Namespace) -> int:
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers must be a positive integer; got {args.workers}")
     refine = _common.quantity(args.refine, "angular_rate", "--refine")
+    if refine is not None and refine <= 0.0:
+        raise InputError(f"--refine must be a positive tolerance; got {args.refine!r}")
     if f_hi is None or a_hi is None:
         _check_cost(scenario, args, (f_lo,), a_lo, 1)
         return _point(scenario, args, f_lo, a_lo)
@@ -257,13 +281,8 @@ def run(args: argparse.Namespace) -> int:
     amps = chart_grid(a_lo, a_hi, m, "--amplitude")
     largest = a_hi if abs(a_hi) >= abs(a_lo) else a_lo
     _check_cost(scenario, args, (f_lo, f_hi), largest, n * m)
-    out = Path(args.out) if args.out else _common.output_dir(scenario.name)
+    out, what = _common.out_option(args.out, "--out", _common.output_dir(scenario.name))
     names = (CSV_NAME, NPZ_NAME, JSON_NAME, PLOT_NAME, CHECKPOINT_NAME)
-    what = (
-        "--out"
-        if args.out
-        else "the default output directory (from the scenario's name; choose one with --out)"
-    )
     lock = _common.prepare_output(out, names, what)
     try:
         return _chart(scenario, args, freqs, amps, refine, out)

@@ -9,6 +9,15 @@ from typing import Any
 
 from gyrocompass.cli import _common
 
+#: Exit status of both commands: a search that finds no steady position is a failed
+#: computation (the scenario is valid), one that is undefined for the base is bad input.
+EPILOG = (
+    "exit status: 0 done; 1 no steady position was found (the root finder's search from "
+    "the classical guess did not converge; the line says where it ended); 2 bad input or "
+    "usage, including a base with no horizontal rotation, where the steady position is "
+    "undefined (one line on stderr names the argument); 130 interrupted"
+)
+
 
 def register(subparsers: Any) -> None:
     """Add the ``equilibrium`` and ``modes`` commands."""
@@ -20,6 +29,7 @@ def register(subparsers: Any) -> None:
             "the spin axis under the base motion of SCENARIO at the start of its voyage, and "
             "compare alpha* with the classical speed error."
         ),
+        epilog=EPILOG,
     )
     eq.add_argument("scenario", metavar="SCENARIO.toml", help="scenario file")
     eq.add_argument("--json", action="store_true", help="print a JSON object on stdout")
@@ -32,6 +42,7 @@ def register(subparsers: Any) -> None:
             "Linearise the full equations of SCENARIO about its steady position and print "
             "the eigenvalues: the nutation and the slow north-seeking oscillation."
         ),
+        epilog=EPILOG,
     )
     mo.add_argument("scenario", metavar="SCENARIO.toml", help="scenario file")
     mo.add_argument("--json", action="store_true", help="print a JSON object on stdout")
@@ -109,9 +120,8 @@ def modes_text(name: str, mo: Any) -> str:
 def run_equilibrium(args: argparse.Namespace) -> int:
     """Print the equilibrium of the scenario file."""
     from gyrocompass.analysis import equilibrium
-    from gyrocompass.io import load_scenario
 
-    scenario = load_scenario(args.scenario, simulation=False)  # nothing is integrated
+    scenario = _common.load(args.scenario, simulation=False)  # nothing is integrated
     eq = equilibrium(scenario)
     if args.json:
         _common.print_json({"scenario": scenario.name, **eq.to_dict()})
@@ -123,9 +133,8 @@ def run_equilibrium(args: argparse.Namespace) -> int:
 def run_modes(args: argparse.Namespace) -> int:
     """Print the modes of the scenario file."""
     from gyrocompass.analysis import modes
-    from gyrocompass.io import load_scenario
 
-    scenario = load_scenario(args.scenario, simulation=False)  # nothing is integrated
+    scenario = _common.load(args.scenario, simulation=False)  # nothing is integrated
     mo = modes(scenario)
     if args.json:
         _common.print_json({"scenario": scenario.name, **mo.to_dict()})

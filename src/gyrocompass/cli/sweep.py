@@ -93,7 +93,9 @@ def run(args: argparse.Namespace) -> int:
             "--workers sets the size of the local cluster; it cannot go with "
             + ("--serial" if args.serial else "--scheduler")
         )
-    spec = sweep.load_sweep(args.sweep, chunk=args.chunk)
+    if args.out is not None:
+        _common.named(args.out, "--out", "directory")
+    spec = sweep.load_sweep(_common.named(args.sweep, "SWEEP.toml"), chunk=args.chunk)
     out = Path(args.out) if args.out else _common.output_dir(spec.name)
     result = sweep.sweep(
         spec,

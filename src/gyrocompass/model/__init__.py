@@ -1,6 +1,6 @@
 """Instrument, Earth and base motion: frozen, validated dataclasses in SI units."""
 
-from gyrocompass.model._checks import InputError
+from gyrocompass.model._checks import ComputationError, InputError
 from gyrocompass.model.base import BaseMotion, Harmonic, Leg, Oscillation, Segment
 from gyrocompass.model.damping import Damping, NeglectedParts
 from gyrocompass.model.earth import Earth
@@ -9,6 +9,7 @@ from gyrocompass.model.scenario import InitialState, Scenario, SimulationSetting
 
 __all__ = [
     "BaseMotion",
+    "ComputationError",
     "Damping",
     "Earth",
     "Gyrocompass",

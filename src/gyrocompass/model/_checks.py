@@ -10,6 +10,13 @@ class InputError(ValueError):
     """An input violates a physical rule; the message names the field, rule and value."""
 
 
+class ComputationError(RuntimeError):
+    """A computation found no result for an input that is valid (a root finder that
+    did not converge); the message says what was sought and what was reached.  Not an
+    :class:`InputError`: nothing the user typed broke a rule, and the command line exits
+    with 1 (a computation failed), not 2."""
+
+
 def finite(name: str, value: float) -> float:
     """``value`` as a float, or an :class:`InputError` if it is not a finite number."""
     try:

@@ -77,9 +77,7 @@ class Excitation:
             )
         nu = float(self.angular_frequency)
         if not (math.isfinite(nu) and nu > 0.0):
-            raise InputError(
-                f"excitation.angular_frequency must be positive; got {self.angular_frequency!r}"
-            )
+            raise InputError(f"excitation.angular_frequency must be positive; got {nu:g} rad/s")
         self.base_term()  # validates the amplitude and phase with the model's rules
 
     @property

@@ -12,10 +12,14 @@ import pytest
 
 from gyrocompass.analysis.modes import modes
 from gyrocompass.analysis.rolling import (
+    SAMPLES,
+    PeriodicMotionError,
     RollingMotion,
     measured_rolling_error,
+    periodic_motion,
     rolling_error,
     rolling_error_table,
+    rolling_scenario,
 )
 from gyrocompass.io import load_scenario
 from gyrocompass.model import BaseMotion, Damping, Earth, Gyrocompass, InputError, Rotor, Scenario
@@ -146,3 +150,13 @@ def test_bad_motion_is_one_line() -> None:
         RollingMotion(6.0, 0.0, 0.0, 0.0, 1.0)
     with pytest.raises(InputError, match="whole roll period"):
         measured_rolling_error(certify_at(), roll(0.5), 0.0, duration=100.0, window=1.0)
+
+
+def test_no_periodic_motion_is_a_failed_search_not_bad_input() -> None:
+    # A start that is not a number: Newton's first step is not finite, and the search
+    # stops at once.  The scenario is valid, so the command line exits with 1, not 2.
+    rolling = rolling_scenario(certify_at(), roll(5.0), math.radians(45.0))
+    start = np.full((4, SAMPLES), np.nan)
+    with pytest.raises(PeriodicMotionError, match="no periodic motion found at the 6-s") as err:
+        periodic_motion(rolling, 6.0, start=start)
+    assert not isinstance(err.value, InputError)

@@ -238,3 +238,38 @@ def test_no_equilibrium_is_a_failed_computation(
         f"gyrocompass {command}: failed: no equilibrium with |beta| < 80 deg found near the "
         "classical guess"
     )
+
+
+class _Stopped:
+    """A run that ended before its end, as the solvers report one that failed."""
+
+    completed = False
+    message = "the integrator failed at t = 1 s"
+
+
+@pytest.mark.parametrize(
+    ("module", "options", "what"),
+    [
+        ("schuler", ["--manoeuvres"], "the manoeuvre's simulation"),
+        ("rolling", ["--rolling", "--measure", "--periods", "6"], "the rolling simulation"),
+    ],
+)
+def test_a_simulation_that_fails_is_a_failed_computation(
+    monkeypatch: pytest.MonkeyPatch,
+    capsys: pytest.CaptureFixture[str],
+    module: str,
+    options: list[str],
+    what: str,
+) -> None:
+    # The scenario and the options are valid: a run that fails is the computation's, exit 1.
+    import importlib
+
+    analysis = importlib.import_module(f"gyrocompass.analysis.{module}")
+    monkeypatch.setattr(analysis, "simulate", lambda *args, **kwargs: _Stopped())
+    argv = ["errors", SMALL, "--latitudes", "45", "--speeds", "10", "--courses", "45", *options]
+    assert main([*argv, "--json"]) == 1
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert captured.err.splitlines() == [
+        f"gyrocompass errors: failed: {what} did not complete: {_Stopped.message}"
+    ]

@@ -822,7 +822,7 @@ def rolling_scan(scenario: Scenario, latitude: float) -> RollingScan:
 
     Raises
     ------
-    InputError
+    PeriodicMotionError
         If the periodic motion is not found at some period.
     """
     lo, hi = ROLL_PERIODS

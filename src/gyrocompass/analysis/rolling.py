@@ -90,7 +90,7 @@ from scipy.optimize import brentq
 
 from gyrocompass.analysis.equilibrium import equilibrium
 from gyrocompass.equations import System
-from gyrocompass.model import InitialState, InputError, Oscillation, Scenario
+from gyrocompass.model import ComputationError, InitialState, InputError, Oscillation, Scenario
 from gyrocompass.solvers import simulate
 
 #: Samples per roll period of the harmonic balance: its harmonics fall as the tilt's
@@ -99,6 +99,11 @@ from gyrocompass.solvers import simulate
 SAMPLES = 32
 _NEWTON_ITERATIONS = 40
 _NEWTON_TOLERANCE = 1e-12
+
+
+class PeriodicMotionError(ComputationError):
+    """Newton's method found no periodic motion near its start (the scenario and the
+    deck motion are valid; the search failed)."""
 
 
 @dataclass(frozen=True)
@@ -294,6 +299,8 @@ def periodic_motion(
     Raises
     ------
     InputError
+        If the ship is not steady (legs, a followed latitude).
+    PeriodicMotionError
         If Newton's method does not converge (no periodic motion near the start).
     """
     system = System.of(scenario)
@@ -337,7 +344,7 @@ def periodic_motion(
             break
         if float(np.max(np.abs(delta[:2]))) < _NEWTON_TOLERANCE:
             return y, it
-    raise InputError(
+    raise PeriodicMotionError(
         f"no periodic motion found at the {period:g}-s roll period (Newton's method did not "
         f"converge in {_NEWTON_ITERATIONS} iterations)"
     )
@@ -350,7 +357,7 @@ def _solve_periodic(
     direct start does not converge."""
     try:
         return periodic_motion(scenario, motion.period, samples=samples, start=start)
-    except InputError:
+    except PeriodicMotionError:
         pass
     y: NDArray[np.float64] | None = None
     total = 0
@@ -439,7 +446,9 @@ def rolling_error(
     Raises
     ------
     InputError
-        Bad motion, no settle point (e.g. a laboratory base), or no periodic motion.
+        Bad motion, or no settle point (e.g. a laboratory base).
+    PeriodicMotionError
+        No periodic motion was found.
     """
     rolling = rolling_scenario(scenario, motion, course)
     y, iterations = _solve_periodic(rolling, motion, samples, start)
@@ -527,8 +536,9 @@ def measured_rolling_error(
     Raises
     ------
     InputError
-        A window shorter than one roll period or longer than the run, or a run that did
-        not complete.
+        A window shorter than one roll period or longer than the run.
+    ComputationError
+        A run that did not complete.
     """
     period = motion.period
     periods = math.floor(window / period + 1e-9)
@@ -543,7 +553,7 @@ def measured_rolling_error(
     times = start + np.arange(n) * (period / samples_per_period)
     run = simulate(rolling, duration=duration, output_step=period, times=times, model=model)
     if not run.completed:
-        raise InputError(f"the rolling simulation did not complete: {run.message}")
+        raise ComputationError(f"the rolling simulation did not complete: {run.message}")
     alpha = np.asarray(run.alpha[: len(times)])
     settle = rolling.initial.alpha
     return MeasuredRollingError(
@@ -624,7 +634,7 @@ def rolling_error_table(
             start = column[-1].states if column else None
             try:
                 e = rolling_error(scenario, motion, course, samples=samples, start=start)
-            except InputError:
+            except PeriodicMotionError:
                 if start is None:
                     raise
                 e = rolling_error(scenario, motion, course, samples=samples)

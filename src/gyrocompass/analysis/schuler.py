@@ -21,6 +21,7 @@ from gyrocompass.analysis.equilibrium import equilibrium
 from gyrocompass.analysis.modes import modes
 from gyrocompass.model import (
     BaseMotion,
+    ComputationError,
     Damping,
     Earth,
     Gyrocompass,
@@ -246,6 +247,8 @@ def ballistic_deflection(scenario: Scenario, leg: Leg) -> BallisticDeflection:
     ------
     InputError
         If ``leg`` is a steady leg.
+    ComputationError
+        If the manoeuvre's simulation does not complete.
     """
     if leg.kind == "steady":
         raise InputError("ballistic_deflection needs a speed change or a turn; got a steady leg")
@@ -253,7 +256,7 @@ def ballistic_deflection(scenario: Scenario, leg: Leg) -> BallisticDeflection:
     t1 = start.base.segments(1e12)[0].end
     run = simulate(start, duration=t1, output_step=t1)
     if not run.completed:
-        raise InputError(f"the manoeuvre's simulation did not complete: {run.message}")
+        raise ComputationError(f"the manoeuvre's simulation did not complete: {run.message}")
     after = _after(scenario, leg)
     eq0 = equilibrium(replace(scenario, base=replace(scenario.base, legs=())))
     eq1 = equilibrium(after)

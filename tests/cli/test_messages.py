@@ -273,3 +273,23 @@ def test_a_simulation_that_fails_is_a_failed_computation(
     assert captured.err.splitlines() == [
         f"gyrocompass errors: failed: {what} did not complete: {_Stopped.message}"
     ]
+
+
+@pytest.mark.parametrize(
+    ("argv", "line"),
+    [
+        (
+            ["design", PAPER, "--schuler-latitude", "-90deg"],
+            "gyrocompass design: error: --schuler-latitude must satisfy |latitude| < 89 deg; "
+            "got -90 deg",
+        ),
+        (
+            ["certify", SMALL, "--latitude", "-95deg"],
+            "gyrocompass certify: error: --latitude must satisfy |latitude| < 89 deg; got -95 deg",
+        ),
+    ],
+)
+def test_a_latitude_beyond_89_deg_is_refused_in_degrees(
+    capsys: pytest.CaptureFixture[str], argv: list[str], line: str
+) -> None:
+    assert refusal(capsys, argv) == line

@@ -442,7 +442,8 @@ class Options:
             )
         if self.latitude is not None and not abs(self.latitude) < MAX_LATITUDE:
             raise InputError(
-                f"--latitude must satisfy |latitude| < 89 deg; got {math.degrees(self.latitude):g}"
+                "--latitude must satisfy |latitude| < 89 deg; got "
+                f"{math.degrees(self.latitude):g} deg"
             )
         if self.model not in MODELS:
             raise InputError(f"--model must be one of {', '.join(MODELS)}; got {self.model!r}")

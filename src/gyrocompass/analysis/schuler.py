@@ -132,7 +132,8 @@ def schuler_design(
         raise InputError(f"keep must be 'spin' or 'pendulosity'; got {keep!r}")
     if not abs(latitude) < MAX_LATITUDE:
         raise InputError(
-            f"--schuler-latitude must satisfy |latitude| < 89 deg; got {math.degrees(latitude):g}"
+            "--schuler-latitude must satisfy |latitude| < 89 deg; got "
+            f"{math.degrees(latitude):g} deg"
         )
     t_s = schuler_period(earth)
     horizontal = earth.rate * earth.radius * math.cos(latitude)

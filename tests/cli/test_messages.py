@@ -293,3 +293,10 @@ def test_a_latitude_beyond_89_deg_is_refused_in_degrees(
     capsys: pytest.CaptureFixture[str], argv: list[str], line: str
 ) -> None:
     assert refusal(capsys, argv) == line
+
+
+def test_an_unknown_argument_is_blamed_on_its_command(capsys: pytest.CaptureFixture[str]) -> None:
+    assert refusal(capsys, ["equilibrium", PAPER, "--bogus", "-3"]) == (
+        "gyrocompass equilibrium: error: unrecognized arguments: --bogus -3; "
+        "see gyrocompass equilibrium --help"
+    )

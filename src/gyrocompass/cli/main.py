@@ -45,7 +45,7 @@ import re
 import signal
 import sys
 import warnings
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Any, NoReturn, TextIO
 
 #: The command modules, in the order ``--help`` lists them, with the commands each one
@@ -110,6 +110,9 @@ class Parser(argparse.ArgumentParser):
     missing its value instead of the value for its sign.
     """
 
+    #: The parsers of the commands, by name (on the top-level parser).
+    commands: Mapping[str, argparse.ArgumentParser]
+
     def error(self, message: str) -> NoReturn:
         """Print ``message`` as one line naming the command and exit with 2."""
         line = " ".join(message.split())
@@ -137,7 +140,7 @@ def _command(argv: Sequence[str]) -> str | None:
     return next((word for word in argv if not word.startswith("-")), None)
 
 
-def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
+def build_parser(argv: Sequence[str] | None = None) -> Parser:
     """The top-level parser.
 
     With ``argv`` only the module of the command it names is imported and registered in
@@ -153,6 +156,7 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
         "--version", action=_Version, nargs=0, help="show the version number and exit"
     )
     subparsers = parser.add_subparsers(title="commands", dest="command", metavar="COMMAND")
+    parser.commands = subparsers.choices
     chosen = None if argv is None else _command(argv)
     for module, commands in COMMANDS.items():
         if argv is None or chosen in commands:
@@ -199,7 +203,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         _catch_interrupts()
         words = sys.argv[1:] if argv is None else list(argv)
         parser = build_parser(words)
-        args = parser.parse_args(words)
+        args, extra = parser.parse_known_args(words)
+        if extra:  # blamed on the command they were given to, not on gyrocompass
+            where = parser.commands.get(getattr(args, "command", None) or "", parser)
+            where.error(f"unrecognized arguments: {' '.join(extra)}")
         handler = getattr(args, "handler", None)
         if handler is None:
             names = ", ".join(name for commands in COMMANDS.values() for name in commands)

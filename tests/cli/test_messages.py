@@ -300,3 +300,26 @@ def test_an_unknown_argument_is_blamed_on_its_command(capsys: pytest.CaptureFixt
         "gyrocompass equilibrium: error: unrecognized arguments: --bogus -3; "
         "see gyrocompass equilibrium --help"
     )
+
+
+def test_manoeuvres_need_a_speed_to_stop_from(capsys: pytest.CaptureFixture[str]) -> None:
+    # Stopping a ship at rest changes nothing: the stop's run would last its 1e12-s
+    # horizon.  Refused naming the option, before any work.
+    line = refusal(capsys, ["errors", PAPER, "--manoeuvres", "--speeds", "0"])
+    assert line == (
+        "gyrocompass errors: error: --manoeuvres stops the ship from the largest of --speeds, "
+        "which must be above 0; got '0' kn"
+    )
+
+
+def test_a_manoeuvre_that_changes_nothing_is_refused() -> None:
+    from dataclasses import replace
+
+    from gyrocompass.analysis.schuler import ballistic_deflection
+    from gyrocompass.cli._common import load
+    from gyrocompass.model import InputError, Leg
+
+    sc = load(PAPER)
+    at_rest = replace(sc, base=replace(sc.base, speed=0.0))
+    with pytest.raises(InputError, match="needs a leg that changes the speed or the course"):
+        ballistic_deflection(at_rest, Leg.speed_change(0.0, 0.5))

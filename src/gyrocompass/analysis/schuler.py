@@ -247,14 +247,23 @@ def ballistic_deflection(scenario: Scenario, leg: Leg) -> BallisticDeflection:
     Raises
     ------
     InputError
-        If ``leg`` is a steady leg.
+        If ``leg`` is a steady leg, or one that changes neither the speed nor the course
+        (a stop of a ship at rest): there is no manoeuvre to measure.
     ComputationError
         If the manoeuvre's simulation does not complete.
     """
     if leg.kind == "steady":
         raise InputError("ballistic_deflection needs a speed change or a turn; got a steady leg")
     start = manoeuvre_start(scenario, leg)
-    t1 = start.base.segments(1e12)[0].end
+    horizon = 1e12  # s: any manoeuvre ends long before
+    t1 = start.base.segments(horizon)[0].end
+    if not t1 < horizon:  # the leg is over at once: the run would last the horizon
+        b = scenario.base
+        raise InputError(
+            f"ballistic_deflection needs a leg that changes the speed or the course; the "
+            f"{leg.kind} leg keeps both (speed {b.speed:g} m/s, course "
+            f"{math.degrees(b.course):g} deg)"
+        )
     run = simulate(start, duration=t1, output_step=t1)
     if not run.completed:
         raise ComputationError(f"the manoeuvre's simulation did not complete: {run.message}")

@@ -72,6 +72,11 @@ def run(args: argparse.Namespace) -> int:
     knots = _numbers(args.speeds, "--speeds")
     if min(knots) < 0.0:  # said in the knots typed, not in the model's m/s
         raise InputError(f"--speeds must not be negative; got {args.speeds!r} kn")
+    if args.manoeuvres and max(knots) == 0.0:  # no speed to stop from
+        raise InputError(
+            "--manoeuvres stops the ship from the largest of --speeds, which must be above "
+            f"0; got {args.speeds!r} kn"
+        )
     spd = [x * 1852.0 / 3600.0 for x in knots]
     crs = [math.radians(x) for x in _numbers(args.courses, "--courses")]
     rate = _common.quantity(args.turn_rate, "angular_rate", "--turn-rate")

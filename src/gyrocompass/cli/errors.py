@@ -195,7 +195,7 @@ def _rolling_options(args: argparse.Namespace) -> dict[str, object]:
                 f"--{key} must satisfy |amplitude| < 90 deg; got {getattr(args, key)!r}"
             )
     acceleration = options["acceleration"]
-    if acceleration is not None and not acceleration >= 0.0:  # type: ignore[operator]
+    if isinstance(acceleration, float) and acceleration < 0.0:
         raise InputError(f"--acceleration must not be negative; got {args.acceleration!r}")
     if options["roll"] == 0.0 and options["pitch"] == 0.0:
         raise InputError("--rolling needs --roll or --pitch other than 0; got both 0")

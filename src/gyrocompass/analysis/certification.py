@@ -33,7 +33,14 @@ from gyrocompass.analysis.settling import (
     heading_corrections,
     settling_time,
 )
-from gyrocompass.model import InitialState, InputError, Leg, Oscillation, Scenario
+from gyrocompass.model import (
+    ComputationError,
+    InitialState,
+    InputError,
+    Leg,
+    Oscillation,
+    Scenario,
+)
 from gyrocompass.model.base import MAX_LATITUDE
 from gyrocompass.model.scenario import MAX_TILT
 from gyrocompass.solvers import Trajectory, simulate
@@ -435,7 +442,8 @@ class Options:
             )
         if self.latitude is not None and not abs(self.latitude) < MAX_LATITUDE:
             raise InputError(
-                f"--latitude must satisfy |latitude| < 89 deg; got {math.degrees(self.latitude):g}"
+                "--latitude must satisfy |latitude| < 89 deg; got "
+                f"{math.degrees(self.latitude):g} deg"
             )
         if self.model not in MODELS:
             raise InputError(f"--model must be one of {', '.join(MODELS)}; got {self.model!r}")
@@ -815,7 +823,7 @@ def rolling_scan(scenario: Scenario, latitude: float) -> RollingScan:
 
     Raises
     ------
-    InputError
+    PeriodicMotionError
         If the periodic motion is not found at some period.
     """
     lo, hi = ROLL_PERIODS
@@ -849,7 +857,7 @@ def rolling_clause(
     start = time.perf_counter()
     try:
         scan: RollingScan | None = rolling_scan(scenario, phi)
-    except InputError as exc:
+    except (InputError, ComputationError) as exc:
         scan, scan_note = None, f"the scan of periods found no periodic motion ({exc}); "
     periods = sorted({*ROLL_PERIODS, scan.worst_period} if scan else {*ROLL_PERIODS, 10.5})
     if scan is not None:

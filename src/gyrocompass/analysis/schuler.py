@@ -21,6 +21,7 @@ from gyrocompass.analysis.equilibrium import equilibrium
 from gyrocompass.analysis.modes import modes
 from gyrocompass.model import (
     BaseMotion,
+    ComputationError,
     Damping,
     Earth,
     Gyrocompass,
@@ -133,7 +134,8 @@ def schuler_design(
         raise InputError(f"keep must be 'spin' or 'pendulosity'; got {keep!r}")
     if not abs(latitude) < MAX_LATITUDE:
         raise InputError(
-            f"--schuler-latitude must satisfy |latitude| < 89 deg; got {math.degrees(latitude):g}"
+            "--schuler-latitude must satisfy |latitude| < 89 deg; got "
+            f"{math.degrees(latitude):g} deg"
         )
     # Undefined, not failed, where there is no period to tune: no gravity (Schuler's
     # period is infinite), no Earth rate (no north-seeking motion), a top-heavy pendulum
@@ -290,15 +292,25 @@ def ballistic_deflection(scenario: Scenario, leg: Leg) -> BallisticDeflection:
     Raises
     ------
     InputError
-        If ``leg`` is a steady leg.
+        If ``leg`` is a steady leg, or one that changes neither the speed nor the course
+        (a stop of a ship at rest): there is no manoeuvre to measure.
+    ComputationError
+        If the manoeuvre's simulation does not complete.
     """
     if leg.kind == "steady":
         raise InputError("ballistic_deflection needs a speed change or a turn; got a steady leg")
     start = manoeuvre_start(scenario, leg)
     t1 = start.base.segments(math.inf)[0].end  # the whole manoeuvre, however long
+    if not math.isfinite(t1):  # the leg changes nothing: the run would never end
+        b = scenario.base
+        raise InputError(
+            f"ballistic_deflection needs a leg that changes the speed or the course; the "
+            f"{leg.kind} leg keeps both (speed {b.speed:g} m/s, course "
+            f"{math.degrees(b.course):g} deg)"
+        )
     run = simulate(start, duration=t1, output_step=t1)
     if not run.completed:
-        raise InputError(f"the manoeuvre's simulation did not complete: {run.message}")
+        raise ComputationError(f"the manoeuvre's simulation did not complete: {run.message}")
     after = _after(scenario, leg)
     eq0 = equilibrium(replace(scenario, base=replace(scenario.base, legs=())))
     eq1 = equilibrium(after)

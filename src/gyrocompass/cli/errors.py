@@ -107,7 +107,15 @@ def run(args: argparse.Namespace) -> int:
     from gyrocompass.model import InputError, Leg
 
     lat = [math.radians(x) for x in _numbers(args.latitudes, "--latitudes")]
-    spd = [x * 1852.0 / 3600.0 for x in _numbers(args.speeds, "--speeds")]
+    knots = _numbers(args.speeds, "--speeds")
+    if min(knots) < 0.0:  # said in the knots typed, not in the model's m/s
+        raise InputError(f"--speeds must not be negative; got {args.speeds!r} kn")
+    if args.manoeuvres and max(knots) == 0.0:  # no speed to stop from
+        raise InputError(
+            "--manoeuvres stops the ship from the largest of --speeds, which must be above "
+            f"0; got {args.speeds!r} kn"
+        )
+    spd = [x * 1852.0 / 3600.0 for x in knots]
     crs = [math.radians(x) for x in _numbers(args.courses, "--courses")]
     rate = _common.quantity(args.turn_rate, "angular_rate", "--turn-rate")
     assert rate is not None  # the option has a default
@@ -126,11 +134,14 @@ def run(args: argparse.Namespace) -> int:
         counts = {"--periods": len(periods), "--courses": len(crs)}
         _check_size(counts, MAX_ROLLING_ROWS, "rolling table")
     # The figures' files are checked before the work, not after it.
-    plot = _common.output_file(args.plot, "--plot") if args.plot else None
+    plot = _common.output_file(args.plot, "--plot") if args.plot is not None else None
     rolling_plot = (
-        _common.output_file(args.rolling_plot, "--rolling-plot") if args.rolling_plot else None
+        _common.output_file(args.rolling_plot, "--rolling-plot")
+        if args.rolling_plot is not None
+        else None
     )
     scenario = _common.load(args.scenario)
+    _check_bases(scenario, lat, spd, crs, rolling)
     if args.manoeuvres:
         _check_turn(scenario, rate, args.turn_rate)
     table = speed_error_table(scenario, lat, spd, crs)
@@ -182,6 +193,37 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _check_bases(
+    scenario: Any,
+    latitudes: list[float],
+    speeds: list[float],
+    courses: list[float],
+    rolling: dict[str, object] | None,
+) -> None:
+    """Each latitude, speed and course of the tables as the model checks a base, before
+    any work; an error names the option that gave the value, not the model's key."""
+    import warnings
+    from dataclasses import replace
+
+    base = replace(
+        scenario.base, legs=(), harmonics=(), acceleration=(0.0, 0.0, 0.0), follow_latitude=False
+    )
+    options = {
+        "--latitudes": ("latitude", latitudes),
+        "--speeds": ("speed", speeds),
+        "--courses": ("course", courses),
+    }
+    latitude = None if rolling is None else rolling["latitude"]
+    if isinstance(latitude, float):
+        options["--latitude"] = ("latitude", [latitude])
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the tables' own warnings are shown as they run
+        for option, (key, values) in options.items():
+            with _common.options_named({f"base.{key}": option}):
+                for value in values:
+                    replace(base, **{key: value})
+
+
 def _rolling_options(args: argparse.Namespace) -> dict[str, object]:
     """The rolling table's options in SI, checked before any work."""
     from gyrocompass.model import InputError
@@ -206,6 +248,9 @@ def _rolling_options(args: argparse.Namespace) -> dict[str, object]:
             raise InputError(
                 f"--{key} must satisfy |amplitude| < 90 deg; got {getattr(args, key)!r}"
             )
+    acceleration = options["acceleration"]
+    if isinstance(acceleration, float) and acceleration < 0.0:
+        raise InputError(f"--acceleration must not be negative; got {args.acceleration!r}")
     if options["roll"] == 0.0 and options["pitch"] == 0.0:
         raise InputError("--rolling needs --roll or --pitch other than 0; got both 0")
     return options

@@ -1,6 +1,6 @@
 """Instrument, Earth and base motion: frozen, validated dataclasses in SI units."""
 
-from gyrocompass.model._checks import InputError
+from gyrocompass.model._checks import ComputationError, InputError
 from gyrocompass.model.base import (
     BaseMotion,
     Harmonic,
@@ -16,6 +16,7 @@ from gyrocompass.model.scenario import InitialState, Scenario, SimulationSetting
 
 __all__ = [
     "BaseMotion",
+    "ComputationError",
     "Damping",
     "Earth",
     "Gyrocompass",

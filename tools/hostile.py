@@ -554,6 +554,16 @@ def _lines(text: str) -> list[str]:
     return [line for line in text.replace("\r", "\n").splitlines() if line.strip()]
 
 
+#: A physics warning is a line of its own beside the command's one line (the command
+#: line's contract: each warning is shown as one line), so it is not the message.
+WARNING = re.compile(r"^gyrocompass( [\w-]+)?: warning: ")
+
+
+def _message_lines(text: str) -> list[str]:
+    """The lines of stderr that are the command's message, its warnings left out."""
+    return [line for line in _lines(text) if not WARNING.match(line)]
+
+
 def _describe(run: Run) -> str:
     if run.timed_out:
         return "timeout"
@@ -593,7 +603,7 @@ def _names(message: str, typed: str) -> bool:
 
 
 def _one_line(run: Run, code: int) -> str | None:
-    lines = _lines(run.stderr)
+    lines = _message_lines(run.stderr)
     if run.code != code:
         return f"expected exit {code}"
     if len(lines) != 1:
@@ -603,7 +613,7 @@ def _one_line(run: Run, code: int) -> str | None:
 
 def _judge_run(case: Case, run: Run, obs: Observation) -> str | None:
     """The first breach of the contract by one run, or None."""
-    lines = _lines(run.stderr)
+    lines = _message_lines(run.stderr)
     message = lines[-1] if lines else ""
     expect = case.expect
     if expect == "bad":
@@ -619,6 +629,8 @@ def _judge_run(case: Case, run: Run, obs: Observation) -> str | None:
         codes = case.codes or (1,)
         if run.code not in codes:
             return f"expected exit {'/'.join(map(str, codes))}"
+        if not lines and case.argv[0] == "sweep":  # a sweep's status line is its result
+            lines = [line for line in _lines(run.stdout) if line.startswith("sweep ")]
         if len(lines) != 1:
             return f"{len(lines)} lines on stderr, expected one"
         return None
@@ -878,6 +890,22 @@ def _simulate_cases() -> list[Case]:
             "ok",
             env={"PYTHONIOENCODING": "ascii"},
         ),
+        # Absurd but within the model: accepted (with a warning where the model has
+        # one), the run's cost estimated from the scenario deciding whether it runs.
+        _case(
+            "simulate pendulum.offset 1e9 km",
+            ["simulate", "s.toml", "--out", "o", *SHORT, "--json"],
+            "extreme",
+            files={"s.toml": Scenario(PAPER, {"pendulum.offset": "1e9 km"})},
+            timeout=120,
+        ),
+        _case(
+            "equilibrium base.speed 1e12 km/h",
+            ["equilibrium", "s.toml", "--json"],
+            "extreme",
+            refuse="no equilibrium",
+            files={"s.toml": Scenario(PAPER, {"base.speed": "1e12 km/h"})},
+        ),
         _case(
             "simulate follow_latitude past the pole",
             ["simulate", "s.toml", "--out", "o", "--no-plots", "--model", "averaged"],
@@ -978,13 +1006,11 @@ SCENARIO_EDITS: dict[str, tuple[str, dict[str, Any], tuple[str, ...]]] = {
         ("inertia",),
     ),
     "pendulum.offset nan": (PAPER, {"pendulum.offset": "nan mm"}, ("pendulum.offset", "nan")),
-    "pendulum.offset 1e9 km": (PAPER, {"pendulum.offset": "1e9 km"}, ("pendulum.offset",)),
     "pendulum.mass negative": (PAPER, {"pendulum.mass": "-1 kg"}, ("pendulum.mass", "-1")),
     "base.latitude 91 deg": (PAPER, {"base.latitude": "91 deg"}, ("base.latitude", "91")),
     "base.latitude -100 deg": (PAPER, {"base.latitude": "-100 deg"}, ("base.latitude", "-100")),
     "base.latitude nan": (PAPER, {"base.latitude": "nan deg"}, ("base.latitude", "nan")),
     "base.latitude inline table": (PAPER, {"base.latitude": {"a": 1}}, ("base.latitude",)),
-    "base.speed 1e12 km/h": (PAPER, {"base.speed": "1e12 km/h"}, ("base.speed",)),
     "base.speed inf": (PAPER, {"base.speed": "inf km/h"}, ("base.speed", "inf")),
     "base.coriolis string": (PAPER, {"base.coriolis": "yes"}, ("base.coriolis", "yes")),
     "base.acceleration two items": (
@@ -1652,10 +1678,6 @@ SWEEP_EDITS: dict[str, tuple[dict[str, Any], tuple[str, ...]]] = {
         },
         ("simulation.output_step",),
     ),
-    "point spin 1e30 rpm": (
-        {"outputs": ["simulate"], "grid": {"rotor.spin": ["1e30 rpm"]}},
-        ("rotor.spin",),
-    ),
 }
 
 
@@ -1669,6 +1691,22 @@ def _sweep_cases() -> list[Case]:
         },
     )
     cases = [_case("sweep baseline --json", [*sweep, "--json"], "ok", files={"w.toml": small})]
+    # A point whose run is out of reach is that row's error, never integrated: a Monte
+    # Carlo with a few absurd draws completes (docs/sweeps.md).
+    cases.append(
+        _case(
+            "sweep point spin 1e30 rpm",
+            [*sweep, "--json"],
+            "ok",
+            files={
+                "w.toml": Scenario(
+                    "sweep-chart.toml",
+                    {"outputs": ["simulate"], "grid": {"rotor.spin": ["1e30 rpm"]}},
+                )
+            },
+            timeout=60,
+        )
+    )
     for label, (edits, names) in SWEEP_EDITS.items():
         spec = Scenario("sweep-chart.toml", edits)
         cases.append(
@@ -1773,6 +1811,7 @@ def _sweep_cases() -> list[Case]:
             "sweep --plot in a read-only dir",
             ["sweep", "w.toml", "--out", "ro", "--serial", "--no-progress", "--plot"],
             "fail",
+            codes=(1, 2),  # refused before any work (it cannot be locked), or failed writing
             files={"w.toml": small},
             setup=(
                 ("tmpfs", "ro", 4096),
@@ -1969,10 +2008,19 @@ def _errors_cases() -> list[Case]:
     ]
     for option, values in {
         "--latitudes": ["abc", "90", "nan", "", "-95"],
-        "--speeds": ["nan", "abc", "1e12", ""],
+        "--speeds": ["nan", "abc", ""],
         "--courses": ["abc", "nan"],
     }.items():
         cases += _bad_values("errors", option, values, errors)
+    # 1e12 kn is within the model; the instrument has no steady state there.
+    cases.append(
+        _case(
+            "errors --speeds 1e12",
+            [*errors, "--speeds", "1e12"],
+            "extreme",
+            refuse="no equilibrium",
+        )
+    )
     man = [*errors, "--manoeuvres"]
     cases += _bad_values("errors", "--turn-rate", ["0 deg/s", "nan deg/s", "1 kg", ""], man)
     roll = [*errors, "--rolling"]

@@ -42,7 +42,8 @@ def test_simulate_on_a_full_disk_says_what_was_lost_and_leaves_no_temporary_file
     summary = json.loads(out)
     assert summary["status"] == "failed"
     assert summary["lost"][0].startswith(f"trajectory.csv ({NO_SPACE}")
-    assert err.splitlines() == [f"gyrocompass simulate: not written: {x}" for x in summary["lost"]]
+    # One line, however many outputs were lost.
+    assert err.splitlines() == [f"gyrocompass simulate: not written: {'; '.join(summary['lost'])}"]
     assert temporaries(tmp_path) == []  # the partial CSV does not keep the disk full
     assert not (tmp_path / "trajectory.csv").exists()
 

@@ -414,3 +414,18 @@ def test_inner_gimbal_is_read_like_every_vector() -> None:
     assert good.instrument.parts.inner_gimbal == pytest.approx((1e-7, 2e-7, 0.0))
     with pytest.raises(ScenarioError, match=r"parts.inner_gimbal.*expected a list of 3 moments"):
         parse_scenario(base + '\n[parts]\ninner_gimbal = ["1 g*cm^2"]\n')
+
+
+def test_an_unread_simulation_table_still_refuses_an_unknown_key(tmp_path: Path) -> None:
+    """An analysis that integrates nothing leaves ``[simulation]`` unread (its values are
+    not checked), but a misspelt key there is still the file's error, for every command."""
+    text = PAPER.read_text(encoding="utf-8") + '\ncolour = "red"\n'
+    path = tmp_path / "s.toml"
+    path.write_text(text, encoding="utf-8")
+    for simulation in (True, False):
+        with pytest.raises(ScenarioError, match=r"simulation\.colour: unknown key 'colour'"):
+            load_scenario(path, simulation=simulation)
+    # Its values stay unread: a duration no run could have is no error then.
+    bad = text.replace('colour = "red"', 'duration = "-1 s"').replace('duration = "1 s"\n', "")
+    path.write_text(bad, encoding="utf-8")
+    assert load_scenario(path, simulation=False).simulation.duration > 0

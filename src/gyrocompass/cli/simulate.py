@@ -375,8 +375,8 @@ def _run(args: argparse.Namespace) -> int:
         _common.print_json(summary)
     else:
         print(_human_summary(summary, files))
-    for item in lost:
-        _common.note(f"gyrocompass simulate: not written: {item}")
+    if lost:  # one line, however many outputs were lost
+        _common.note(f"gyrocompass simulate: not written: {'; '.join(lost)}")
     if removed:
         _common.note(
             f"gyrocompass simulate: removed {', '.join(removed)} of an earlier run from {out}"

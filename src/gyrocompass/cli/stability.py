@@ -273,7 +273,10 @@ def _run(args: argparse.Namespace) -> int:
     f_lo, f_hi = parse_range(args.frequency, "angular_rate", "--frequency")
     a_lo, a_hi = parse_range(args.amplitude, amp_kind, "--amplitude")
     if (f_hi is None) != (a_hi is None):
-        raise InputError("--frequency and --amplitude must both be ranges or both single values")
+        raise InputError(
+            "--frequency and --amplitude must both be ranges or both single values; got "
+            f"--frequency {args.frequency!r} and --amplitude {args.amplitude!r}"
+        )
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers must be a positive integer; got {args.workers}")
     refine = _common.quantity(args.refine, "angular_rate", "--refine")

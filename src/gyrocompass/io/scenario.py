@@ -379,6 +379,10 @@ def _initial(t: _Table | None) -> InitialState:
         return InitialState(**values)
 
 
+#: The keys of ``[simulation]``, which :func:`_simulation` reads.
+SIMULATION_KEYS = ("duration", "output_step", "solver", "tolerance")
+
+
 def _simulation(t: _Table | None) -> SimulationSettings:
     default = SimulationSettings()
     if t is None:
@@ -433,6 +437,9 @@ def _scenario(data: Mapping[str, Any], default_name: str, simulation: bool = Tru
     initial = _initial(top.table("initial", required=False))
     sim_table = top.table("simulation", required=False)
     settings = _simulation(sim_table if simulation else None)
+    if not simulation and sim_table is not None:  # unread, but a misspelt key is an error
+        sim_table.used.update(SIMULATION_KEYS)
+        sim_table.done()
     top.done()
     with _model(""):
         return Scenario(instrument, base, earth, initial, settings, name)

@@ -92,7 +92,8 @@ class DirectoryLock:
     two runs cannot write into it at once.
 
     The lock is an advisory ``flock``: the operating system releases it when the holder
-    exits, even when killed, so a crashed run never leaves the directory locked.  The
+    exits, even when killed, so a crashed run never leaves the directory locked (its
+    forked worker processes do not hold it: :func:`_leave_locks_to_parent`).  The
     lock file holds the holder's process id, for the error message.  Where ``flock`` is
     not available, no lock is taken.
     """
@@ -116,9 +117,11 @@ class DirectoryLock:
         os.ftruncate(fd, 0)
         os.write(fd, f"{os.getpid()}\n".encode("ascii"))
         self._fd = fd
+        _HELD.add(self)
         return self
 
     def release(self) -> None:
+        _HELD.discard(self)
         if self._fd is not None:
             os.close(self._fd)  # closing the descriptor releases the flock
             self._fd = None
@@ -128,3 +131,22 @@ class DirectoryLock:
 
     def __exit__(self, *exc: object) -> None:
         self.release()
+
+
+#: The locks this process holds.
+_HELD: set[DirectoryLock] = set()
+
+
+def _leave_locks_to_parent() -> None:
+    """In a forked child (a worker process), close the copies of the parent's lock
+    descriptors: a ``flock`` lasts while any copy is open, so a worker that outlived
+    its parent would keep the directory locked.  The parent's locks are not touched."""
+    for lock in list(_HELD):
+        if lock._fd is not None:
+            os.close(lock._fd)
+            lock._fd = None
+    _HELD.clear()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_leave_locks_to_parent)

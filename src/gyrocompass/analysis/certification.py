@@ -568,8 +568,15 @@ def _at_rest(scenario: Scenario, latitude: float) -> Scenario:
 
 
 def _static_clauses(
-    scenario: Scenario, std: Standard, options: Options, progress: Callable[[str], Progress]
+    scenario: Scenario,
+    std: Standard,
+    options: Options,
+    progress: Callable[[str], Progress],
+    out: list[ClauseResult] | None = None,
 ) -> list[ClauseResult]:
+    """The static clauses, appended to ``out`` as each is done (so that an interruption
+    keeps those done before it); returns ``out``."""
+    out = [] if out is None else out
     phi = _run_up_latitude(scenario, std)
     rest = _at_rest(scenario, phi)
     start = time.perf_counter()
@@ -582,7 +589,7 @@ def _static_clauses(
         f"run-up from a heading error of {math.degrees(options.run_up_error):g} deg on a level "
         f"base at rest at latitude {lat}; settled: three readings 30 min apart within 0.7 deg"
     )
-    out = [
+    out.append(
         _result(
             "settling",
             "settling time (static)",
@@ -597,7 +604,7 @@ def _static_clauses(
             wall_time=wall,
             model=run.model,
         )
-    ]
+    )
     read_cond = f"mean of 10 readings at 20-min intervals after settling, latitude {lat}"
     if len(run.readings) == 0:
         note = "not settled within the run, so no readings"
@@ -914,11 +921,17 @@ def rolling_clause(
 
 
 def _dynamic_clauses(
-    scenario: Scenario, std: Standard, options: Options, progress: Callable[[str], Progress]
+    scenario: Scenario,
+    std: Standard,
+    options: Options,
+    progress: Callable[[str], Progress],
+    out: list[ClauseResult] | None = None,
 ) -> list[ClauseResult]:
+    """The manoeuvre and residual clauses, appended to ``out`` as each is done; returns
+    ``out``."""
+    out = [] if out is None else out
     phi = _manoeuvre_latitude(scenario, std, options)
     lat, kn = f"{math.degrees(phi):g} deg", std.speed / KNOT
-    out = []
     start = time.perf_counter()
     leg = Leg.speed_change(0.0, std.acceleration)
     t, err, used = _manoeuvre(
@@ -1033,13 +1046,18 @@ def certify(
     start = time.perf_counter()
     clauses: list[ClauseResult] = []
     try:
-        clauses += _static_clauses(scenario, std, opts, bars)
+        _static_clauses(scenario, std, opts, bars, clauses)
         clauses.append(rolling_clause(scenario, std, opts, bars("rolling")))
-        clauses += _dynamic_clauses(scenario, std, opts, bars)
-    except SimulationStoppedError as exc:
-        # Keep the clauses completed; say where and why the suite stopped.
+        _dynamic_clauses(scenario, std, opts, bars, clauses)
+    except (SimulationStoppedError, KeyboardInterrupt) as exc:
+        # Keep the clauses completed; say where and why the suite stopped.  Ctrl-C
+        # between two simulations reaches here as itself.
+        if isinstance(exc, SimulationStoppedError):
+            why = f"{exc} (status {exc.status})"
+        else:
+            why = "interrupted between two simulations"
         done = ", ".join(c.key for c in clauses) or "none"
-        stopped = f"{exc} (status {exc.status}); clauses completed before it: {done}"
+        stopped = f"{why}; clauses completed before it: {done}"
         wall = time.perf_counter() - start
         return Certification(scenario, std, tuple(clauses), wall, stopped, checks)
     return Certification(scenario, std, tuple(clauses), time.perf_counter() - start, "", checks)

@@ -5,17 +5,17 @@ from __future__ import annotations
 
 import math
 import re
-import signal
 import sys
-import threading
 import time
-from collections.abc import Callable, Iterator, Mapping, Sequence
-from contextlib import contextmanager
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from types import FrameType
 from typing import TYPE_CHECKING, Any, TextIO
 
 from gyrocompass._files import AtomicFile, DirectoryBusyError, DirectoryLock
+from gyrocompass.cli._signals import STOP_SIGNALS as STOP_SIGNALS
+from gyrocompass.cli._signals import Aborted as Aborted
+from gyrocompass.cli._signals import signals_deferred as signals_deferred
+from gyrocompass.cli._signals import signals_interrupt as signals_interrupt
 from gyrocompass.io.errors import ScenarioError
 from gyrocompass.model import InputError, Scenario
 
@@ -148,73 +148,6 @@ def remove_stale(directory: Path, names: Sequence[str], written: Sequence[str]) 
             path.unlink(missing_ok=True)
             removed.append(name)
     return removed
-
-
-#: Signals that interrupt a command as Ctrl-C does (a run stops and keeps its results).
-STOP_SIGNALS = tuple(
-    getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, name)
-)
-
-
-class Aborted(BaseException):
-    """Raised by :func:`signals_interrupt` with ``abort=True``: not a
-    :class:`KeyboardInterrupt`, so that no library code turns it into a partial result
-    (as :func:`~gyrocompass.solvers.simulate` does with Ctrl-C) and the whole command
-    stops."""
-
-
-@contextmanager
-def signals_interrupt(signums: Sequence[int], *, abort: bool = False) -> Iterator[None]:
-    """Within the block, each of ``signums`` raises :class:`KeyboardInterrupt` as Ctrl-C
-    does (SIGTERM from a batch scheduler, SIGHUP from a closed terminal), so that
-    every interruption gets the same handling; or :class:`Aborted` with ``abort``.
-    Main thread only; elsewhere a no-op."""
-    error = Aborted if abort else KeyboardInterrupt
-
-    def interrupt(signum: int, frame: FrameType | None) -> None:
-        raise error(signal.Signals(signum).name)
-
-    with _handlers(signums, interrupt):
-        yield
-
-
-class Deferred:
-    """What :func:`signals_deferred` saw: the first signal number, or None."""
-
-    signum: int | None = None
-
-
-@contextmanager
-def signals_deferred(signums: Sequence[int], doing: str) -> Iterator[Deferred]:
-    """Within the block, ``signums`` do not interrupt: the work under way (``doing``) is
-    finished first, with a note saying so; the caller then exits as interrupted."""
-    seen = Deferred()
-
-    def defer(signum: int, frame: FrameType | None) -> None:
-        if seen.signum is None:
-            seen.signum = signum
-            note(
-                f"gyrocompass: {signal.Signals(signum).name} received while {doing}: "
-                "finishing that first"
-            )
-
-    with _handlers(signums, defer):
-        yield seen
-
-
-@contextmanager
-def _handlers(
-    signums: Sequence[int], handler: Callable[[int, FrameType | None], None]
-) -> Iterator[None]:
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    previous = {s: signal.signal(s, handler) for s in signums}
-    try:
-        yield
-    finally:
-        for s, old in previous.items():
-            signal.signal(s, old)
 
 
 class ProgressBar:

@@ -104,7 +104,8 @@ def _certify(args: argparse.Namespace, scenario: Any, std: Any, options: Any) ->
     for bar in bars:
         bar.close()
     code = 0
-    if args.report:
+    interrupted = "interrupted" in cert.stopped
+    if args.report and not interrupted:  # a stop does not wait seconds for the figures
         from gyrocompass.plots.certification import write_report
 
         try:
@@ -126,6 +127,11 @@ def _certify(args: argparse.Namespace, scenario: Any, std: Any, options: Any) ->
         for c in cert.clauses:
             print(_line(c))
     if cert.stopped:
-        _common.note(f"gyrocompass certify: {cert.stopped}")
-        return 130 if "interrupted" in cert.stopped else 1
+        report = (
+            f"; the report was not written into {args.report}"
+            if interrupted and args.report
+            else ""
+        )
+        _common.note(f"gyrocompass certify: {cert.stopped}{report}")
+        return 130 if interrupted else 1
     return code or (0 if cert.passed else 1)

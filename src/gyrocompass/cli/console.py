@@ -1,12 +1,15 @@
 """The entry point of the installed ``gyrocompass`` script.
 
-A Ctrl-C can arrive before :func:`gyrocompass.cli.main.main` runs, while the script
-still imports the command line: a short window since the imports are lazy, longer on a
-loaded machine.  Python's own handler would raise :class:`KeyboardInterrupt` in the
-middle of that import and print a traceback.  This module is the first of the command
-line the script imports; it installs at once a handler that ends the process with exit
-status 130 and one line, and :func:`gyrocompass.cli.main.main` puts Python's handler
-back as its first step, from where it catches the interruption itself.
+A stop signal (Ctrl-C, SIGTERM, SIGHUP) can arrive before
+:func:`gyrocompass.cli.main.main` runs, while the script still imports the command line:
+a short window since the imports are lazy, longer on a loaded machine.  Python's own
+handling would raise :class:`KeyboardInterrupt` in the middle of that import and print a
+traceback, or end the process by the signal's default action.  This module is the first
+of the command line the script imports; it installs at once a handler that ends the
+process with exit status 130 and one line (:func:`gyrocompass.cli._signals.at_start`),
+and :func:`gyrocompass.cli.main.main` replaces it as its first step with the handler
+every command runs under.  Once the command has returned, the signals are ignored while
+the process exits (:func:`gyrocompass.cli._signals.finish`).
 
 It also runs the linear algebra on one BLAS thread, unless the environment says
 otherwise.  Every matrix the commands factorise is small (a few hundred rows at most):
@@ -20,9 +23,8 @@ from __future__ import annotations
 
 import gc
 import os
-import signal
-import sys
-from types import FrameType
+
+from gyrocompass.cli import _signals
 
 #: The BLAS libraries' thread-count variables (OpenBLAS, which NumPy's and SciPy's wheels
 #: carry, and MKL), each set to 1 where the environment leaves it unset.
@@ -30,20 +32,9 @@ BLAS_THREADS = ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 for _name in BLAS_THREADS:
     os.environ.setdefault(_name, "1")
 
-
-def interrupted_at_start(signum: int, frame: FrameType | None) -> None:
-    """Ctrl-C before the command line runs: nothing was computed, so one line and 130."""
-    print("gyrocompass: interrupted", file=sys.stderr)
-    raise SystemExit(130)
-
-
-# Only in place of Python's own handler: a script started with SIGINT ignored (in the
+# Only in place of the default actions: a script started with a signal ignored (in the
 # background, under nohup) keeps it ignored.
-if signal.getsignal(signal.SIGINT) is signal.default_int_handler:
-    try:
-        signal.signal(signal.SIGINT, interrupted_at_start)
-    except ValueError:  # imported outside the main thread: not the script's start
-        pass
+_signals.at_start()
 
 
 def main() -> int:
@@ -57,4 +48,4 @@ def main() -> int:
     # process returns at exit anyway.  Frozen, they are skipped; the exit handlers and
     # the modules' teardown still run.
     gc.freeze()
-    return code
+    return _signals.finish(code)

@@ -22,7 +22,8 @@ The handler contract:
 * Bad input raises :class:`gyrocompass.InputError` (a scenario file's
   :class:`gyrocompass.io.ScenarioError` is one): :func:`main` prints its one-line
   message as ``gyrocompass <command>: error: <message>`` on stderr and exits with 2,
-  without a traceback.  A Ctrl-C that reaches :func:`main` exits with 130.
+  without a traceback.  A Ctrl-C (or SIGTERM, SIGHUP) that reaches :func:`main`, or
+  any error raised after one, exits with 130 and one line.
 * stdout carries the results only (with ``--json``, nothing but the JSON document);
   progress, notes and warnings go to stderr.  Warnings are shown as one line each.
 * Commands use the public API (``gyrocompass``, ``gyrocompass.io``, ``gyrocompass.plots``,
@@ -34,11 +35,12 @@ from __future__ import annotations
 
 import argparse
 import importlib
-import signal
 import sys
 import warnings
 from collections.abc import Sequence
 from typing import Any, TextIO
+
+from gyrocompass.cli import _signals
 
 #: The command modules, in the order ``--help`` lists them, with the commands each one
 #: registers and their one-line summaries.
@@ -149,27 +151,38 @@ def _exit_code(exc: SystemExit) -> int:
     return code if isinstance(code, int) else EXIT_USAGE
 
 
-def _catch_interrupts() -> None:
-    """From here on a Ctrl-C raises :class:`KeyboardInterrupt`, which :func:`main`
-    catches: Python's handler replaces the one the console script installed for its
-    start (:mod:`gyrocompass.cli.console`)."""
-    console = sys.modules.get("gyrocompass.cli.console")
-    if console is not None and signal.getsignal(signal.SIGINT) is console.interrupted_at_start:
-        signal.signal(signal.SIGINT, signal.default_int_handler)
+def _interrupted(command: str | None) -> int:
+    """The one line of a command stopped by a signal (or Ctrl-C) that it did not report
+    itself, and its exit status."""
+    by = f" by {_signals.STOP.name}" if _signals.STOP.signum is not None else ""
+    print(f"gyrocompass{f' {command}' if command else ''}: interrupted{by}", file=sys.stderr)
+    return EXIT_INTERRUPTED
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line with ``argv`` (default ``sys.argv[1:]``); return the exit code."""
+    """Run the command line with ``argv`` (default ``sys.argv[1:]``); return the exit code.
+
+    SIGINT, SIGTERM and SIGHUP interrupt every command alike while it runs
+    (:func:`gyrocompass.cli._signals.catching`); the previous handlers are put back when
+    it returns.
+    """
+    with _signals.catching():
+        return _main(argv)
+
+
+def _main(argv: Sequence[str] | None) -> int:
     try:
-        _catch_interrupts()
         words = sys.argv[1:] if argv is None else list(argv)
         parser = build_parser(words)
         args = parser.parse_args(words)
     except SystemExit as exc:  # --help, --version and usage errors: argparse has printed
         return _exit_code(exc)
-    except KeyboardInterrupt:  # Ctrl-C while the command modules load
-        print("gyrocompass: interrupted", file=sys.stderr)
-        return EXIT_INTERRUPTED
+    except KeyboardInterrupt:  # a stop while the command modules load
+        return _interrupted(None)
+    except Exception:
+        if _signals.STOP.signum is not None:  # as an import failure: C code that imports
+            return _interrupted(None)  # turns an interruption into ImportError
+        raise
     handler = getattr(args, "handler", None)
     if handler is None:
         parser.print_help(sys.stderr)
@@ -182,13 +195,20 @@ def main(argv: Sequence[str] | None = None) -> int:
         warnings.showwarning = _one_line_warning
         try:
             return int(handler(args))
-        except InputError as exc:
-            print(f"gyrocompass {args.command}: error: {exc}", file=sys.stderr)
-            return EXIT_USAGE
         except KeyboardInterrupt:
-            print(f"gyrocompass {args.command}: interrupted", file=sys.stderr)
-            return EXIT_INTERRUPTED
+            return _interrupted(args.command)
+        except Exception as exc:
+            # After a stop signal, whatever the command raises (a library that turned
+            # the interruption into a stopped run and then an error) is that stop.
+            if _signals.STOP.signum is not None:
+                return _interrupted(args.command)
+            if isinstance(exc, InputError):
+                print(f"gyrocompass {args.command}: error: {exc}", file=sys.stderr)
+                return EXIT_USAGE
+            raise
 
 
-if __name__ == "__main__":
-    sys.exit(main())
+if __name__ == "__main__":  # python -m gyrocompass.cli.main runs as the installed script
+    from gyrocompass.cli import console
+
+    sys.exit(console.main())

@@ -9,7 +9,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from gyrocompass.cli import _common
+from gyrocompass.cli import _common, _signals
 from gyrocompass.io.export import CSV_ROW_BYTES
 
 CSV_NAME, SUMMARY_NAME, PLOT_NAME = "trajectory.csv", "summary.json", "trajectory.png"
@@ -315,11 +315,6 @@ def _write_outputs(
 def run(args: argparse.Namespace) -> int:
     """Load, estimate, integrate while streaming the CSV, write the files, report; the
     exit code follows the run's status (see the command's epilog)."""
-    with _common.signals_interrupt(_common.STOP_SIGNALS):
-        return _run(args)
-
-
-def _run(args: argparse.Namespace) -> int:
     import gyrocompass
     from gyrocompass.solvers import MODELS, choose_model
 
@@ -344,7 +339,9 @@ def _run(args: argparse.Namespace) -> int:
         what = "the default output directory (from the scenario's name; choose one with --out)"
     lock = _common.prepare_output(out, OUTPUTS, what)
     try:
-        stop = threading.Event()
+        # The command line's stop: the integration's signal handler sets it, so that a
+        # signal after the run is part of the same stop and cannot cut the writing short.
+        stop = _signals.STOP.event
         sink = _CsvSink(out / CSV_NAME, stop, liquid=scenario.instrument.damping.has_ballistic)
         try:
             with _common.ProgressBar(f"simulate {scenario.name}") as progress:

@@ -105,7 +105,7 @@ def run(args: argparse.Namespace) -> int:
         progress=False if args.no_progress else None,
     )
     plots: list[str] = []
-    if args.plot:
+    if args.plot and result.status != "interrupted":  # a stop does not wait for figures
         table = sweep.read_sweep(out)
         plots = [str(p) for p in sweep.plot_sweep(table, out / PLOTS)]
     if args.json:
@@ -123,4 +123,6 @@ def run(args: argparse.Namespace) -> int:
             f"gyrocompass sweep: {result.failed} of the scenarios computed have an error; "
             "see the error column"
         )
+    if result.status == "interrupted":
+        _common.note(f"gyrocompass sweep: {result.message}")
     return _EXIT[result.status]

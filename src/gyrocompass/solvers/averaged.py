@@ -464,6 +464,13 @@ def _centre(
     return x
 
 
+def _each_step(ta: Any) -> bool:
+    """heyoka's step callback: some Python at every step, so that a signal handler (a
+    Ctrl-C's :class:`KeyboardInterrupt`) runs within a step, not when a propagation of
+    hours returns; it never stops the run itself."""
+    return True
+
+
 def simulate_averaged(
     scenario: Scenario,
     *,
@@ -547,15 +554,15 @@ def simulate_averaged(
             pts = grid[(grid >= seg.start) & ((grid <= seg.end) if last else (grid < seg.end))]
             if len(pts):
                 if pts[0] > ta.time:
-                    res = ta.propagate_until(float(pts[0]))
+                    res = ta.propagate_until(float(pts[0]), callback=_each_step)
                     steps += int(res[3])
                     _check(res[0], ta)
-                res = ta.propagate_grid(pts)
+                res = ta.propagate_grid(pts, callback=_each_step)
                 steps += int(res[3])
                 _check(res[0], ta)
                 out = np.asarray(res[-1])
                 chunks.append(np.column_stack([out, fields.rates(out, pars, pts)]))
-            res = ta.propagate_until(seg.end)
+            res = ta.propagate_until(seg.end, callback=_each_step)
             steps += int(res[3])
             _check(res[0], ta)
             if progress is not None:

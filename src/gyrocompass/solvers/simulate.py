@@ -154,6 +154,8 @@ class _StopRequest:
 
     def handler(self, signum: int, frame: FrameType | None) -> None:
         self.flag, self.signum = True, signum
+        if self.external is not None:  # the caller sees the stop, also after the run
+            self.external.set()
 
 
 @contextmanager
@@ -206,7 +208,7 @@ def simulate(
         ``stride``-th and the last; default: all); meant for use with ``sink``.
     stop
         An event that, once set (from another thread, or by ``sink``), stops the run
-        after the current integrator step.
+        after the current integrator step.  A stop signal (``stop_signals``) sets it.
     stop_signals
         Signals (e.g. ``signal.SIGINT`` for Ctrl-C, ``signal.SIGTERM``) that, while the
         integration runs in the main thread, stop it after the current step: every

@@ -20,6 +20,7 @@ import json
 import logging
 import os
 import re
+import signal
 import time
 from collections.abc import Callable, Generator, Iterator
 from dataclasses import dataclass
@@ -248,7 +249,22 @@ def _client(scheduler: str | None, workers: int | None, chunks: int) -> Iterator
         ) as cluster,
         Client(cluster) as client,
     ):
-        yield client
+        try:
+            yield client
+        except BaseException:
+            _end_local_workers(cluster)
+            raise
+
+
+def _end_local_workers(cluster: Any) -> None:
+    """A sweep that stops early (Ctrl-C, a part it cannot write) ends its local cluster's
+    worker processes at once: a graceful close waits seconds for the chunks under way,
+    whose results the stop gives up anyway.  The cluster then closes as usual."""
+    for nanny in list(cluster.workers.values()):
+        pid = getattr(nanny, "pid", None)
+        if pid:
+            with contextlib.suppress(OSError):  # ended meanwhile
+                os.kill(pid, signal.SIGKILL)
 
 
 def _dask(

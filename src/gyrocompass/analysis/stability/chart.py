@@ -20,6 +20,7 @@ import io
 import json
 import math
 import multiprocessing
+import os
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -31,6 +32,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from gyrocompass._files import atomic_write_bytes
+from gyrocompass._processes import end_workers, worker_setup
 from gyrocompass.analysis.stability.floquet import FloquetError, FloquetResult, VariationalFlow
 from gyrocompass.analysis.stability.periodic import (
     EXCITATION_AXES,
@@ -303,6 +305,15 @@ def _worker_init(
     _WORKER["slow"] = slow
 
 
+def _pool_worker_init(
+    parent: int, template: PeriodicSystem, tolerance: float, slow: tuple[float, float] | None
+) -> None:
+    """A worker process of the chart: stops with the chart's process (it leaves the
+    signals to it), then is set up as :func:`_worker_init`."""
+    worker_setup(parent)
+    _worker_init(template, tolerance, slow)
+
+
 def _evaluate(system: PeriodicSystem, flow: VariationalFlow, nu: float, amp: float) -> tuple:
     ps = system.with_excitation(Excitation(system.axis, amp, nu))
     slow = _WORKER.get("slow")
@@ -504,7 +515,7 @@ def stability_chart(
             _save(path, key, arrays)
             last_save = time.perf_counter()
 
-    complete = True
+    complete, ended = True, False
     boundaries: tuple[Boundary, ...] = ()
     pool: ProcessPoolExecutor | None = None
     try:
@@ -521,8 +532,8 @@ def stability_chart(
             pool = ProcessPoolExecutor(
                 max_workers=workers,
                 mp_context=multiprocessing.get_context(method),
-                initializer=_worker_init,
-                initargs=(template, tolerance, slow_modes),
+                initializer=_pool_worker_init,
+                initargs=(os.getpid(), template, tolerance, slow_modes),
             )
             futures: set[Future[Any]] = {
                 pool.submit(_work, todo[k : k + CHUNK]) for k in range(0, len(todo), CHUNK)
@@ -533,11 +544,15 @@ def stability_chart(
                     store(fut.result())
         if refine is not None:
             boundaries = _refine(arrays["verdicts"], freqs, amps, refine, pool)
+        ended = True
     except KeyboardInterrupt:
         complete = False
     finally:
         if pool is not None:
-            pool.shutdown(wait=complete, cancel_futures=True)
+            if ended:
+                pool.shutdown(wait=True)
+            else:  # stop now: the points under way are lost, those sent back are kept
+                end_workers(pool)
         if path is not None:
             _save(path, key, arrays)
 

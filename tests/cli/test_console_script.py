@@ -74,15 +74,17 @@ def test_ctrl_c_while_the_script_imports_is_one_line(tmp_path: Path) -> None:
 
 
 def test_main_takes_the_interrupts_back() -> None:
-    # Once main() runs, Ctrl-C is a KeyboardInterrupt again (which main catches and turns
-    # into "gyrocompass <command>: interrupted" after saving what was computed).
+    # The entry module's handler (exit at once) holds SIGINT, SIGTERM and SIGHUP until
+    # main() runs, which turns them into KeyboardInterrupt; once the command has
+    # returned, the process ignores them while it exits.
     probe = (
         "import signal, sys\n"
-        "from gyrocompass.cli import console\n"
-        "assert signal.getsignal(signal.SIGINT) is console.interrupted_at_start\n"
+        "from gyrocompass.cli import _signals, console\n"
+        "stops = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)\n"
+        "assert all(signal.getsignal(s) is _signals.interrupted_at_start for s in stops)\n"
         "sys.argv = ['gyrocompass', '--version']\n"
         "code = console.main()\n"
-        "print(code, signal.getsignal(signal.SIGINT) is signal.default_int_handler)\n"
+        "print(code, all(signal.getsignal(s) is signal.SIG_IGN for s in stops))\n"
     )
     done = subprocess.run(
         [sys.executable, "-c", probe],

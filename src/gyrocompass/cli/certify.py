@@ -104,7 +104,7 @@ def _certify(args: argparse.Namespace, scenario: Any, std: Any, options: Any) ->
     for bar in bars:
         bar.close()
     code = 0
-    interrupted = "interrupted" in cert.stopped
+    interrupted = bool(cert.stopped) and "interrupted" in cert.stopped
     if args.report and not interrupted:  # a stop does not wait seconds for the figures
         from gyrocompass.plots.certification import write_report
 

@@ -138,10 +138,10 @@ def test_a_signal_while_the_paper_s_figures_are_drawn(tmp_path: Path, signum: in
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err
     assert "Traceback" not in err
-    assert (
+    assert err.splitlines() == [  # one line: the command's, not also the command line's
         f"gyrocompass paper: interrupted; the report in {out} is not written (the directory "
         "was left as it was)"
-    ) in err.splitlines()
+    ]
     assert sorted(p.name for p in out.iterdir()) == [".gyrocompass.lock"]
     assert drawer, "the figures' process was running"
     time.sleep(0.5)  # an orphan, if any, reaped

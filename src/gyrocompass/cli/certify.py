@@ -29,7 +29,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
             "exit status: 0 every clause passes; 1 a clause fails, a computation failed "
             "or the report could not be written (the results are still printed); 2 bad "
             "input or usage (one line on stderr names the argument); 130 interrupted "
-            "(what was computed before the stop is written)"
+            "(the clauses completed before the stop are printed; --report is not written)"
         ),
     )
     parser.add_argument("scenario", metavar="SCENARIO.toml", help="scenario file")

@@ -203,13 +203,14 @@ def run(args: argparse.Namespace) -> int:
             if staging is not None:
                 code = _write(rep, claims, drawn, staging, Path(args.report))
     except (KeyboardInterrupt, _common.Aborted) as exc:
-        if lock is not None:
-            done = "after the report was written" in str(exc)
-            _common.note(
-                f"gyrocompass paper: interrupted; the report in {args.report} is "
-                + ("complete" if done else "not written (the directory was left as it was)")
-            )
-        raise KeyboardInterrupt from None
+        if lock is None:
+            raise KeyboardInterrupt from None  # the command line's one line says so
+        done = "after the report was written" in str(exc)
+        _common.note(
+            f"gyrocompass paper: interrupted; the report in {args.report} is "
+            + ("complete" if done else "not written (the directory was left as it was)")
+        )
+        return 130
     finally:
         if staging is not None:
             shutil.rmtree(staging, ignore_errors=True)

@@ -167,10 +167,13 @@ def test_repeated_signals_to_the_end_of_a_run_keep_every_sample(tmp_path: Path) 
     assert summary["status"] == "interrupted" and summary["message"].startswith(
         "interrupted by SIGHUP; stopped at t = "
     )
-    assert err == (
+    # (A note of the run's expected cost comes first on a machine slow enough to make
+    # the run a long one.)
+    notes = [line for line in err.splitlines() if "this run will take" not in line]
+    assert notes == [
         f"gyrocompass simulate: interrupted at t = {summary['t_reached_s']:.9g} s of 3000 s; "
-        f"the samples computed so far are in {tmp_path}\n"
-    )
+        f"the samples computed so far are in {tmp_path}"
+    ]
     with (tmp_path / "trajectory.csv").open(newline="") as f:
         rows = list(csv.reader(f))
     assert len(rows) - 1 == summary["n_samples"] > 0

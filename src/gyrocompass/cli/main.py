@@ -155,7 +155,10 @@ def _interrupted(command: str | None) -> int:
     """The one line of a command stopped by a signal (or Ctrl-C) that it did not report
     itself, and its exit status."""
     by = f" by {_signals.STOP.name}" if _signals.STOP.signum is not None else ""
-    print(f"gyrocompass{f' {command}' if command else ''}: interrupted{by}", file=sys.stderr)
+    try:
+        print(f"gyrocompass{f' {command}' if command else ''}: interrupted{by}", file=sys.stderr)
+    except OSError:  # SIGHUP from a terminal that is gone: nowhere to say it
+        pass
     return EXIT_INTERRUPTED
 
 
@@ -175,6 +178,9 @@ def _main(argv: Sequence[str] | None) -> int:
         words = sys.argv[1:] if argv is None else list(argv)
         parser = build_parser(words)
         args = parser.parse_args(words)
+        handler = getattr(args, "handler", None)
+        if handler is not None:
+            from gyrocompass.model import InputError  # after parsing: --help needs no numerics
     except SystemExit as exc:  # --help, --version and usage errors: argparse has printed
         return _exit_code(exc)
     except KeyboardInterrupt:  # a stop while the command modules load
@@ -183,12 +189,9 @@ def _main(argv: Sequence[str] | None) -> int:
         if _signals.STOP.signum is not None:  # as an import failure: C code that imports
             return _interrupted(None)  # turns an interruption into ImportError
         raise
-    handler = getattr(args, "handler", None)
     if handler is None:
         parser.print_help(sys.stderr)
         return EXIT_USAGE
-
-    from gyrocompass.model import InputError  # after parsing: --help needs no numerics
 
     with warnings.catch_warnings():
         warnings.simplefilter("default", UserWarning)  # physics warnings: show, once each

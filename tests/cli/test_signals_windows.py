@@ -153,7 +153,8 @@ def test_repeated_signals_to_the_end_of_a_run_keep_every_sample(tmp_path: Path) 
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
     )  # fmt: skip
     end = time.monotonic() + TIMEOUT
-    while not any(tmp_path.glob(".trajectory.csv.*.tmp")):
+    # Samples streamed: the integration runs (the file is created before it compiles).
+    while not any(p.stat().st_size > 10_000 for p in tmp_path.glob(".trajectory.csv.*.tmp")):
         assert proc.poll() is None and time.monotonic() < end, proc.communicate()
         time.sleep(0.01)
     sent = 0

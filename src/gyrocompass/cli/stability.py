@@ -293,28 +293,26 @@ def _chart(
             progress=lambda done, total: bar(float(done), float(total)),
         )
     files = {"csv": out / CSV_NAME, "npz": out / NPZ_NAME, "json": out / JSON_NAME}
+    curves: list[Any] = []
+    # A signal now waits until the files are written.  An interrupted chart is not
+    # drawn: the figure takes seconds, and the rerun that completes it draws it.
     with _common.signals_deferred(_common.STOP_SIGNALS, "writing the chart") as deferred:
         write_chart_csv(chart, files["csv"])
         write_chart_npz(chart, files["npz"])
         write_chart_json(chart, files["json"])
-    # An interrupted chart is not drawn: the figure takes seconds, and a rerun resumes.
-    stopped = not chart.complete or deferred.signum is not None
-    curves: list[Any] = []
-    if not args.no_plots and not stopped:
-        from gyrocompass import plots
+        if not args.no_plots and chart.complete:
+            from gyrocompass import plots
 
-        try:
             curves = _predicted(scenario, args.axis, freqs, amps)
             files["plot"] = plots.plot_stability_chart(
                 chart, out / PLOT_NAME, title=scenario.name, predicted=curves
             )
-        except KeyboardInterrupt:
-            stopped = True
     # A figure left by an earlier chart (this one run with --no-plots) is not this one's.
     written = [Path(v).name for v in files.values()]
     removed = _common.remove_stale(out, (CSV_NAME, NPZ_NAME, JSON_NAME, PLOT_NAME), written)
-    if removed:
-        _common.note(f"gyrocompass stability: removed {', '.join(removed)} of an earlier run")
+    earlier = f"removed {', '.join(removed)} of an earlier run"
+    if removed and chart.complete:  # else said in the one line of the interruption
+        _common.note(f"gyrocompass stability: {earlier}")
     summary = chart.summary()
     if "plot" in files:
         summary["predicted_boundaries"] = [c.label for c in curves]
@@ -347,14 +345,8 @@ def _chart(
         _common.note(
             f"gyrocompass stability: interrupted after {chart.computed} of {n * m} points; "
             f"they are in {checkpoint} and a rerun resumes from them"
-        )
-        return 130
-    if stopped:
-        figure = "" if args.no_plots else " (not its figure)"
-        _common.note(
-            f"gyrocompass stability: interrupted once the {n}x{m} chart was computed; its "
-            f"data are written{figure} and {checkpoint} is kept for a rerun"
+            + (f" ({earlier})" if removed else "")
         )
         return 130
     checkpoint.unlink(missing_ok=True)
-    return 0
+    return 0 if deferred.signum is None else 130

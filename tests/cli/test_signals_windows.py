@@ -48,6 +48,12 @@ class _Trap:
             signum = int(os.environ["TRAP_SIGNUM"])
             if os.environ["TRAP_HOW"] == "exec":
                 exec(f"import os\\nos.kill(os.getpid(), {signum})\\nx = [k for k in range(3)]")
+            elif os.environ["TRAP_HOW"] == "swallow":  # a library that catches it, goes on
+                try:
+                    os.kill(os.getpid(), signum)
+                    x = [k for k in range(3)]
+                except KeyboardInterrupt:
+                    open(os.environ["TRAP_HOW"] + ".done", "w").close()
             else:
                 os.kill(os.getpid(), signum)
         return None
@@ -116,6 +122,31 @@ def test_a_signal_while_a_command_imports_its_numerics_is_one_line(
     assert re.fullmatch(f"gyrocompass( {command})?: interrupted by {name}\n", done.stderr), (
         done.stderr
     )
+
+
+def test_a_stop_lost_by_the_code_it_interrupted_is_taken_by_a_later_signal(
+    tmp_path: Path,
+) -> None:
+    # The first SIGTERM's KeyboardInterrupt is caught and dropped (the trap stands for a
+    # library that does so); the signals after it would join a stop that is not under
+    # way, and the table of 16 000 equilibria would go on for tens of seconds.  Once
+    # that stop has been "under way" longer than a stop takes, the next one stops it.
+    latitudes = " ".join(f"{0.1 * k:.1f}" for k in range(801))
+    proc = subprocess.Popen(
+        [*MAIN, "errors", CERTIFY, "--latitudes", latitudes],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        env=_trapped(tmp_path, signal.SIGTERM, "swallow"), cwd=tmp_path,
+    )  # fmt: skip
+    end = time.monotonic() + TIMEOUT
+    while not (tmp_path / "swallow.done").exists():  # the first signal, and its loss
+        assert proc.poll() is None and time.monotonic() < end, proc.communicate()
+        time.sleep(0.01)
+    while proc.poll() is None and time.monotonic() < end:
+        proc.send_signal(signal.SIGTERM)
+        time.sleep(0.05)
+    stdout, err = proc.communicate(timeout=TIMEOUT)
+    assert proc.returncode == 130, err
+    assert err == "gyrocompass errors: interrupted by SIGTERM\n" and stdout == ""
 
 
 def test_signals_once_the_results_are_out_never_kill_the_command(tmp_path: Path) -> None:

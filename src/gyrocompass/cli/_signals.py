@@ -11,7 +11,8 @@ Four stages, one handler each:
   signal raises :class:`KeyboardInterrupt` in the main thread, which the command turns
   into "keep what was computed, one line, 130"; the signals after it find the stop under
   way (:data:`STOP`) and are taken as part of it, so that a second signal cannot cut
-  short the saving of the results that the first one started.
+  short the saving of the results that the first one started (unless that stop is
+  still under way :data:`GRACE` s later: then the first was lost, and the next stops).
 * Around work that must not be cut (:func:`signals_deferred`): the signal waits until
   the work is done, with a note.
 * Once the command has returned (:func:`finish`): the process only exits; the signals
@@ -28,6 +29,7 @@ import os
 import signal
 import sys
 import threading
+import time
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from types import FrameType
@@ -38,6 +40,9 @@ STOP_SIGNALS = tuple(
 )
 
 EXIT_INTERRUPTED = 130
+#: Seconds a stop may take before a further signal stops the command again.  The
+#: commands stop within a second; a stop still under way after this was lost.
+GRACE = 2.0
 
 
 class StopState:
@@ -57,10 +62,12 @@ class StopState:
     def __init__(self) -> None:
         self.event = threading.Event()
         self.signum: int | None = None
+        self.since: float | None = None
 
     def reset(self) -> None:
         self.event = threading.Event()
         self.signum = None
+        self.since = None
 
     @property
     def name(self) -> str:
@@ -68,12 +75,20 @@ class StopState:
         return "" if self.signum is None else signal.Signals(self.signum).name
 
     def receive(self, signum: int) -> bool:
-        """Record ``signum``; True if it is the first of a stop (nothing was under way)."""
+        """Record ``signum``; True if it must stop the command: the first of a stop, or
+        one that finds the stop under way for more than :data:`GRACE` s (the first was
+        lost: code that turned it into an error and caught that, and went on)."""
+        now = time.monotonic()
+        if self.since is None:
+            self.since = now
         first = not self.event.is_set()
         if self.signum is None:
             self.signum = signum
         self.event.set()
-        return first
+        if first or now - self.since > GRACE:
+            self.since = now
+            return True
+        return False
 
 
 #: The command line's stop: one per process (reset by each :func:`catching`).
@@ -163,10 +178,11 @@ def signals_deferred(signums: Sequence[int], doing: str) -> Iterator[Deferred]:
     seen = Deferred()
 
     def defer(signum: int, frame: FrameType | None) -> None:
-        first = STOP.receive(signum)
+        fresh = not STOP.event.is_set()
+        STOP.receive(signum)
         if seen.signum is None:
             seen.signum = signum
-            if first:
+            if fresh:
                 print(
                     f"gyrocompass: {signal.Signals(signum).name} received while {doing}: "
                     "finishing that first",

@@ -239,21 +239,35 @@ def _client(scheduler: str | None, workers: int | None, chunks: int) -> Iterator
     # More workers than chunks would only idle.
     n = min(workers or os.cpu_count() or 1, chunks)
     # One thread per worker process: each process holds its own compiled integrators.
-    with (
-        LocalCluster(
+    before = _local_clusters()
+    try:
+        cluster = LocalCluster(
             n_workers=n,
             threads_per_worker=1,
             processes=True,
             dashboard_address=":0",  # any free port: two clusters never clash
             silence_logs=logging.CRITICAL,
-        ) as cluster,
-        Client(cluster) as client,
-    ):
+        )
+    except BaseException:  # Ctrl-C while it starts
+        # Dask's exit hook would close the half-started cluster and fail on its workers
+        # (a traceback after the sweep's own line); its processes end with this one.
+        for half in _local_clusters() - before:
+            half.shutdown_on_close = False
+        raise
+    with cluster, Client(cluster) as client:
         try:
             yield client
         except BaseException:
             _end_local_workers(cluster)
             raise
+
+
+def _local_clusters() -> set[Any]:
+    """The Dask clusters this process has started and not closed (Dask's own registry,
+    which its exit hook closes)."""
+    from distributed.deploy.spec import SpecCluster
+
+    return set(getattr(SpecCluster, "_instances", ()))
 
 
 def _end_local_workers(cluster: Any) -> None:

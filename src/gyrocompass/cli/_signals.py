@@ -171,10 +171,13 @@ class Deferred:
 
 
 @contextmanager
-def signals_deferred(signums: Sequence[int], doing: str) -> Iterator[Deferred]:
+def signals_deferred(
+    signums: Sequence[int], doing: str, *, note: bool = True
+) -> Iterator[Deferred]:
     """Within the block, ``signums`` do not interrupt: the work under way (``doing``) is
     finished first, with a note saying so (none if a stop was already under way, which
-    the command reports itself); the caller then exits as interrupted."""
+    the command reports itself, nor without ``note``: a moment's work after which the
+    caller stops at once); the caller then exits as interrupted."""
     seen = Deferred()
 
     def defer(signum: int, frame: FrameType | None) -> None:
@@ -182,7 +185,7 @@ def signals_deferred(signums: Sequence[int], doing: str) -> Iterator[Deferred]:
         STOP.receive(signum)
         if seen.signum is None:
             seen.signum = signum
-            if fresh:
+            if fresh and note:
                 print(
                     f"gyrocompass: {signal.Signals(signum).name} received while {doing}: "
                     "finishing that first",

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import shutil
 import sys
@@ -85,16 +86,24 @@ def _reproduction_and_claims(staging: Path | None) -> tuple[Any, Any, Any]:
     directory being removed."""
     if staging is None:
         return _analyses(None)
+    from gyrocompass.cli._signals import STOP_SIGNALS, Aborted, signals_deferred
     from gyrocompass.plots.draw import FigureError, FigureProcess
 
     folder = staging
-    try:
-        # Started first: it loads matplotlib while this process loads the analysis.
-        process = FigureProcess()
-    except FigureError as exc:  # no report, but the table and the claims
-        rep, claims, _ = _analyses(None)
-        return rep, claims, exc
-    with process as drawing:
+    failed: FigureError | None = None
+    with contextlib.ExitStack() as owned:
+        # A signal while the process starts waits until it is owned, to be ended.
+        with signals_deferred(STOP_SIGNALS, "starting the figures' process", note=False) as held:
+            try:
+                # Started first: it loads matplotlib while this process loads the analysis.
+                drawing = owned.enter_context(FigureProcess())
+            except FigureError as exc:
+                failed = exc
+        if held.signum is not None:
+            raise Aborted("while the figures' process started")
+        if failed is not None:  # no report, but the table and the claims
+            rep, claims, _ = _analyses(None)
+            return rep, claims, failed
 
         def draw(figure: Any) -> None:
             drawing.draw(figure.plot, *figure.args, path=folder / figure.file_name, **figure.kwargs)

@@ -252,6 +252,8 @@ def _client(scheduler: str | None, workers: int | None, chunks: int) -> Iterator
         # Dask's exit hook would close the half-started cluster and fail on its workers
         # (a traceback after the sweep's own line); its processes end with this one.
         for half in _local_clusters() - before:
+            with contextlib.suppress(Exception):  # its processes go, semaphores included
+                half.close(timeout=5)
             half.shutdown_on_close = False
         raise
     with cluster, Client(cluster) as client:

@@ -31,7 +31,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
             "exit status: 0 every clause passes; 1 a clause fails, a computation failed "
             "or the report could not be written (the results are still printed); 2 bad "
             "input or usage (one line on stderr names the argument); 130 interrupted "
-            "(what was computed before the stop is written)"
+            "(the clauses completed before the stop are printed; --report is not written)"
         ),
     )
     parser.add_argument("scenario", metavar="SCENARIO.toml", help="scenario file")
@@ -151,7 +151,9 @@ def _certify(args: argparse.Namespace, scenario: Any, std: Any, options: Any) ->
     cert = certify(scenario, std.key, options=options, progress=progress)
     for bar in bars:
         bar.close()
-    code = _write_report(cert, Path(args.report)) if args.report else 0
+    interrupted = bool(cert.stopped) and "interrupted" in cert.stopped
+    # A stop does not wait seconds for the figures: no report then.
+    code = _write_report(cert, Path(args.report)) if args.report and not interrupted else 0
     if args.json:
         _common.print_json(cert.to_dict())
     else:
@@ -162,6 +164,11 @@ def _certify(args: argparse.Namespace, scenario: Any, std: Any, options: Any) ->
         for c in cert.clauses:
             print(_line(c))
     if cert.stopped:
-        _common.note(f"gyrocompass certify: {cert.stopped}")
-        return 130 if "interrupted" in cert.stopped else 1
+        report = (
+            f"; the report was not written into {args.report}"
+            if interrupted and args.report
+            else ""
+        )
+        _common.note(f"gyrocompass certify: {cert.stopped}{report}")
+        return 130 if interrupted else 1
     return code or (0 if cert.passed else 1)

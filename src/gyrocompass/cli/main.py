@@ -26,7 +26,8 @@ The handler contract:
   option (:func:`gyrocompass.cli._common.options_named`).  Valid input for which the
   computation finds no result (no equilibrium) raises
   :class:`gyrocompass.ComputationError`: ``gyrocompass <command>: failed: <message>``,
-  exit 1.  A Ctrl-C that reaches :func:`main` exits with 130.
+  exit 1.  A Ctrl-C (or SIGTERM, SIGHUP) that reaches :func:`main`, or any error
+  raised after one, exits with 130 and one line.
 * A usage error (an unknown option, a missing value) is one line too, ending with
   ``see gyrocompass <command> --help`` (:class:`Parser`); a value may start with ``-``
   (``--grid -3x3``, ``--schuler-latitude -45deg``).
@@ -56,6 +57,8 @@ import sys
 import warnings
 from collections.abc import Mapping, Sequence
 from typing import Any, NoReturn, TextIO
+
+from gyrocompass.cli import _signals
 
 #: The command modules, in the order ``--help`` lists them, with the commands each one
 #: registers and their one-line summaries.
@@ -275,21 +278,29 @@ def _run_handler(handler: Any, args: argparse.Namespace) -> int:
         return EXIT_FAILED
 
 
-def _catch_interrupts() -> None:
-    """From here on a Ctrl-C raises :class:`KeyboardInterrupt`, which :func:`main`
-    catches: Python's handler replaces the one the console script installed for its
-    start (:mod:`gyrocompass.cli.console`)."""
-    console = sys.modules.get("gyrocompass.cli.console")
-    if console is not None and signal.getsignal(signal.SIGINT) is console.interrupted_at_start:
-        signal.signal(signal.SIGINT, signal.default_int_handler)
+def _interrupted(command: str | None) -> int:
+    """The one line of a command stopped by a signal (or Ctrl-C) that it did not report
+    itself, and its exit status."""
+    by = f" by {_signals.STOP.name}" if _signals.STOP.signum is not None else ""
+    try:
+        print(f"gyrocompass{f' {command}' if command else ''}: interrupted{by}", file=sys.stderr)
+    except OSError:  # SIGHUP from a terminal that is gone: nowhere to say it
+        pass
+    return EXIT_INTERRUPTED
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line with ``argv`` (default ``sys.argv[1:]``); return the exit code."""
+    """Run the command line with ``argv`` (default ``sys.argv[1:]``); return the exit code.
+
+    SIGINT, SIGTERM and SIGHUP interrupt every command alike while it runs
+    (:func:`gyrocompass.cli._signals.catching`); the previous handlers are put back when
+    it returns.  A failure to write stdout is one line (a closed pipe, none).
+    """
     stream = sys.stdout
     sys.stdout = _Stdout(stream)
     try:
-        code = _main(argv)
+        with _signals.catching():
+            code = _main(argv)
         sys.stdout.flush()  # a failure shows here, not in the interpreter's exit
         return code
     except StdoutError as exc:
@@ -299,9 +310,8 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def _main(argv: Sequence[str] | None) -> int:
-    """:func:`main` with stdout already guarded."""
+    """:func:`main` with stdout guarded and the stop signals caught."""
     try:
-        _catch_interrupts()
         words = sys.argv[1:] if argv is None else list(argv)
         parser = build_parser(words)
         args, extra = parser.parse_known_args(words)
@@ -312,30 +322,39 @@ def _main(argv: Sequence[str] | None) -> int:
         if handler is None:
             names = ", ".join(name for commands in COMMANDS.values() for name in commands)
             parser.error(f"a command is required, one of {names}")
+        # After parsing: --help needs no numerics.
+        from gyrocompass.model import ComputationError, InputError
     except SystemExit as exc:  # --help, --version and usage errors: argparse has printed
         return _exit_code(exc)
-    except KeyboardInterrupt:  # Ctrl-C while the command modules load
-        print("gyrocompass: interrupted", file=sys.stderr)
-        return EXIT_INTERRUPTED
-
-    # After parsing: --help needs no numerics.
-    from gyrocompass.model import ComputationError, InputError
+    except KeyboardInterrupt:  # a stop while the command modules load
+        return _interrupted(None)
+    except Exception:
+        if _signals.STOP.signum is not None:  # as an import failure: C code that imports
+            return _interrupted(None)  # turns an interruption into ImportError
+        raise
 
     with warnings.catch_warnings():
         warnings.simplefilter("default", UserWarning)  # physics warnings: show, once each
         warnings.showwarning = _one_line_warning
         try:
             return _run_handler(handler, args)
-        except InputError as exc:
-            print(f"gyrocompass {args.command}: error: {exc}", file=sys.stderr)
-            return EXIT_USAGE
-        except ComputationError as exc:  # valid input without a result, such as no equilibrium
-            print(f"gyrocompass {args.command}: failed: {exc}", file=sys.stderr)
-            return EXIT_FAILED
         except KeyboardInterrupt:
-            print(f"gyrocompass {args.command}: interrupted", file=sys.stderr)
-            return EXIT_INTERRUPTED
+            return _interrupted(args.command)
+        except Exception as exc:
+            # After a stop signal, whatever the command raises (a library that turned
+            # the interruption into a stopped run and then an error) is that stop.
+            if _signals.STOP.signum is not None:
+                return _interrupted(args.command)
+            if isinstance(exc, InputError):
+                print(f"gyrocompass {args.command}: error: {exc}", file=sys.stderr)
+                return EXIT_USAGE
+            if isinstance(exc, ComputationError):  # valid input without a result
+                print(f"gyrocompass {args.command}: failed: {exc}", file=sys.stderr)
+                return EXIT_FAILED
+            raise
 
 
-if __name__ == "__main__":
-    sys.exit(main())
+if __name__ == "__main__":  # python -m gyrocompass.cli.main runs as the installed script
+    from gyrocompass.cli import console
+
+    sys.exit(console.main())

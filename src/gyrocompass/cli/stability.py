@@ -328,36 +328,41 @@ def _chart(
             progress=lambda done, total: bar(float(done), float(total)),
         )
     files = {"csv": out / CSV_NAME, "npz": out / NPZ_NAME, "json": out / JSON_NAME}
-    try:
-        write_chart_csv(chart, files["csv"])
-        write_chart_npz(chart, files["npz"])
-        write_chart_json(chart, files["json"])
-        if not args.no_plots:
-            from gyrocompass import plots
+    curves: list[Any] = []
+    # A signal now waits until the files are written.  An interrupted chart is not
+    # drawn: the figure takes seconds, and the rerun that completes it draws it.
+    with _common.signals_deferred(_common.STOP_SIGNALS, "writing the chart") as deferred:
+        try:
+            write_chart_csv(chart, files["csv"])
+            write_chart_npz(chart, files["npz"])
+            write_chart_json(chart, files["json"])
+            if not args.no_plots and chart.complete:
+                from gyrocompass import plots
 
-            curves = _predicted(scenario, args.axis, freqs, amps)
-            files["plot"] = plots.plot_stability_chart(
-                chart, out / PLOT_NAME, title=scenario.name, predicted=curves
+                curves = _predicted(scenario, args.axis, freqs, amps)
+                files["plot"] = plots.plot_stability_chart(
+                    chart, out / PLOT_NAME, title=scenario.name, predicted=curves
+                )
+        except OSError as exc:  # the checkpoint, written last by the chart, keeps the points
+            kept = (
+                f"the {chart.computed} points computed are in {checkpoint}, from which a rerun "
+                "writes the chart"
+                if checkpoint.is_file()
+                else "the points computed could not be kept"
             )
-    except OSError as exc:  # the checkpoint, written last by the chart, keeps the points
-        kept = (
-            f"the {chart.computed} points computed are in {checkpoint}, from which a rerun "
-            "writes the chart"
-            if checkpoint.is_file()
-            else "the points computed could not be kept"
-        )
-        _common.note(
-            f"gyrocompass stability: error: {exc.filename or out} could not be written "
-            f"({exc.strerror}); {kept}"
-        )
-        return 1
+            _common.note(
+                f"gyrocompass stability: error: {exc.filename or out} could not be written "
+                f"({exc.strerror}); {kept}"
+            )
+            return 1
     # A figure left by an earlier chart (this one run with --no-plots) is not this one's.
     written = [Path(v).name for v in files.values()]
     removed = _common.remove_stale(out, (CSV_NAME, NPZ_NAME, JSON_NAME, PLOT_NAME), written)
-    if removed:
-        _common.note(f"gyrocompass stability: removed {', '.join(removed)} of an earlier run")
+    earlier = f"removed {', '.join(removed)} of an earlier run"
+    if removed and chart.complete:  # else said in the one line of the interruption
+        _common.note(f"gyrocompass stability: {earlier}")
     summary = chart.summary()
-    if not args.no_plots:
+    if "plot" in files:
         summary["predicted_boundaries"] = [c.label for c in curves]
     summary["files"] = {k: str(v) for k, v in files.items()}
     if args.json:
@@ -388,7 +393,8 @@ def _chart(
         _common.note(
             f"gyrocompass stability: interrupted after {chart.computed} of {n * m} points; "
             f"they are in {checkpoint} and a rerun resumes from them"
+            + (f" ({earlier})" if removed else "")
         )
         return 130
     checkpoint.unlink(missing_ok=True)
-    return 0
+    return 0 if deferred.signum is None else 130

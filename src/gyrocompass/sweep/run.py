@@ -27,6 +27,7 @@ import logging
 import math
 import os
 import re
+import signal
 import time
 import warnings
 from collections.abc import Callable, Generator, Iterator
@@ -426,8 +427,9 @@ def _client(scheduler: str | None, workers: int | None, chunks: int) -> Iterator
     # More workers than chunks would only idle.
     n = min(workers or os.cpu_count() or 1, chunks)
     # One thread per worker process: each process holds its own compiled integrators.
-    with (
-        LocalCluster(
+    before = _local_clusters()
+    try:
+        cluster = LocalCluster(
             n_workers=n,
             threads_per_worker=1,
             processes=True,
@@ -435,10 +437,40 @@ def _client(scheduler: str | None, workers: int | None, chunks: int) -> Iterator
             # Any free port (two clusters never clash), reachable from this machine only.
             dashboard_address="127.0.0.1:0",
             silence_logs=logging.CRITICAL,
-        ) as cluster,
-        Client(cluster) as client,
-    ):
-        yield client
+        )
+    except BaseException:  # Ctrl-C while it starts
+        # Dask's exit hook would close the half-started cluster and fail on its workers
+        # (a traceback after the sweep's own line); its processes end with this one.
+        for half in _local_clusters() - before:
+            with contextlib.suppress(Exception):  # its processes go, semaphores included
+                half.close(timeout=5)
+            half.shutdown_on_close = False
+        raise
+    with cluster, Client(cluster) as client:
+        try:
+            yield client
+        except BaseException:
+            _end_local_workers(cluster)
+            raise
+
+
+def _local_clusters() -> set[Any]:
+    """The Dask clusters this process has started and not closed (Dask's own registry,
+    which its exit hook closes)."""
+    from distributed.deploy.spec import SpecCluster
+
+    return set(getattr(SpecCluster, "_instances", ()))
+
+
+def _end_local_workers(cluster: Any) -> None:
+    """A sweep that stops early (Ctrl-C, a part it cannot write) ends its local cluster's
+    worker processes at once: a graceful close waits seconds for the chunks under way,
+    whose results the stop gives up anyway.  The cluster then closes as usual."""
+    for nanny in list(cluster.workers.values()):
+        pid = getattr(nanny, "pid", None)
+        if pid:
+            with contextlib.suppress(OSError):  # ended meanwhile
+                os.kill(pid, signal.SIGKILL)
 
 
 def _described(found: Identity | BaseException) -> str:

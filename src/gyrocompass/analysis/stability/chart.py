@@ -20,6 +20,7 @@ import hashlib
 import json
 import math
 import multiprocessing
+import os
 import time
 import warnings
 import zipfile
@@ -33,6 +34,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from gyrocompass._files import AtomicFile
+from gyrocompass._processes import end_workers, worker_setup
 from gyrocompass.analysis.stability.floquet import FloquetError, FloquetResult, VariationalFlow
 from gyrocompass.analysis.stability.periodic import (
     EXCITATION_AXES,
@@ -321,6 +323,15 @@ def _worker_init(
     _WORKER["system"] = template
     _WORKER["flow"] = template.flow(tolerance)
     _WORKER["slow"] = slow
+
+
+def _pool_worker_init(
+    parent: int, template: PeriodicSystem, tolerance: float, slow: tuple[float, float] | None
+) -> None:
+    """A worker process of the chart: stops with the chart's process (it leaves the
+    signals to it), then is set up as :func:`_worker_init`."""
+    worker_setup(parent)
+    _worker_init(template, tolerance, slow)
 
 
 def _evaluate(system: PeriodicSystem, flow: VariationalFlow, nu: float, amp: float) -> tuple:
@@ -622,7 +633,7 @@ def stability_chart(
             last_save = time.perf_counter()
             save_interval = max(CHECKPOINT_EVERY, CHECKPOINT_SHARE * (last_save - took))
 
-    complete = True
+    complete, ended = True, False
     boundaries: tuple[Boundary, ...] = ()
     pool: ProcessPoolExecutor | None = None
     try:
@@ -639,8 +650,8 @@ def stability_chart(
             pool = ProcessPoolExecutor(
                 max_workers=workers,
                 mp_context=multiprocessing.get_context(method),
-                initializer=_worker_init,
-                initargs=(template, tolerance, slow_modes),
+                initializer=_pool_worker_init,
+                initargs=(os.getpid(), template, tolerance, slow_modes),
             )
             tasks = _tasks(arrays["verdicts"], freqs, amps, CHUNK)
             futures: set[Future[Any]] = set()
@@ -657,11 +668,15 @@ def stability_chart(
                     store(fut.result())
         if refine is not None:
             boundaries = _refine(arrays["verdicts"], freqs, amps, refine, pool)
+        ended = True
     except (KeyboardInterrupt, _UnsavedError):
         complete = False
     finally:
         if pool is not None:
-            pool.shutdown(wait=complete, cancel_futures=True)
+            if ended:
+                pool.shutdown(wait=True)
+            else:  # stop now: the points under way are lost, those sent back are kept
+                end_workers(pool)
         if path is not None:
             with contextlib.suppress(_UnsavedError):  # the failure is reported below
                 save()

@@ -125,7 +125,7 @@ def test_a_signal_while_the_paper_s_figures_are_drawn(tmp_path: Path, signum: in
         cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
     )
     end = time.monotonic() + 120.0
-    while not any(out.glob(".report-*/*.png")) and time.monotonic() < end:  # drawing
+    while not any(out.glob(".report.*.tmp/*.png")) and time.monotonic() < end:  # drawing
         assert proc.poll() is None, proc.communicate()
         time.sleep(0.02)
     drawer = [c for c in _session(proc.pid) if "gyrocompass.plots.draw" in c]

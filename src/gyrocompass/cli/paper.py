@@ -7,7 +7,6 @@ import contextlib
 import os
 import shutil
 import sys
-import tempfile
 from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -209,7 +208,8 @@ def run(args: argparse.Namespace) -> int:
     try:
         with _common.signals_interrupt(_common.STOP_SIGNALS, abort=True):
             if lock is not None:
-                staging = Path(tempfile.mkdtemp(prefix=".report-", dir=args.report))
+                # Named after its process: a killed run's is removed by the next one.
+                staging = _common.staging_directory(Path(args.report) / "report")
             rep, claims, drawn = _reproduction_and_claims(staging)
             if staging is not None:
                 code = _write(rep, claims, drawn, staging, Path(args.report))

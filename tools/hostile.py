@@ -1983,29 +1983,8 @@ def _errors_cases() -> list[Case]:
             "bad",
             names=("--height", "--acceleration"),
         ),
-        _case(
-            "errors liquid ballistic --rolling",
-            ["errors", "s.toml", "--rolling"],
-            "ok",
-            files={
-                "s.toml": Scenario(
-                    SMALL, {"damping.ballistic": "1e-4 N*m/rad", "damping.ballistic_lag": "10 s"}
-                )
-            },
-        ),
-        _case(
-            "errors top-heavy rotor",
-            ["errors", "s.toml"],
-            "extreme",
-            files={"s.toml": Scenario(SMALL, {"pendulum.offset": "-3e-5 m"})},
-        ),
-        _case(
-            "errors no Earth rate",
-            ["errors", "s.toml"],
-            "extreme",
-            files={"s.toml": Scenario(SMALL, {"earth.rate": "0 rad/s"})},
-        ),
     ]
+    cases += _instrument_cases("errors", ["errors", "s.toml"], ["--rolling"], (0,))
     for option, values in {
         "--latitudes": ["abc", "90", "nan", "", "-95"],
         "--speeds": ["nan", "abc", ""],
@@ -2041,6 +2020,35 @@ def _errors_cases() -> list[Case]:
             )
         )
     return cases
+
+
+def _instrument_cases(
+    label: str, argv: list[str], liquid_options: list[str], codes: tuple[int, ...]
+) -> list[Case]:
+    """The small instrument with a liquid ballistic (a fifth state), top-heavy, and on a
+    base with no Earth rate, for a command that takes an instrument as it is."""
+    liquid = {"damping.ballistic": "1e-4 N*m/rad", "damping.ballistic_lag": "10 s"}
+    return [
+        _case(
+            f"{label} liquid ballistic{' ' if liquid_options else ''}{' '.join(liquid_options)}",
+            [*argv, *liquid_options],
+            "ok",
+            codes=codes,
+            files={"s.toml": Scenario(SMALL, liquid)},
+        ),
+        _case(
+            f"{label} top-heavy rotor",
+            argv,
+            "extreme",
+            files={"s.toml": Scenario(SMALL, {"pendulum.offset": "-3e-5 m"})},
+        ),
+        _case(
+            f"{label} no Earth rate",
+            argv,
+            "extreme",
+            files={"s.toml": Scenario(SMALL, {"earth.rate": "0 rad/s"})},
+        ),
+    ]
 
 
 def _certify_cases() -> list[Case]:
@@ -2079,29 +2087,6 @@ def _certify_cases() -> list[Case]:
         _case("certify --json > /dev/full", [*certify, "--json"], "fail", stdout="devfull"),
         _case("certify | head -c5", certify, "quiet", stdout="pipe5"),
         _case(
-            "certify liquid ballistic",
-            ["certify", "s.toml"],
-            "ok",
-            codes=clauses,
-            files={
-                "s.toml": Scenario(
-                    SMALL, {"damping.ballistic": "1e-4 N*m/rad", "damping.ballistic_lag": "10 s"}
-                )
-            },
-        ),
-        _case(
-            "certify top-heavy rotor",
-            ["certify", "s.toml"],
-            "extreme",
-            files={"s.toml": Scenario(SMALL, {"pendulum.offset": "-3e-5 m"})},
-        ),
-        _case(
-            "certify no Earth rate",
-            ["certify", "s.toml"],
-            "extreme",
-            files={"s.toml": Scenario(SMALL, {"earth.rate": "0 rad/s"})},
-        ),
-        _case(
             "certify two reports into one dir",
             [*certify, "--report", "r"],
             "concurrent",
@@ -2125,6 +2110,7 @@ def _certify_cases() -> list[Case]:
                 timeout=60,
             )
         )
+    cases += _instrument_cases("certify", ["certify", "s.toml"], [], clauses)
     return cases
 
 

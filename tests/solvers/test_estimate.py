@@ -97,8 +97,8 @@ def test_the_deciding_figures_do_not_depend_on_the_machine_speed(
     """The same calibration on a machine 20 times faster or slower (its clock scaled):
     the steps and the reference time that limits compare are the same, computed from
     the same integrator steps (the calibration stops on a count of steps, not of
-    seconds); only the time measured here scales.  Before, a busy machine's slow steps
-    let a 1e30 m/s^2 heave through the 24 h limit."""
+    seconds).  Before, a busy machine's slow steps let a 1e30 m/s^2 heave through the
+    24 h limit."""
     heave = replace(
         paper_scenario, base=replace(paper_scenario.base, harmonics=(Harmonic("heave", 1.0, 1.0),))
     )
@@ -111,9 +111,8 @@ def test_the_deciding_figures_do_not_depend_on_the_machine_speed(
     # Identical steps give identical arithmetic; 1e-12 leaves room for nothing else.
     assert scaled.steps == pytest.approx(normal.steps, rel=1e-12)
     assert scaled.reference_seconds == pytest.approx(normal.reference_seconds, rel=1e-12)
-    # The measured time scales with the clock; 3x allows for the machine's own noise.
-    ratio = scaled.integration_seconds / normal.integration_seconds
-    assert slowdown / 3 < ratio < slowdown * 3
+    # The time measured here is only shown: how it scales is the machine's business (on a
+    # loaded machine one calibration can take 16 times another), so it is not asserted.
 
 
 def test_the_steps_never_fall_below_the_fastest_motions_periods(paper_scenario: Scenario) -> None:

@@ -585,8 +585,13 @@ def _liquid(y: Sequence[Any], n: int) -> Any:
     return y[n] if len(y) > n else None
 
 
-STEADY_STATE = STEADY_STATE = STATE[:4]
+STEADY_STATE = STATE[:4]
 STEADY_PARAMETERS = ("Je", "H", "ml", "g", "w0x", "w0y", "w0z", "a0x", "a0y", "a0z")
+_S = {name: i for i, name in enumerate(STEADY_PARAMETERS)}
+# The instrument's four (Je, H, ml, g), the base rates and the base acceleration.
+_S_GYRO = slice(_S["Je"], _S["g"] + 1)
+_S_RATES = slice(_S["w0x"], _S["w0z"] + 1)
+_S_ACCEL = slice(_S["a0x"], _S["a0z"] + 1)
 
 
 def is_steady(scenario: Scenario) -> bool:
@@ -627,7 +632,7 @@ def rhs_steady(
     """Right-hand side for a steadily moving base: constant
     :math:`\\boldsymbol\\omega_0` and :math:`\\mathbf a` as parameters, 4 states."""
     al, be, ald, bed = y[:4]
-    args = (al, be, ald, bed, *p[4:7], 0.0, 0.0, 0.0, *p[7:10], *p[:4])
+    args = (al, be, ald, bed, *p[_S_RATES], 0.0, 0.0, 0.0, *p[_S_ACCEL], *p[_S_GYRO])
     rates = gyro_rates(m, instrument, args, p[len(STEADY_PARAMETERS) :], _liquid(y, 4))
     return [ald, bed, *rates]
 
@@ -663,16 +668,17 @@ def rhs_periodic(
     (4 states, periodic in time when every excitation shares one period)."""
     al, be, ald, bed = y[:4]
     n0 = len(PERIODIC_PARAMETERS)
-    sin_k, cos_k = p[n0 - 2], p[n0 - 1]
-    w: Sequence[Any] = p[4:7]
+    sin_k, cos_k = p[n0 - 2], p[n0 - 1]  # the last two of PERIODIC_PARAMETERS
+    w: Sequence[Any] = p[_S_RATES]
     dw: Sequence[Any] = (0.0, 0.0, 0.0)
-    a: Sequence[Any] = _add_harmonics(m, t, sin_k, cos_k, list(p[7:10]), p[n0:], layout)
+    a: Sequence[Any] = _add_harmonics(m, t, sin_k, cos_k, list(p[_S_ACCEL]), p[n0:], layout)
     n = n0 + layout.n_parameters
     if layout.deck:
         k = n0 + layout.n_harmonic_parameters
         lever = p[n - 3 : n] if layout.lever else None
-        w, dw, a = deck_motion(m, t, sin_k, cos_k, None, w, None, a, p[3], p[k:], lever, layout)
-    args = (al, be, ald, bed, *w, *dw, *a, *p[:4])
+        g = p[_S["g"]]
+        w, dw, a = deck_motion(m, t, sin_k, cos_k, None, w, None, a, g, p[k:], lever, layout)
+    args = (al, be, ald, bed, *w, *dw, *a, *p[_S_GYRO])
     return [ald, bed, *gyro_rates(m, instrument, args, p[n:], _liquid(y, 4))]
 
 

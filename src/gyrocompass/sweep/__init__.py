@@ -12,9 +12,7 @@ Running a sweep (Dask, pyarrow, tqdm) and reading its results (pandas) are impor
 first use, so that a worker process that only computes points loads neither.
 """
 
-from importlib import import_module
-from typing import Any
-
+from gyrocompass._lazy import lazy_exports
 from gyrocompass.sweep.evaluate import evaluate_chunk, evaluate_point
 from gyrocompass.sweep.outputs import (
     OUTPUTS,
@@ -53,11 +51,7 @@ _LAZY = {
     "read_sweep": "gyrocompass.sweep.results",
 }
 
-
-def __getattr__(name: str) -> Any:
-    if name in _LAZY:
-        return getattr(import_module(_LAZY[name]), name)
-    raise AttributeError(f"module 'gyrocompass.sweep' has no attribute {name!r}")
+__getattr__, __dir__ = lazy_exports(__name__, _LAZY)
 
 
 __all__ = [

@@ -19,7 +19,16 @@ import pytest
 
 from gyrocompass import InputError, Scenario, solvers
 from gyrocompass.solvers import batch as batch_module
-from gyrocompass.sweep import MANIFEST, Column, Output, Selection, parse_sweep, read_sweep, sweep
+from gyrocompass.sweep import (
+    MANIFEST,
+    Column,
+    Output,
+    Selection,
+    evaluate_chunk,
+    parse_sweep,
+    read_sweep,
+    sweep,
+)
 from gyrocompass.sweep.outputs import Value
 from gyrocompass.sweep.run import lanes_for
 from sweep_files import GRID, SIMULATE
@@ -162,3 +171,35 @@ def test_a_batch_that_raises_or_warns_is_computed_point_by_point(
         assert frame["error"].isna().all()
         assert list(frame["warnings"]) == [f"point grid[{i}]" for i in range(12)]
     assert calls == [2] * 12  # 6 chunks of 2, each tried as a batch first
+
+
+def test_a_bug_in_the_batch_path_is_raised_and_a_failure_is_the_rows_error(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    monkeypatch.setattr(solvers, "recommended_lanes", lambda: 4)
+    spec = parse_sweep(SIMULATE)
+
+    def bug(group: list[Scenario], lanes: int, keep: int | None) -> Any:
+        raise TypeError("a bug in the batch integrator")
+
+    # A TypeError is a bug, not a point that cannot be batched: it must not be hidden by
+    # a silent fall-back to the one-by-one path.
+    monkeypatch.setattr(batch_module, "_integrate", bug)
+    with pytest.raises(TypeError, match="a bug in the batch integrator"):
+        evaluate_chunk(spec, 0, lanes=4)
+
+    def failing(scenarios: Sequence[Scenario], lanes: int) -> list[dict[str, Value]]:
+        raise RuntimeError("the batch broke")
+
+    def compute(sc: Scenario) -> dict[str, Value]:
+        if sc.base.course > 4.0:  # 4.5 rad
+            raise RuntimeError("this point failed")
+        return {"x": sc.base.latitude}
+
+    # A batch that fails is computed point by point, and a point that fails there is
+    # its row's error, the other rows untouched.
+    probe = Output("probe", "test", (Column("x", "rad", "latitude"),), compute, failing)
+    grid = replace(parse_sweep(GRID), outputs=Selection(((probe, ("x",)),)))
+    rows = evaluate_chunk(grid, 1, lanes=4)  # points 2 and 3: courses 180 deg and 4.5 rad
+    assert rows["probe.x"] == [rows["base.latitude"][0], None]
+    assert rows["error"] == [None, "probe: RuntimeError: this point failed"]

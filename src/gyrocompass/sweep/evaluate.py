@@ -68,9 +68,11 @@ def _read(sweep: Sweep, index: int) -> _Point:
 def _batched(out: Output, points: Sequence[_Point], lanes: int) -> dict[int, Outcome] | None:
     """``out.batch`` over the points' scenarios: point number → values or exception.
 
-    None (compute point by point instead) if the batch raised, returned the wrong
-    number of results, or warned: a warning could not be told apart by point, and the
-    scalar path gives every row exactly its own."""
+    None (compute point by point instead) if the batch failed (an
+    :class:`~gyrocompass.model.InputError` or a :class:`RuntimeError`, the ways a
+    computation refuses or fails), returned the wrong number of results, or warned: a
+    warning could not be told apart by point, and the scalar path gives every row exactly
+    its own.  Any other exception is a bug and propagates."""
     assert out.batch is not None
     batch = out.batch
     valid = [(k, p.scenario) for k, p in enumerate(points) if p.scenario is not None]
@@ -78,7 +80,7 @@ def _batched(out: Output, points: Sequence[_Point], lanes: int) -> dict[int, Out
     def run() -> Sequence[Outcome] | None:
         try:
             return batch([sc for _, sc in valid], lanes)
-        except Exception:
+        except (InputError, RuntimeError):
             return None
 
     values, notes = _recording(run)

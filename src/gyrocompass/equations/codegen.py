@@ -16,6 +16,7 @@ regenerates it in memory and compares it with the committed file.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 import sympy as sp
@@ -438,35 +439,62 @@ def _function(
     return _structured_function(name, args, replacements, reduced, doc, trig)
 
 
-def generate_source() -> str:
-    """The full text of ``_generated.py``."""
+@dataclass(frozen=True)
+class _Form:
+    """A structured form: named intermediate assignments, then the outputs."""
+
+    assignments: list[tuple[sp.Symbol, sp.Expr]]
+    outputs: list[sp.Expr]
+
+
+@dataclass(frozen=True)
+class _Derived:
+    """The derivation's equations and the structured forms the generated module
+    writes, each form checked identical to the equations it rewrites."""
+
+    eom: d.EquationsOfMotion
+    kin: d.BaseKinematicsExpressions
+    inst: d.EquationsOfMotion
+    resal: _Form
+    damped: _Form
+    ballistic: _Form
+    voyage: _Form
+
+
+def _derive_checked() -> _Derived:
+    """Derive the equations and their structured forms, and check each form."""
     eom = d.derive()
     kin = d.derive_base_kinematics()
-    assignments, outputs = _resal_form()
-    _check_identity(assignments, outputs, list(eom.accelerations()))
-    kin_assignments, kin_outputs = _voyage_kinematics_form()
-    _check_kinematics(kin_assignments, kin_outputs)
+    resal = _Form(*_resal_form())
+    _check_identity(resal.assignments, resal.outputs, list(eom.accelerations()))
+    voyage = _Form(*_voyage_kinematics_form())
+    _check_kinematics(voyage.assignments, voyage.outputs)
     inst = d.derive_instrument()
-    damped_assignments, damped_outputs = _resal_form(damped=True)
+    damped = _Form(*_resal_form(damped=True))
     no_parts = dict.fromkeys(PARTS, 0)
     _check_identity(
-        damped_assignments,
-        damped_outputs,
+        damped.assignments,
+        damped.outputs,
         [e.subs(no_parts) for e in inst.accelerations()],
     )
-    full = [e.subs(d.friction_rate, 1 / friction_gain) for e in inst.accelerations()]
-    ballistic_assignments, ballistic_outputs = _ballistic_form()
+    ballistic = _Form(*_ballistic_form())
     _check_identity(
-        ballistic_assignments, ballistic_outputs, [*d.ballistic_forces(), d.liquid_rate()]
+        ballistic.assignments, ballistic.outputs, [*d.ballistic_forces(), d.liquid_rate()]
     )
+    return _Derived(eom, kin, inst, resal, damped, ballistic, voyage)
+
+
+def _instrument_blocks(eq: _Derived) -> list[str]:
+    """The instrument's functions: accelerations, forces, mass matrix, residuals and
+    the Jacobi integral."""
     state_doc = "state (alpha, beta, alpha_dot, beta_dot)"
     base_doc = "base rates w0, their derivatives dw0, base acceleration a0 (geographic E, N, Up)"
-    blocks = [
+    return [
         _structured_function(
             "accelerations",
             STATE + BASE + PARAMS,
-            assignments,
-            outputs,
+            eq.resal.assignments,
+            eq.resal.outputs,
             f"(alpha_ddot, beta_ddot) = M^-1 F; arguments: {state_doc}, {base_doc}, "
             "then Je, H, ml, g.  Written as Euler's equations of the Resal trihedron "
             "(omega_x, omega_y, omega_z: its angular velocity in its own axes).",
@@ -474,8 +502,8 @@ def generate_source() -> str:
         _structured_function(
             "damped_accelerations",
             STATE + BASE + PARAMS + DAMPING,
-            damped_assignments,
-            damped_outputs,
+            eq.damped.assignments,
+            eq.damped.outputs,
             "accelerations() with the damping and friction torques of "
             "derivation.damping_forces; after Je, H, ml, g: c_tilt, c_outer, c_inner, "
             "f_outer, f_inner, k_f = 1/q_f.",
@@ -483,7 +511,7 @@ def generate_source() -> str:
         _function(
             "instrument_accelerations",
             STATE + BASE + PARAMS + DAMPING + PARTS,
-            full,
+            [e.subs(d.friction_rate, 1 / friction_gain) for e in eq.inst.accelerations()],
             "(alpha_ddot, beta_ddot) of derivation.derive_instrument: damped_accelerations' "
             "arguments, then the inertias J_x, J_y, J_z of the inner frame (gimbal and "
             "pendulum) and J_o of the outer gimbal about the vertical.",
@@ -491,8 +519,8 @@ def generate_source() -> str:
         _structured_function(
             "ballistic",
             (*STATE[:2], *BASE[6:], d.g, d.liquid, *BALLISTIC),
-            ballistic_assignments,
-            ballistic_outputs,
+            eq.ballistic.assignments,
+            eq.ballistic.outputs,
             "(Q_alpha, Q_beta, x_dot) of the liquid ballistic (derivation.ballistic_forces, "
             "derivation.liquid_rate) from alpha, beta, the base acceleration a0, g, the "
             "imbalance x_b and ml_b = k_b/g, ml_be = epsilon*k_b/g, lag_gain = 1/(g*tau).",
@@ -500,52 +528,58 @@ def generate_source() -> str:
         _function(
             "mass_diagonal",
             (d.beta, d.Je, *PARTS),
-            _mass_diagonal(inst),
+            _mass_diagonal(eq.inst),
             "(M_alpha_alpha, M_beta_beta) of derivation.derive_instrument (the mass matrix "
             "is diagonal): a generalised force Q_i adds Q_i/M_ii to q_i's acceleration.",
         ),
         _function(
             "residuals",
             (*STATE, d.alpha_ddot, d.beta_ddot, *BASE, *PARAMS),
-            list(eom.residuals),
+            list(eq.eom.residuals),
             "M q_ddot - F for the alpha and beta equations (zero on a solution).",
         ),
         _function(
             "jacobi_integral",
             STATE + BASE[:3] + BASE[6:] + PARAMS,
-            [eom.jacobi_integral()],
+            [eq.eom.jacobi_integral()],
             "Jacobi integral h (conserved for constant w0 and a0); arguments: state, w0, a0, "
             "Je, H, ml, g.",
         ),
+    ]
+
+
+def _kinematics_blocks(eq: _Derived) -> list[str]:
+    """The base's functions: its rates, their derivatives and its accelerations."""
+    return [
         _function(
             "base_rates",
             KIN_STATE + EARTH,
-            list(kin.rates),
+            list(eq.kin.rates),
             "w0 of eq. (1) from latitude phi, speed v, course K, Earth rate Omega, radius R.",
         ),
         _function(
             "base_rate_derivatives",
             KIN_STATE + KIN_RATES + EARTH,
-            list(kin.rate_derivatives),
+            list(eq.kin.rate_derivatives),
             "d(w0)/dt from phi, v, K and their rates phi_dot, v_dot, K_dot.",
         ),
         _function(
             "track_acceleration",
             KIN_STATE + KIN_RATES,
-            list(kin.track_acceleration),
+            list(eq.kin.track_acceleration),
             "(dv/dt) in geographic axes from a speed change v_dot and a turn K_dot.",
         ),
         _function(
             "coriolis_acceleration",
             KIN_STATE + EARTH,
-            list(kin.coriolis_acceleration),
+            list(eq.kin.coriolis_acceleration),
             "(w0 + Omega) x v: Coriolis and transport acceleration of the moving base.",
         ),
         _structured_function(
             "voyage_kinematics",
             VOYAGE_ARGS,
-            kin_assignments,
-            kin_outputs,
+            eq.voyage.assignments,
+            eq.voyage.outputs,
             "(w0, dw0, a0 without its constant and harmonic parts, phi_dot) of the voyage "
             "system from phi, r = v/R, K, Omega, v_dot, K_dot, the follow-latitude flag and "
             "the parameter products follow*Omega, v_dot/R, R*K_dot, coriolis*R, "
@@ -553,14 +587,22 @@ def generate_source() -> str:
             _KIN_TRIG,
         ),
     ]
-    head = (
-        '"""Equations of motion generated from :mod:`gyrocompass.equations.derivation`.\n\n'
-        "Do not edit: run ``python -m gyrocompass.equations.codegen``.  Each function takes\n"
-        "a math namespace ``m`` (numpy, math, or heyoka) first.\n"
-        '"""\n\n'
-        "# ruff: noqa\n# fmt: off\n"
-    )
-    return head + "\n\n" + "\n\n\n".join(blocks) + "\n"
+
+
+_HEAD = (
+    '"""Equations of motion generated from :mod:`gyrocompass.equations.derivation`.\n\n'
+    "Do not edit: run ``python -m gyrocompass.equations.codegen``.  Each function takes\n"
+    "a math namespace ``m`` (numpy, math, or heyoka) first.\n"
+    '"""\n\n'
+    "# ruff: noqa\n# fmt: off\n"
+)
+
+
+def generate_source() -> str:
+    """The full text of ``_generated.py``."""
+    eq = _derive_checked()
+    blocks = [*_instrument_blocks(eq), *_kinematics_blocks(eq)]
+    return _HEAD + "\n\n" + "\n\n\n".join(blocks) + "\n"
 
 
 def write(path: Path = GENERATED) -> None:

@@ -49,10 +49,6 @@ def register(subparsers: Any) -> None:
     parser.set_defaults(handler=run)
 
 
-def _pairs(roots: Any) -> list[list[float]]:
-    return [[z.real, z.imag] for z in roots]
-
-
 def _different(x: float, y: float) -> bool:
     # Rounding of the evaluation is ~1e-15; the printed J_e terms differ at ~1e-9.
     return abs(x - y) > 1e-12 * max(abs(x), abs(y), 1e-300)
@@ -64,7 +60,6 @@ def report(
     """The command's results as plain numbers (SI units, radians)."""
     from gyrocompass.analysis import approximation as ap
     from gyrocompass.analysis import averaging as av
-    from gyrocompass.analysis import drift as dr
     from gyrocompass.analysis import paper_formulas as pf
 
     fa = ap.first_approximation(scenario)
@@ -75,6 +70,18 @@ def report(
     printed = pf.printed_coefficients(scenario)
     pchar = pf.printed_characteristics(scenario)
     pdrift = pf.printed_drift(scenario)
+    out = _coefficients(scenario, fa, printed, corrected=corrected)
+    out.update(_first_and_second(fa, fc, sa, cf))
+    out.update(_printed_characteristics(fa, pchar))
+    out.update(_averaged_drift(avg, pdrift))
+    if exact:
+        out.update(_exact_drift(scenario, duration=duration, tolerance=tolerance))
+    return out
+
+
+def _coefficients(scenario: Any, fa: Any, printed: Any, *, corrected: bool) -> dict[str, Any]:
+    """The expansion, its shorthand and the coefficients A1..B3 (with the printed ones
+    where they differ)."""
     sh = fa.shorthand
     out: dict[str, Any] = {
         "scenario": scenario.name,
@@ -87,35 +94,45 @@ def report(
     for name, value in printed.as_dict().items():
         if _different(getattr(fa.coefficients, name), value):
             out[f"{name}_paper"] = value
-    out.update(
-        {
-            "constant_torque_N_m": list(fa.constant_torque),
-            "precession_rad_s": list(fa.precession_rates),
-            "characteristic_first": list(fa.characteristic.coefficients),
-            "roots_first": fa.characteristic.as_pairs(),
-            "characteristic_spun_up": list(fa.spun_up.coefficients),
-            "roots_spun_up": fa.spun_up.as_pairs(),
-            "roots_first_corrected": fc.operator_characteristic.as_pairs(),
-            "nutation_rad_s": fa.characteristic.nutation_frequency,
-            "nutation_hz": fa.characteristic.nutation_frequency_hz,
-            "roots_second": sa.characteristic.as_pairs(),
-            "combination_exponents": [
-                {"label": f.label, "re": f.exponent.real, "im": f.exponent.imag}
-                for f in sa.combination_frequencies
-            ],
-            "closed_form_21": {
-                "omega_rad_s": cf.omega,
-                "C_alpha0": cf.C_alpha0,
-                "C_beta0": cf.C_beta0,
-                "C_alpha1": cf.C_alpha1,
-                "A_alpha1": cf.A_alpha1,
-                "A_beta1": cf.A_beta1,
-                "delta_alpha1": cf.delta_alpha1,
-                "delta_beta1": cf.delta_beta1,
-            },
-            "centre_offset_rad": list(fa.centre_offset),
-        }
-    )
+    return out
+
+
+def _first_and_second(fa: Any, fc: Any, sa: Any, cf: Any) -> dict[str, Any]:
+    """The first and second approximations: characteristic equations, roots, the
+    combination frequencies and the closed form of eq. (21)."""
+    return {
+        "constant_torque_N_m": list(fa.constant_torque),
+        "precession_rad_s": list(fa.precession_rates),
+        "characteristic_first": list(fa.characteristic.coefficients),
+        "roots_first": fa.characteristic.as_pairs(),
+        "characteristic_spun_up": list(fa.spun_up.coefficients),
+        "roots_spun_up": fa.spun_up.as_pairs(),
+        "roots_first_corrected": fc.operator_characteristic.as_pairs(),
+        "nutation_rad_s": fa.characteristic.nutation_frequency,
+        "nutation_hz": fa.characteristic.nutation_frequency_hz,
+        "roots_second": sa.characteristic.as_pairs(),
+        "combination_exponents": [
+            {"label": f.label, "re": f.exponent.real, "im": f.exponent.imag}
+            for f in sa.combination_frequencies
+        ],
+        "closed_form_21": {
+            "omega_rad_s": cf.omega,
+            "C_alpha0": cf.C_alpha0,
+            "C_beta0": cf.C_beta0,
+            "C_alpha1": cf.C_alpha1,
+            "A_alpha1": cf.A_alpha1,
+            "A_beta1": cf.A_beta1,
+            "delta_alpha1": cf.delta_alpha1,
+            "delta_beta1": cf.delta_beta1,
+        },
+        "centre_offset_rad": list(fa.centre_offset),
+    }
+
+
+def _printed_characteristics(fa: Any, pchar: Any) -> dict[str, Any]:
+    """The paper's printed characteristic equations and roots (the first one only where
+    it differs from the computed one) and its discriminant (17)."""
+    out: dict[str, Any] = {}
     if pchar.first.coefficients != fa.characteristic.coefficients:
         out["characteristic_first_paper"] = list(pchar.first.coefficients)
         out["roots_first_paper"] = pchar.first.as_pairs()
@@ -124,6 +141,12 @@ def report(
     out["roots_second_paper"] = pchar.second.as_pairs()
     out["discriminant_17_paper"] = pchar.discriminant_printed
     out["discriminant_17_of_printed_cubic"] = pchar.discriminant
+    return out
+
+
+def _averaged_drift(avg: Any, pdrift: Any) -> dict[str, Any]:
+    """The averaged drift of each angle by every rule, beside the paper's."""
+    out: dict[str, Any] = {}
     for q in ("alpha", "beta"):
         out[f"drift_{q}_predicted_rad_s"] = getattr(avg, f"{q}_rate")
         out[f"drift_{q}_balance_rad_s"] = getattr(avg, f"{q}_rate_balance")
@@ -134,26 +157,34 @@ def report(
         out[f"drift_{q}_nutation_predicted_rad_s"] = getattr(avg, f"nutation_{q}_rate")
         out[f"drift_{q}_total_predicted_rad_s"] = getattr(avg, f"total_{q}_rate")
     out["centre_shift_second_order_rad"] = list(avg.centre_shift)
-    if exact:
-        ex = dr.exact_drift(scenario, duration=duration, tolerance=tolerance)
-        second = dr.approximate_drift(
-            scenario, duration=ex.duration, output_step=ex.output_step, corrected=True
-        )
-        out["exact_duration_s"] = ex.duration
-        out["exact_output_step_s"] = ex.output_step
-        out["exact_tolerance"] = ex.tolerance
-        for q in ("alpha", "beta"):
-            for part, key in (
-                ("", "exact"),
-                ("_zero", "zero_rate"),
-                ("_nutation", "nutation"),
-                ("_even", "even"),
-                ("_odd", "odd"),
-            ):
-                fit = getattr(ex, q + part)
-                out[f"drift_{q}_{key}_rad_s"] = fit.slope
-                out[f"drift_{q}_{key}_uncertainty_rad_s"] = fit.uncertainty
-                out[f"drift_{q}_{key}_second_approximation_rad_s"] = getattr(second, q + part).slope
+    return out
+
+
+def _exact_drift(scenario: Any, *, duration: float | None, tolerance: float) -> dict[str, Any]:
+    """The drift measured on exact runs, each part beside the second approximation's."""
+    from gyrocompass.analysis import drift as dr
+
+    ex = dr.exact_drift(scenario, duration=duration, tolerance=tolerance)
+    second = dr.approximate_drift(
+        scenario, duration=ex.duration, output_step=ex.output_step, corrected=True
+    )
+    out: dict[str, Any] = {
+        "exact_duration_s": ex.duration,
+        "exact_output_step_s": ex.output_step,
+        "exact_tolerance": ex.tolerance,
+    }
+    for q in ("alpha", "beta"):
+        for part, key in (
+            ("", "exact"),
+            ("_zero", "zero_rate"),
+            ("_nutation", "nutation"),
+            ("_even", "even"),
+            ("_odd", "odd"),
+        ):
+            fit = getattr(ex, q + part)
+            out[f"drift_{q}_{key}_rad_s"] = fit.slope
+            out[f"drift_{q}_{key}_uncertainty_rad_s"] = fit.uncertainty
+            out[f"drift_{q}_{key}_second_approximation_rad_s"] = getattr(second, q + part).slope
     return out
 
 

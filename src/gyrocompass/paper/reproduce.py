@@ -310,19 +310,18 @@ def _coefficient_rows(sc: Scenario) -> list[Row]:
 
 
 def _characteristic_rows(sc: Scenario) -> list[Row]:
-    fa = ap.first_approximation(sc)
-    c16 = fa.characteristic
-    second = av.second_approximation(sc)
-    c24 = second.characteristic
+    """The characteristic equations (16) and (24): coefficients and roots."""
+    c16 = ap.first_approximation(sc).characteristic
+    c24 = av.second_approximation(sc).characteristic
     printed = pf.printed_characteristics(sc)
+    return [*_rows_16(sc, c16, printed), *_rows_24(c24)]
+
+
+def _rows_16(sc: Scenario, c16: ap.Characteristic, printed: pf.PrintedCharacteristics) -> list[Row]:
+    """The first approximation's quartic (16) against the printed one."""
     c4, _, c2, _, c0 = c16.coefficients
     slow = min(abs(z.imag) for z in c16.roots if abs(z) < 0.5 * c16.nutation_frequency)
     je, H = sc.instrument.equatorial_inertia, sc.instrument.angular_momentum
-    slow24 = min(abs(z) for z in c24.roots)
-    roots_24_printed = sorted(
-        pf.printed_roots((14e-8, 0.0, 1.88, -2e-4, 2e-8)).roots, key=lambda z: -abs(z)
-    )
-    shown = ", ".join(f"{z.real:.2g}{z.imag:+.5g}i" for z in roots_24_printed[::2])
     return [
         Row(
             "(16) coefficient of λ⁴",
@@ -362,6 +361,17 @@ def _characteristic_rows(sc: Scenario) -> list[Row]:
             f"oscillation (period {2 * math.pi / slow / 3600:.2f} h about the initial state); "
             f"the printed coefficient formulas make it real (±{_real_slow(printed.first):.3g})",
         ),
+    ]
+
+
+def _rows_24(c24: ap.Characteristic) -> list[Row]:
+    """The second approximation's quartic (24) against the printed one."""
+    slow24 = min(abs(z) for z in c24.roots)
+    roots_24_printed = sorted(
+        pf.printed_roots((14e-8, 0.0, 1.88, -2e-4, 2e-8)).roots, key=lambda z: -abs(z)
+    )
+    shown = ", ".join(f"{z.real:.2g}{z.imag:+.5g}i" for z in roots_24_printed[::2])
+    return [
         Row(
             "(24) coefficient of λ¹",
             "(24)",

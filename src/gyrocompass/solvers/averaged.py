@@ -53,8 +53,15 @@ from numpy.typing import ArrayLike, NDArray
 
 from gyrocompass.equations import System
 from gyrocompass.equations.system import LIQUID_STATE, HarmonicLayout, instrument_kind
-from gyrocompass.model import InputError, Scenario, SimulationSettings
+from gyrocompass.model import InputError, Scenario, Segment
 from gyrocompass.solvers._grid import output_grid
+from gyrocompass.solvers._run import (
+    RunEnd,
+    interrupted_message,
+    run_settings,
+    stopped_message,
+    trajectory,
+)
 from gyrocompass.solvers.trajectory import Status, Trajectory
 
 Progress = Callable[[float, float], None]
@@ -510,18 +517,12 @@ def simulate_averaged(
     See the module notes: the start is the guiding centre of the initial state, and
     the guiding centre jumps by :math:`B_0^{-1}(u^+ - u^-)` where a leg begins.
     """
-    base = scenario.simulation
-    settings = SimulationSettings(  # validates the overrides before any work
-        duration=base.duration if duration is None else duration,
-        output_step=base.output_step if output_step is None else output_step,
-        solver="taylor",
-        tolerance=base.tolerance if tolerance is None else tolerance,
+    settings = run_settings(
+        scenario, duration=duration, output_step=output_step, solver="taylor", tolerance=tolerance
     )
     scenario = replace(scenario, simulation=settings)
-    scenario.base.check_track(settings.duration, scenario.earth.radius)
     if choice is None:
         choice = choose_model(scenario, "averaged")
-    t_end = settings.duration
     grid = output_grid(settings, times)
     system = _voyage_system(scenario)
     n_pars = system.n_parameters(scenario)
@@ -529,19 +530,70 @@ def simulate_averaged(
     ta = copy.deepcopy(_integrator(system, settings.tolerance, n_pars))
     fields = _Fields(system, n_pars)
     setup = time.perf_counter() - start
-
     plan = [
         (seg, system.parameters(scenario, seg.speed_rate, seg.course_rate))
-        for seg in scenario.base.segments(t_end)
+        for seg in scenario.base.segments(settings.duration)
     ]
-    chunks: list[NDArray[np.float64]] = []
-    status: Status = "completed"
-    message = "completed"
-    steps = 0
-    start = time.perf_counter()
-    try:
+    y0 = np.asarray(system.initial_state(scenario))
+    legs = _Legs(ta, fields, grid, progress, settings.duration)
+    end = legs.run(y0, plan)
+    n_slow = len(_states(system))
+    data = np.concatenate(legs.chunks) if legs.chunks else np.empty((0, n_slow + 2))
+    t = np.asarray(grid[: len(data)], dtype=np.float64)
+    t_reached = float(ta.time) if math.isfinite(ta.time) else (float(t[-1]) if len(t) else 0.0)
+    return trajectory(
+        t,
+        _trajectory_columns(data, n_slow, scenario.earth.radius, system.liquid),
+        None,
+        scenario=scenario,
+        solver="taylor",
+        tolerance=settings.tolerance,
+        steps=legs.steps,
+        wall_time=end.wall_time,
+        setup_time=setup,
+        status=end.status,
+        message=stopped_message(end.status, end.message, t_reached, settings.duration),
+        t_reached=t_reached,
+        model="averaged",
+        model_reason=choice.reason,
+    )
+
+
+class _Legs:
+    """The averaged model's integration, leg by leg of the voyage; the samples and the
+    step count so far are kept when it stops."""
+
+    def __init__(
+        self,
+        ta: Any,
+        fields: _Fields,
+        grid: NDArray[np.float64],
+        progress: Progress | None,
+        t_end: float,
+    ) -> None:
+        self.ta, self.fields, self.grid = ta, fields, grid
+        self.progress, self.t_end = progress, t_end
+        self.chunks: list[NDArray[np.float64]] = []
+        self.steps = 0
+
+    def run(self, y0: NDArray[np.float64], plan: list[tuple[Segment, list[float]]]) -> RunEnd:
+        """Integrate from the guiding centre of the full state ``y0``; a
+        ``KeyboardInterrupt`` or a failure of the integrator ends the run."""
+        status: Status = "completed"
+        message = "completed"
+        start = time.perf_counter()
+        try:
+            self._legs(y0, plan)
+        except KeyboardInterrupt:
+            status, message = "interrupted", interrupted_message(None)
+        except _AveragedError as exc:
+            status, message = "failed", str(exc)
+        return RunEnd(status, message, time.perf_counter() - start)
+
+    def _legs(self, y0: NDArray[np.float64], plan: list[tuple[Segment, list[float]]]) -> None:
+        ta, fields, grid = self.ta, self.fields, self.grid
         ta.time = 0.0
-        ta.state[:] = _centre(fields, np.asarray(system.initial_state(scenario)), plan[0][1], 0.0)
+        ta.state[:] = _centre(fields, y0, plan[0][1], 0.0)
         previous = plan[0][1]
         for k, (seg, pars) in enumerate(plan):
             if k:  # the base acceleration jumps: so does the guiding centre
@@ -555,52 +607,31 @@ def simulate_averaged(
             pts = grid[(grid >= seg.start) & ((grid <= seg.end) if last else (grid < seg.end))]
             if len(pts):
                 if pts[0] > ta.time:
-                    res = ta.propagate_until(float(pts[0]), callback=_each_step)
-                    steps += int(res[3])
-                    _check(res[0], ta)
+                    self._count(ta.propagate_until(float(pts[0]), callback=_each_step))
                 res = ta.propagate_grid(pts, callback=_each_step)
-                steps += int(res[3])
-                _check(res[0], ta)
+                self._count(res)
                 out = np.asarray(res[-1])
-                chunks.append(np.column_stack([out, fields.rates(out, pars, pts)]))
-            res = ta.propagate_until(seg.end, callback=_each_step)
-            steps += int(res[3])
-            _check(res[0], ta)
-            if progress is not None:
-                progress(float(ta.time), t_end)
-    except KeyboardInterrupt:
-        status, message = "interrupted", "interrupted by the user"
-    except _AveragedError as exc:
-        status, message = "failed", str(exc)
-    wall = time.perf_counter() - start
-    n_slow = len(_states(system))
-    data = np.concatenate(chunks) if chunks else np.empty((0, n_slow + 2))
-    t = np.asarray(grid[: len(data)], dtype=np.float64)
-    t_reached = float(ta.time) if math.isfinite(ta.time) else (float(t[-1]) if len(t) else 0.0)
-    if status != "completed":
-        message = f"{message}; stopped at t = {t_reached:.9g} s of {t_end:g} s"
-    return Trajectory(
-        t=t,
-        alpha=np.ascontiguousarray(data[:, 0]),
-        beta=np.ascontiguousarray(data[:, 1]),
-        alpha_rate=np.ascontiguousarray(data[:, n_slow]),
-        beta_rate=np.ascontiguousarray(data[:, n_slow + 1]),
-        latitude=np.ascontiguousarray(data[:, 2]),
-        speed=data[:, 3] * scenario.earth.radius,
-        course=np.ascontiguousarray(data[:, 4]),
-        scenario=scenario,
-        solver="taylor",
-        tolerance=settings.tolerance,
-        steps=steps,
-        wall_time=wall,
-        setup_time=setup,
-        status=status,
-        message=message,
-        t_reached=t_reached,
-        model="averaged",
-        model_reason=choice.reason,
-        liquid=np.ascontiguousarray(data[:, 5]) if system.liquid else None,
-    )
+                self.chunks.append(np.column_stack([out, fields.rates(out, pars, pts)]))
+            self._count(ta.propagate_until(seg.end, callback=_each_step))
+            if self.progress is not None:
+                self.progress(float(ta.time), self.t_end)
+
+    def _count(self, res: Any) -> None:
+        """Count a propagation's steps; fail unless it reached its time."""
+        self.steps += int(res[3])
+        _check(res[0], self.ta)
+
+
+def _trajectory_columns(
+    data: NDArray[np.float64], n_slow: int, radius: float, liquid: bool
+) -> NDArray[np.float64]:
+    """The output columns (those of :func:`~gyrocompass.solvers.simulate`) of the
+    averaged states ``data`` followed by the slow rates :math:`u`."""
+    columns = [data[:, 0], data[:, 1], data[:, n_slow], data[:, n_slow + 1]]
+    columns += [data[:, 2], data[:, 3] * radius, data[:, 4]]
+    if liquid:
+        columns.append(data[:, 5])
+    return np.column_stack(columns)
 
 
 def _check(outcome: Any, ta: Any) -> None:

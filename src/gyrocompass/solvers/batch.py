@@ -17,7 +17,6 @@ run, far inside the integrator's tolerance (see :func:`simulate_batch`).
 
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Hashable, Sequence
 from typing import Any
@@ -26,14 +25,9 @@ import numpy as np
 
 from gyrocompass.equations import System
 from gyrocompass.model import InputError, Scenario
-from gyrocompass.solvers.simulate import (
-    CHUNK,
-    _Grid,
-    _Recorder,
-    output_columns,
-    simulate,
-    trajectory,
-)
+from gyrocompass.solvers._grid import RegularTimes
+from gyrocompass.solvers._run import keep_stride, trajectory
+from gyrocompass.solvers.simulate import CHUNK, _Recorder, output_columns, simulate
 from gyrocompass.solvers.taylor import Key, cb_stop, checkin, checkout, import_heyoka, time_limit
 from gyrocompass.solvers.trajectory import Trajectory
 
@@ -200,8 +194,8 @@ def _integrate(
     system = System.of(first)
     t_end = settings.duration
     segments = first.base.segments(t_end)
-    grid = _Grid(t_end, settings.step())
-    stride = 1 if keep is None else max(1, math.ceil(grid.n / max(keep, 1)))
+    grid = RegularTimes(t_end, settings.step())
+    stride = keep_stride(grid.n, keep)
     filled = group + [first] * (lanes - len(group))  # padding: copies of the first
     key: Key = (system, settings.tolerance, system.n_parameters(first), lanes)
     ta, setup_time, setup = checkout(key)

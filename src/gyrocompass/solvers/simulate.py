@@ -10,15 +10,27 @@ from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import replace
 from types import FrameType
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from gyrocompass.equations import System
 from gyrocompass.model import Scenario, SimulationSettings
-from gyrocompass.solvers._grid import output_grid
-from gyrocompass.solvers.averaged import check_model, choose_model, simulate_averaged
+from gyrocompass.solvers._grid import GivenTimes, RegularTimes, sample_times
+from gyrocompass.solvers._run import (
+    RunEnd,
+    interrupted_message,
+    keep_stride,
+    run_settings,
+    stopped_message,
+    trajectory,
+)
+from gyrocompass.solvers.averaged import (
+    ModelChoice,
+    check_model,
+    choose_model,
+    simulate_averaged,
+)
 from gyrocompass.solvers.reference import ScipyStepper
 from gyrocompass.solvers.taylor import TaylorStepper
 from gyrocompass.solvers.trajectory import SampleStats, Status, Trajectory
@@ -43,62 +55,9 @@ def _stepper(
     return ScipyStepper(solver, system, tolerance)
 
 
-class _Grid:
-    """The output times ``min(i*step, t_end)``, ``i = 0..n-1``, and ``t_end`` itself if
-    the steps do not land on it; computed a chunk at a time, never as one array."""
-
-    def __init__(self, t_end: float, step: float) -> None:
-        self.t_end, self.step = t_end, step
-        self.n_regular = int(np.floor(t_end / step + 1e-9)) + 1
-        # Clamp: n*step can round above the duration, and the last sample must be kept.
-        last = min((self.n_regular - 1) * step, t_end)
-        self.n = self.n_regular + (1 if last < t_end - 1e-12 * t_end else 0)
-
-    def times(self, i0: int, i1: int) -> NDArray[np.float64]:
-        t = np.minimum(np.arange(i0, min(i1, self.n_regular)) * self.step, self.t_end)
-        if i1 > self.n_regular:
-            t = np.append(t, self.t_end)
-        return t
-
-    def time(self, i: int) -> float:
-        return float(self.times(i, i + 1)[0])
-
-    def first(self, b: float, *, inclusive: bool) -> int:
-        """The first index whose time is ``>= b`` (``inclusive``) or ``> b``."""
-        i = min(max(math.floor(b / self.step) - 1, 0), self.n)
-
-        def before(k: int) -> bool:
-            t = self.time(k)
-            return t < b if inclusive else t <= b
-
-        while i < self.n and before(i):
-            i += 1
-        return i
-
-
-class _GivenTimes:
-    """Output times given by the caller (checked by
-    :func:`~gyrocompass.solvers._grid.output_grid`), with the interface of :class:`_Grid`."""
-
-    def __init__(self, settings: SimulationSettings, times: ArrayLike) -> None:
-        self.t_end = settings.duration
-        self.grid = output_grid(settings, times)
-        self.n = len(self.grid)
-
-    def times(self, i0: int, i1: int) -> NDArray[np.float64]:
-        return self.grid[i0:i1]
-
-    def time(self, i: int) -> float:
-        return float(self.grid[i])
-
-    def first(self, b: float, *, inclusive: bool) -> int:
-        """The first index whose time is ``>= b`` (``inclusive``) or ``> b``."""
-        return int(np.searchsorted(self.grid, b, side="left" if inclusive else "right"))
-
-
 def count_samples(duration: float, output_step: float) -> int:
     """Number of output samples of a run (the grid of :func:`simulate`), without making it."""
-    return _Grid(duration, output_step).n
+    return RegularTimes(duration, output_step).n
 
 
 class _Recorder:
@@ -243,91 +202,91 @@ def simulate(
     is checked after every integrator step (heyoka's step callback, or SciPy's
     ``OdeSolver.step``), so it takes effect within one step whatever the output step.
     """
-    base_settings = scenario.simulation
-    settings = SimulationSettings(  # validates the overrides before any work
-        duration=base_settings.duration if duration is None else duration,
-        output_step=base_settings.output_step if output_step is None else output_step,
-        solver=base_settings.solver if solver is None else solver,
-        tolerance=base_settings.tolerance if tolerance is None else tolerance,
+    settings = run_settings(
+        scenario, duration=duration, output_step=output_step, solver=solver, tolerance=tolerance
     )
-    scenario.base.check_track(settings.duration, scenario.earth.radius)
     reason = f"{check_model(model)} model as requested"
     if model != "exact":
         asked = replace(scenario, simulation=settings)
         choice = choose_model(asked, model)
         if choice.model == "averaged":
-            averaged = simulate_averaged(asked, times=times, progress=progress, choice=choice)
-            if sink is not None:
-                _feed(sink, averaged)
-            return averaged
+            return _averaged(asked, times, progress, choice, sink)
         reason = choice.reason
+    grid = sample_times(settings, times)
+    stride = keep_stride(grid.n, keep)
+    run = _Run.prepare(scenario, settings, grid, stride, sink, stop, progress)
+    end = _integrate(run, stop_signals)
+    return _exact_trajectory(run, end, replace(scenario, simulation=settings), stride, reason)
 
-    t_end = settings.duration
-    grid: _Grid | _GivenTimes = (
-        _Grid(t_end, settings.step()) if times is None else _GivenTimes(settings, times)
-    )
-    stride = 1 if keep is None else max(1, math.ceil(grid.n / max(keep, 1)))
 
-    system = System.of(scenario)
-    stepper = _stepper(scenario, system, settings.solver, settings.tolerance)
-    stepper.reset(0.0, system.initial_state(scenario), system.parameters(scenario))
-    # Each segment's end and parameter vector, ready before the clock starts.
-    plan = [
-        (seg.end, system.parameters(scenario, seg.speed_rate, seg.course_rate))
-        for seg in scenario.base.segments(t_end)
-    ]
-    columns = output_columns(scenario, system)
-    recorder = _Recorder(7 + system.liquid, stride, sink)
-    request = _StopRequest(stop)
-    run = _Run(stepper, grid, plan, recorder, columns, request, progress)
+def _averaged(
+    scenario: Scenario,
+    times: ArrayLike | None,
+    progress: Progress | None,
+    choice: ModelChoice,
+    sink: Sink | None,
+) -> Trajectory:
+    """The averaged model's run of :func:`simulate`, its samples handed to ``sink``."""
+    averaged = simulate_averaged(scenario, times=times, progress=progress, choice=choice)
+    if sink is not None:
+        _feed(sink, averaged)
+    return averaged
+
+
+def _integrate(run: _Run, stop_signals: Sequence[int]) -> RunEnd:
+    """Run the integration loop, the stop signals requesting a stop meanwhile."""
     status: Status = "completed"
     message = "completed"
     start = time.perf_counter()
-    raised = False
-    with _signals_request_stop(request, stop_signals):
+    lost = False
+    with _signals_request_stop(run.request, stop_signals):
         try:
             run.all_segments()
         except KeyboardInterrupt:  # raised inside a chunk: its samples are lost
-            status, raised = "interrupted", True
+            status, lost = "interrupted", True
         except _SolverError as exc:
             status, message = "failed", str(exc)
         else:
-            if request:
+            if run.request:
                 status = "interrupted"
                 run.record_stop()
-    wall = time.perf_counter() - start
+    return RunEnd(status, message, time.perf_counter() - start, lost)
+
+
+def _exact_trajectory(
+    run: _Run, end: RunEnd, scenario: Scenario, stride: int, reason: str
+) -> Trajectory:
+    """The :class:`Trajectory` of an exact run that ended as ``end`` (its integrator
+    closed)."""
+    stepper, signum = run.stepper, run.request.signum
     t_reached = stepper.time
     if isinstance(stepper, TaylorStepper):
         stepper.close()
-
-    t, data = recorder.arrays()
+    t, data = run.recorder.arrays()
     # A SciPy solver that fails inside a chunk leaves its own time at the chunk's start;
     # a KeyboardInterrupt inside a chunk leaves the integrator past the last sample kept.
-    if len(t) and (raised or not t_reached >= t[-1]):
+    if len(t) and (end.chunk_lost or not t_reached >= t[-1]):
         t_reached = float(t[-1])
-    elif raised:
+    elif end.chunk_lost:
         t_reached = 0.0
-    if status == "interrupted":
-        by = signal.Signals(request.signum).name if request.signum else "the user"
-        message = f"interrupted by {by}"
-    if status != "completed":
-        message = f"{message}; stopped at t = {t_reached:.9g} s of {t_end:g} s"
+    message = interrupted_message(signum) if end.status == "interrupted" else end.message
+    settings = scenario.simulation
     return trajectory(
         t,
         data,
-        recorder.stats(),
-        scenario=replace(scenario, simulation=settings),
+        run.recorder.stats(),
+        scenario=scenario,
         solver=settings.solver,
         tolerance=settings.tolerance,
         steps=stepper.steps,
-        wall_time=wall,
+        wall_time=end.wall_time,
         setup_time=stepper.setup_time,
-        status=status,
-        message=message,
+        status=end.status,
+        message=stopped_message(end.status, message, t_reached, settings.duration),
         t_reached=t_reached,
         import_time=stepper.import_time,
         setup=stepper.setup,
-        stop_signal=request.signum if status == "interrupted" else None,
+        stop_signal=signum if end.status == "interrupted" else None,
         stride=stride,
         model="exact",
         model_reason=reason,
@@ -351,28 +310,6 @@ def output_columns(scenario: Scenario, system: System) -> Callable[[np.ndarray],
     return columns
 
 
-def trajectory(
-    t: NDArray[np.float64], data: NDArray[np.float64], stats: SampleStats, **fields: Any
-) -> Trajectory:
-    """A :class:`Trajectory` of the samples ``data`` (``(n, 7)``, the output columns, or
-    ``(n, 8)`` with a liquid ballistic's imbalance last) at times ``t``; ``fields`` are
-    its other attributes."""
-    cols = [np.ascontiguousarray(data[:, i]) for i in range(data.shape[1])]
-    return Trajectory(
-        t=np.asarray(t, dtype=np.float64),
-        alpha=cols[0],
-        beta=cols[1],
-        alpha_rate=cols[2],
-        beta_rate=cols[3],
-        latitude=cols[4],
-        speed=cols[5],
-        course=cols[6],
-        stats=stats,
-        liquid=cols[7] if len(cols) > 7 else None,
-        **fields,
-    )
-
-
 def _feed(sink: Sink, tr: Trajectory) -> None:
     """Hand ``tr``'s samples to ``sink`` chunk by chunk, as the exact model's are."""
     columns = tr.columns()
@@ -387,7 +324,7 @@ class _Run:
     def __init__(
         self,
         stepper: TaylorStepper | ScipyStepper,
-        grid: _Grid | _GivenTimes,
+        grid: RegularTimes | GivenTimes,
         plan: list[tuple[float, list[float]]],
         recorder: _Recorder,
         columns: Callable[[np.ndarray], np.ndarray],
@@ -398,6 +335,31 @@ class _Run:
         self.recorder, self.columns = recorder, columns
         self.request, self.progress = request, progress
         self._last_report = time.perf_counter()
+
+    @classmethod
+    def prepare(
+        cls,
+        scenario: Scenario,
+        settings: SimulationSettings,
+        grid: RegularTimes | GivenTimes,
+        stride: int,
+        sink: Sink | None,
+        stop: threading.Event | None,
+        progress: Progress | None,
+    ) -> _Run:
+        """The run of ``scenario`` with ``settings``: its integrator at the initial
+        state, and each segment's end and parameter vector, ready before the clock
+        starts."""
+        system = System.of(scenario)
+        stepper = _stepper(scenario, system, settings.solver, settings.tolerance)
+        stepper.reset(0.0, system.initial_state(scenario), system.parameters(scenario))
+        plan = [
+            (seg.end, system.parameters(scenario, seg.speed_rate, seg.course_rate))
+            for seg in scenario.base.segments(settings.duration)
+        ]
+        columns = output_columns(scenario, system)
+        recorder = _Recorder(7 + system.liquid, stride, sink)
+        return cls(stepper, grid, plan, recorder, columns, _StopRequest(stop), progress)
 
     def keep_going(self, t: float) -> bool:
         """Called after every integrator step: stop when asked; report progress now

@@ -42,13 +42,14 @@ EXAMPLE = str(ROOT / "examples" / "paper.toml")
 # the symbolic comparison of the printed equations redone (as the reproduction did).
 DERIVED = (
     "import sys\n"
-    "from gyrocompass.analysis import _kernels\n"
-    "_kernels.use_derivation()\n"
-    "if sys.argv[1] == 'paper':\n"
-    "    from gyrocompass.equations.paper import compare_with_paper\n"
-    "    compare_with_paper()\n"
-    "from gyrocompass.cli.main import main\n"
-    "raise SystemExit(main(sys.argv[1:]))\n"
+    "from gyrocompass.analysis.approximation.symbolic.codegen import derivation_route\n"
+    "with derivation_route():\n"
+    "    if sys.argv[1] == 'paper':\n"
+    "        from gyrocompass.equations.paper import compare_with_paper\n"
+    "        compare_with_paper()\n"
+    "    from gyrocompass.cli.main import main\n"
+    "    status = main(sys.argv[1:])\n"
+    "raise SystemExit(status)\n"
 )
 # The installed script's entry point (its start-up settings included).
 GENERATED = "from gyrocompass.cli.console import main\nraise SystemExit(main())\n"

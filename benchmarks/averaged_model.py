@@ -48,7 +48,7 @@ from dataclasses import replace
 import numpy as np
 
 from gyrocompass import Harmonic, InitialState, Leg, Scenario, choose_model, simulate
-from gyrocompass.analysis.averaged_accuracy import compare_averaged
+from gyrocompass.analysis.marine.averaged_accuracy import compare_averaged
 from gyrocompass.paper.example import KMH, paper_scenario
 
 DAY = 86400.0

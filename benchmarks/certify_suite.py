@@ -18,7 +18,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from gyrocompass.analysis.certification import Certification, Options, certify
+from gyrocompass.analysis.marine.certification import Certification, Options, certify
 from gyrocompass.io import load_scenario
 
 

@@ -21,8 +21,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from gyrocompass.analysis._linearise import Conditions
-from gyrocompass.analysis.equilibrium import equilibrium
+from gyrocompass.analysis.steady.equilibrium import equilibrium
+from gyrocompass.analysis.steady.linearise import Conditions
 from gyrocompass.model import Scenario
 
 #: Imaginary step of the complex-step derivative: far below any rounding of the state.

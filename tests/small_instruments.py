@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
-from gyrocompass.analysis.schuler import schuler_design
+from gyrocompass.analysis.marine.schuler import schuler_design
 from gyrocompass.model import BaseMotion, Damping, Earth, Gyrocompass, Rotor, Scenario
 
 EARTH = Earth.preset("wgs84")

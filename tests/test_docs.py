@@ -52,8 +52,8 @@ def test_the_floquet_oracle_imports_nothing_of_the_averaging() -> None:
             imported |= {a.name for a in node.names}
     ours = {name for name in imported if name.startswith("gyrocompass")}
     assert ours == {
-        "gyrocompass.analysis._linearise.Conditions",
-        "gyrocompass.analysis.equilibrium.equilibrium",
+        "gyrocompass.analysis.steady.linearise.Conditions",
+        "gyrocompass.analysis.steady.equilibrium.equilibrium",
         "gyrocompass.model.Scenario",
     }
 

@@ -11,8 +11,8 @@ from typing import Any
 import pytest
 
 from gyrocompass.analysis import approximation as ap
-from gyrocompass.analysis import averaging as av
-from gyrocompass.analysis import paper_formulas as pf
+from gyrocompass.analysis.approximation import averaging as av
+from gyrocompass.analysis.approximation import printed_numbers as pf
 from gyrocompass.cli.main import main
 from gyrocompass.io import load_scenario
 

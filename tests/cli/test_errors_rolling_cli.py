@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from gyrocompass.analysis.rolling import RollingMotion, rolling_error
+from gyrocompass.analysis.marine.rolling import RollingMotion, rolling_error
 from gyrocompass.cli.main import main
 from gyrocompass.io import load_scenario
 
@@ -43,7 +43,7 @@ def test_rolling_json_and_plot_match_the_api(
     assert row["height_m"] == pytest.approx(motion.height, rel=1e-12)
     assert row["max_horizontal_acceleration_m_s2"] == pytest.approx(0.044, rel=1e-12)
     # 1 deg of roll on heading 45 deg at 70 deg: 7.76 deg west, the classical formula's
-    # within 1e-3 (its second order at this tilt; tests/analysis/test_rolling.py).
+    # within 1e-3 (its second order at this tilt; tests/analysis/marine/test_rolling.py).
     assert row["error_deg"] == pytest.approx(row["classical_error_deg"], rel=1e-3)
     assert 7.0 < row["error_deg"] < 8.5
 
@@ -72,7 +72,7 @@ def test_rolling_measure_simulates_each_point(capsys: pytest.CaptureFixture[str]
     # the mean azimuth over the last hour.  It is a second, independent route to the
     # error (an integration of the equations against the harmonic balance's periodic
     # motion): they agree within 0.5 % (the mean over a window that still holds some of
-    # the swing the rolling starts; tests/analysis/test_rolling.py bounds the same).
+    # the swing the rolling starts; tests/analysis/marine/test_rolling.py bounds the same).
     argv = ["errors", str(SMALL), "--latitudes", "70", "--speeds", "0", "--courses", "45"]
     argv += ["--rolling", "--roll", "1 deg", "--periods", "15", "--latitude", "70 deg"]
     argv += ["--acceleration", "0.044 m/s^2", "--measure"]

@@ -315,7 +315,7 @@ def test_manoeuvres_need_a_speed_to_stop_from(capsys: pytest.CaptureFixture[str]
 def test_a_manoeuvre_that_changes_nothing_is_refused() -> None:
     from dataclasses import replace
 
-    from gyrocompass.analysis.schuler import ballistic_deflection
+    from gyrocompass.analysis.marine.schuler import ballistic_deflection
     from gyrocompass.cli._common import load
     from gyrocompass.model import InputError, Leg
 

@@ -24,7 +24,7 @@ EARLIER = {"report.md": "old", "report.html": "old", "settling.png": "old", "rol
 def report(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
     """A report directory holding an earlier instrument's report (a rolling figure this
     one does not draw), and a certification that passes at once."""
-    import gyrocompass.analysis.certification as certification
+    import gyrocompass.analysis.marine.certification as certification
 
     done = SimpleNamespace(
         stopped=None, passed=True, wall_time=1.0, stability=(), clauses=(),

@@ -41,7 +41,7 @@ class _Unwritable:
 
 
 def _certified(monkeypatch: pytest.MonkeyPatch) -> None:
-    import gyrocompass.analysis.certification as certification
+    import gyrocompass.analysis.marine.certification as certification
 
     done = SimpleNamespace(
         stopped=None, passed=True, wall_time=1.0, stability=(), clauses=(),

@@ -122,7 +122,7 @@ def test_bad_inputs_one_line(
             "--amplitude: the analysis is estimated to take",
         ),
         # 4e6 points of 9e4 Taylor steps each (a grid beyond 4e6 cells is refused for
-        # its memory: tests/analysis/test_chart_memory.py).
+        # its memory: tests/analysis/stability/test_chart_memory.py).
         (
             ["--frequency", "1..2 rad/s", "--amplitude", "0..1 m/s^2", "--grid", "2000x2000"],
             "--grid: the analysis is estimated to take",

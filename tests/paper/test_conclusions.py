@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 
 from gyrocompass.analysis import modes
-from gyrocompass.analysis._linearise import Conditions
-from gyrocompass.analysis.equilibrium import equilibrium
+from gyrocompass.analysis.steady.equilibrium import equilibrium
+from gyrocompass.analysis.steady.linearise import Conditions
 from gyrocompass.cli.main import main
 from gyrocompass.cli.paper import REPORT_FILES
 from gyrocompass.equations import _generated as gen

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from gyrocompass import Earth, Harmonic, InitialState, InputError, Leg, Scenario, simulate
-from gyrocompass.analysis.averaged_accuracy import compare_averaged
+from gyrocompass.analysis.marine.averaged_accuracy import compare_averaged
 from gyrocompass.equations import System
 from gyrocompass.model import Oscillation
 from gyrocompass.paper.example import KMH, paper_scenario

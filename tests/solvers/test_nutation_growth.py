@@ -9,8 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from gyrocompass.analysis.equilibrium import equilibrium
-from gyrocompass.analysis.modes import modes
+from gyrocompass.analysis.steady.equilibrium import equilibrium
+from gyrocompass.analysis.steady.modes import modes
 from gyrocompass.io import load_scenario
 from gyrocompass.model import InitialState, Scenario
 from gyrocompass.solvers import choose_model, start_nutation_growth

@@ -12,8 +12,8 @@ from typing import Any
 import pytest
 
 from gyrocompass.analysis import modes
-from gyrocompass.analysis.certification import HOUR, STANDARDS, certify
-from gyrocompass.analysis.settling import settle_point, simulated_settling
+from gyrocompass.analysis.marine.certification import HOUR, STANDARDS, certify
+from gyrocompass.analysis.marine.settling import settle_point, simulated_settling
 from gyrocompass.analysis.stability import largest_floquet_exponent
 from gyrocompass.io import load_scenario
 from gyrocompass.sweep import OUTPUTS, evaluate_point, parse_sweep, read_sweep, sweep

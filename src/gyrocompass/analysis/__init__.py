@@ -1,44 +1,47 @@
-"""Analysis of the equations of motion: steady position, small oscillations, the paper's
-successive approximations and averaging, drift measured on the exact solution, and the
-nutation-averaged model against the exact solution's nutation mean.
+"""Analysis of the equations of motion, one subpackage per subject:
 
-The successive approximations derive their expansions with SymPy; they are imported on
-first use, so that ``import gyrocompass`` stays light.
+* :mod:`~gyrocompass.analysis.steady` -- the steady position and the small oscillations
+  about it (equilibrium, modes, the linearisation they share);
+* :mod:`~gyrocompass.analysis.approximation` -- the paper's successive approximations in
+  numbers (first and second order, roots, averaging, drift, the printed formulas' values),
+  with the SymPy derivation they are generated from in its ``symbolic`` subpackage;
+* :mod:`~gyrocompass.analysis.stability` -- Floquet stability on a vibrating base, its
+  charts and the averaging predictions of its boundaries;
+* :mod:`~gyrocompass.analysis.marine` -- the engineering of a marine gyrocompass:
+  settling, Schuler tuning, speed error, rolling error, the standards' clauses.
+
+Everything but the steady state is imported on first use, so that ``import gyrocompass``
+stays light.
 """
 
-from importlib import import_module
-from typing import Any
-
-from gyrocompass.analysis.equilibrium import Equilibrium, EquilibriumError, equilibrium
-from gyrocompass.analysis.modes import Modes, modes
+from gyrocompass._lazy import lazy_exports
+from gyrocompass.analysis.steady.equilibrium import Equilibrium, EquilibriumError, equilibrium
+from gyrocompass.analysis.steady.modes import Modes, modes
 
 _LAZY = {
     "first_approximation": "gyrocompass.analysis.approximation",
     "closed_form": "gyrocompass.analysis.approximation",
     "FirstApproximation": "gyrocompass.analysis.approximation",
     "ClosedForm": "gyrocompass.analysis.approximation",
-    "second_approximation": "gyrocompass.analysis.averaging",
-    "averaged_drift": "gyrocompass.analysis.averaging",
-    "SecondApproximation": "gyrocompass.analysis.averaging",
-    "AveragedDrift": "gyrocompass.analysis.averaging",
-    "exact_drift": "gyrocompass.analysis.drift",
-    "approximate_drift": "gyrocompass.analysis.drift",
-    "DriftMeasurement": "gyrocompass.analysis.drift",
-    "resonances": "gyrocompass.analysis.bogolyubov",
-    "vibration_analysis": "gyrocompass.analysis.vibration",
-    "VibrationAnalysis": "gyrocompass.analysis.vibration",
-    "predicted_boundaries": "gyrocompass.analysis.vibration",
-    "rectified_error": "gyrocompass.analysis.vibration",
-    "compare_with_exact": "gyrocompass.analysis.vibration",
-    "compare_averaged": "gyrocompass.analysis.averaged_accuracy",
-    "AveragedComparison": "gyrocompass.analysis.averaged_accuracy",
+    "second_approximation": "gyrocompass.analysis.approximation.averaging",
+    "averaged_drift": "gyrocompass.analysis.approximation.averaging",
+    "SecondApproximation": "gyrocompass.analysis.approximation.averaging",
+    "AveragedDrift": "gyrocompass.analysis.approximation.averaging",
+    "exact_drift": "gyrocompass.analysis.approximation.drift",
+    "approximate_drift": "gyrocompass.analysis.approximation.drift",
+    "DriftMeasurement": "gyrocompass.analysis.approximation.drift",
+    "resonances": "gyrocompass.analysis.stability.bogolyubov",
+    "vibration_analysis": "gyrocompass.analysis.stability.vibration",
+    "VibrationAnalysis": "gyrocompass.analysis.stability.vibration",
+    "predicted_boundaries": "gyrocompass.analysis.stability.vibration",
+    "rectified_error": "gyrocompass.analysis.stability.vibration",
+    "compare_with_exact": "gyrocompass.analysis.stability.vibration",
+    "compare_averaged": "gyrocompass.analysis.marine.averaged_accuracy",
+    "AveragedComparison": "gyrocompass.analysis.marine.averaged_accuracy",
 }
 
 
-def __getattr__(name: str) -> Any:
-    if name in _LAZY:
-        return getattr(import_module(_LAZY[name]), name)
-    raise AttributeError(f"module 'gyrocompass.analysis' has no attribute {name!r}")
+__getattr__, __dir__ = lazy_exports(__name__, _LAZY)
 
 
 __all__ = [

@@ -63,9 +63,9 @@ def report(
 ) -> dict[str, Any]:
     """The command's results as plain numbers (SI units, radians)."""
     from gyrocompass.analysis import approximation as ap
-    from gyrocompass.analysis import averaging as av
-    from gyrocompass.analysis import drift as dr
-    from gyrocompass.analysis import paper_formulas as pf
+    from gyrocompass.analysis.approximation import averaging as av
+    from gyrocompass.analysis.approximation import drift as dr
+    from gyrocompass.analysis.approximation import printed_numbers as pf
 
     fa = ap.first_approximation(scenario)
     fc = ap.first_approximation(scenario, corrected=True)
@@ -162,7 +162,7 @@ def _fmt(x: float) -> str:
 
 
 def _roots(pairs: list[list[float]]) -> str:
-    from gyrocompass.analysis.roots import zero_to_rounding
+    from gyrocompass.analysis.approximation.roots import zero_to_rounding
 
     # Parts zero to rounding are printed as 0 (the JSON keeps them as computed).
     roots = zero_to_rounding([complex(re, im) for re, im in pairs])

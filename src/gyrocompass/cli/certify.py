@@ -55,7 +55,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _line(c: object) -> str:
-    from gyrocompass.analysis.certification import ClauseResult
+    from gyrocompass.analysis.marine.certification import ClauseResult
 
     assert isinstance(c, ClauseResult)
 
@@ -71,7 +71,7 @@ def _line(c: object) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    from gyrocompass.analysis.certification import Options, standard
+    from gyrocompass.analysis.marine.certification import Options, standard
 
     std = standard(args.standard)  # bad input: one line, before any work
     if args.report is not None:
@@ -95,7 +95,7 @@ def run(args: argparse.Namespace) -> int:
 def _report_files() -> tuple[str, ...]:
     """Every file a report can hold: the pages and a figure per clause of any standard
     (a report of another standard or instrument, left in the directory, is replaced)."""
-    from gyrocompass.analysis.certification import standard
+    from gyrocompass.analysis.marine.certification import standard
 
     keys = dict.fromkeys(key for s in STANDARDS for key in standard(s).limits())
     return ("report.md", "report.html", *(f"{key}.png" for key in keys))
@@ -138,7 +138,7 @@ def _write_report(cert: Any, directory: Path) -> int:
 
 
 def _certify(args: argparse.Namespace, scenario: Any, std: Any, options: Any) -> int:
-    from gyrocompass.analysis.certification import certify
+    from gyrocompass.analysis.marine.certification import certify
 
     bars: list[_common.ProgressBar] = []
 

@@ -34,7 +34,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from gyrocompass.analysis.schuler import schuler_design
+    from gyrocompass.analysis.marine.schuler import schuler_design
 
     latitude = _common.quantity(args.schuler_latitude, "angle", "--schuler-latitude")
     assert latitude is not None

@@ -102,8 +102,8 @@ def _numbers(text: str, option: str) -> list[float]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from gyrocompass.analysis.schuler import ballistic_deflection
-    from gyrocompass.analysis.speed_error import speed_error_table
+    from gyrocompass.analysis.marine.schuler import ballistic_deflection
+    from gyrocompass.analysis.marine.speed_error import speed_error_table
     from gyrocompass.model import InputError, Leg
 
     lat = [math.radians(x) for x in _numbers(args.latitudes, "--latitudes")]
@@ -259,7 +259,7 @@ def _rolling_options(args: argparse.Namespace) -> dict[str, object]:
 def _rolling(scenario: Any, options: dict[str, Any], courses: list[float]) -> tuple[Any, list[Any]]:
     from dataclasses import replace
 
-    from gyrocompass.analysis.rolling import measured_rolling_error, rolling_error_table
+    from gyrocompass.analysis.marine.rolling import measured_rolling_error, rolling_error_table
 
     if options["latitude"] is not None:
         scenario = replace(scenario, base=replace(scenario.base, latitude=options["latitude"]))

@@ -228,7 +228,7 @@ def _predicted(scenario: Any, axis: str, freqs: Any, amps: Any) -> list[Any]:
     over it; none, with a note, where the averaging is undefined (a damped instrument,
     a base without a steady position)."""
     from gyrocompass import ComputationError, InputError
-    from gyrocompass.analysis.vibration import predicted_boundaries, vibration_analysis
+    from gyrocompass.analysis.stability.vibration import predicted_boundaries, vibration_analysis
     from gyrocompass.plots import BoundaryCurve
 
     try:

@@ -89,7 +89,7 @@ def modes_text(name: str, mo: Any) -> str:
         )
     else:
         slow = "no oscillation (the slow pair is real)"
-    from gyrocompass.analysis.roots import coefficients_to_rounding, zero_to_rounding
+    from gyrocompass.analysis.approximation.roots import coefficients_to_rounding, zero_to_rounding
 
     # Values zero to rounding are printed as 0 (the JSON keeps them as computed); the
     # growth rates are real parts of the eigenvalues, with the same allowance.

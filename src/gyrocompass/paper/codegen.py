@@ -16,7 +16,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from gyrocompass._files import atomic_write_text
-from gyrocompass.analysis.approximation import PARAMETERS
+from gyrocompass.analysis.approximation.symbolic.expansion import PARAMETERS
 from gyrocompass.equations.codegen import _function
 from gyrocompass.equations.paper import compare_with_paper
 from gyrocompass.paper.terms import (

@@ -23,13 +23,13 @@ from typing import Any, Literal
 from threadpoolctl import threadpool_limits
 
 from gyrocompass.analysis import approximation as ap
-from gyrocompass.analysis import averaging as av
-from gyrocompass.analysis.drift import exact_drift
-from gyrocompass.analysis.equilibrium import equilibrium
-from gyrocompass.analysis.modes import modes
+from gyrocompass.analysis.approximation import averaging as av
+from gyrocompass.analysis.approximation.drift import exact_drift
 from gyrocompass.analysis.stability import Excitation, slow_floquet
 from gyrocompass.analysis.stability.periodic import ExcitationAxis
-from gyrocompass.analysis.vibration import floquet_exponent, vibration_analysis
+from gyrocompass.analysis.stability.vibration import floquet_exponent, vibration_analysis
+from gyrocompass.analysis.steady.equilibrium import equilibrium
+from gyrocompass.analysis.steady.modes import modes
 from gyrocompass.model import InitialState, Scenario
 from gyrocompass.paper import _generated as generated
 from gyrocompass.paper.reproduce import DRIFT_RUN, NUTATION_RATE, Reproduction

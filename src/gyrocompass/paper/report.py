@@ -10,7 +10,7 @@ from typing import Any
 
 from gyrocompass._files import atomic_write_text
 from gyrocompass.analysis import approximation as ap
-from gyrocompass.analysis import averaging as av
+from gyrocompass.analysis.approximation import averaging as av
 from gyrocompass.model import InitialState, Scenario
 from gyrocompass.paper.conclusions import Claim, Evidence
 from gyrocompass.paper.reproduce import NUTATION_RATE, Reproduction

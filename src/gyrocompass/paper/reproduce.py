@@ -12,10 +12,10 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from gyrocompass.analysis import approximation as ap
-from gyrocompass.analysis import averaging as av
-from gyrocompass.analysis import paper_formulas as pf
-from gyrocompass.analysis.drift import DriftMeasurement, exact_drift
-from gyrocompass.analysis.signal import fit_sine
+from gyrocompass.analysis.approximation import averaging as av
+from gyrocompass.analysis.approximation import printed_numbers as pf
+from gyrocompass.analysis.approximation.drift import DriftMeasurement, exact_drift
+from gyrocompass.analysis.marine.signal import fit_sine
 from gyrocompass.equations import base_kinematics
 from gyrocompass.model import InitialState, Scenario
 from gyrocompass.paper import example as ex

@@ -12,8 +12,9 @@ from dataclasses import replace
 import sympy as sp
 
 from gyrocompass.analysis import approximation as ap
-from gyrocompass.analysis import averaging as av
-from gyrocompass.analysis import paper_formulas as pf
+from gyrocompass.analysis.approximation import printed_numbers as pf
+from gyrocompass.analysis.approximation.symbolic import expansion as sx
+from gyrocompass.analysis.approximation.symbolic import printed_expressions as pe
 from gyrocompass.model import InitialState, Scenario
 from gyrocompass.paper import _generated as generated
 from gyrocompass.paper.table import Row
@@ -25,7 +26,7 @@ TERM_POINT = (0.2, 0.3)
 
 def _numbers(sc: Scenario) -> dict[sp.Symbol, float]:
     cond = ap.Conditions.of(sc)
-    return dict(zip(ap.PARAMETERS, cond.values(), strict=True))
+    return dict(zip(sx.PARAMETERS, cond.values(), strict=True))
 
 
 def _monomial_name(mon: tuple[int, ...], names: Sequence[str]) -> str:
@@ -38,8 +39,8 @@ def _at_point(sc: Scenario, alpha0: float, beta0: float) -> Scenario:
 
 
 #: The second-approximation quantities of the left sides of (22)-(23).
-_SECOND = (pf.al2, pf.be2, pf.ald2, pf.bed2, pf.aldd2, pf.bedd2)
-_SIDES = (("right side", ap.SMALL), ("left side", _SECOND))
+_SECOND = (pe.al2, pe.be2, pe.ald2, pe.bed2, pe.aldd2, pe.bedd2)
+_SIDES = (("right side", sx.SMALL), ("left side", _SECOND))
 _NAMES = {
     "right side": ("α1", "β1", "α̇1", "β̇1", "α̈1", "β̈1"),
     "left side": ("α2", "β2", "α̇2", "β̇2", "α̈2", "β̈2"),
@@ -51,11 +52,11 @@ def derived_terms() -> list[tuple[str, str, tuple[int, ...], sp.Expr]]:
     side's small quantities, coefficient as an expression in
     :data:`~gyrocompass.analysis.approximation.PARAMETERS`).  Symbolic (SymPy seconds):
     :mod:`gyrocompass.paper.codegen` writes it into :mod:`gyrocompass.paper._generated`."""
-    ex = av.second_approximation_expressions()
+    ex = sx.second_approximation_expressions()
     lhs = (
-        ex.mass * sp.Matrix([pf.aldd2, pf.bedd2])
-        + ex.velocity * sp.Matrix([pf.ald2, pf.bed2])
-        + ex.stiffness * sp.Matrix([pf.al2, pf.be2])
+        ex.mass * sp.Matrix([pe.aldd2, pe.bedd2])
+        + ex.velocity * sp.Matrix([pe.ald2, pe.bed2])
+        + ex.stiffness * sp.Matrix([pe.al2, pe.be2])
     )
     out = []
     for i, eq in enumerate(("(22)", "(23)")):
@@ -74,9 +75,9 @@ def printed_terms() -> list[tuple[str, str, tuple[int, ...], sp.Expr]]:
     :mod:`gyrocompass.paper._generated`."""
     out = []
     for i, eq in enumerate(("(22)", "(23)")):
-        printed_sides = (pf.RHS_22_23[i], pf.LHS_22_23[i])
+        printed_sides = (pe.RHS_22_23[i], pe.LHS_22_23[i])
         for (side, small), printed in zip(_SIDES, printed_sides, strict=True):
-            poly = sp.Poly(sp.expand(ap.from_paper_notation(sp.sympify(printed))), *small)
+            poly = sp.Poly(sp.expand(sx.from_paper_notation(sp.sympify(printed))), *small)
             out += [(eq, side, mon, cf) for mon, cf in sorted(poly.as_dict().items())]
     return out
 
@@ -84,14 +85,14 @@ def printed_terms() -> list[tuple[str, str, tuple[int, ...], sp.Expr]]:
 def printed_coefficient_symbols() -> tuple[sp.Symbol, ...]:
     """The symbols of the printed :math:`A_1 \\dots B_3` in (22)-(23), in the order of
     :data:`~gyrocompass.analysis.approximation.COEFFICIENT_NAMES`."""
-    return tuple(getattr(pf, f"{n}s") for n in ap.COEFFICIENT_NAMES)
+    return tuple(getattr(pe, f"{n}s") for n in ap.COEFFICIENT_NAMES)
 
 
 def equation_24_is_16() -> bool:
     """Whether the operator of the derived (22)-(23), whose determinant is (24), is that
     of the first approximation (16): ``(24) - (16)`` simplifies to zero."""
-    second = av.second_approximation_expressions().characteristic.as_expr()
-    first = ap.first_approximation_expressions().characteristic.as_expr()
+    second = sx.second_approximation_expressions().characteristic.as_expr()
+    first = sx.first_approximation_expressions().characteristic.as_expr()
     return bool(sp.simplify(second - first) == 0)
 
 

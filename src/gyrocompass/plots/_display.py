@@ -4,8 +4,8 @@ A curve whose samples are all within rounding of zero, beside others of the same
 quantity that are not (β on a level base while α swings, say), is rounding noise:
 drawn as computed, its axis would zoom into the noise and label it ``1e-17`` with an
 offset text ``1e-16``.  The rule is that of the text outputs
-(:func:`gyrocompass.analysis.roots.zero_to_rounding`): a value within
-:data:`~gyrocompass.analysis.roots.ROUNDING` (64 machine epsilons) of the scale of the
+(:func:`gyrocompass.analysis.approximation.roots.zero_to_rounding`): a value within
+:data:`~gyrocompass.analysis.approximation.roots.ROUNDING` (64 machine epsilons) of the scale of the
 quantities it is shown with is shown as 0.  Every figure applies it here, to the values
 it draws and to the numbers it writes.
 """
@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from gyrocompass.analysis.roots import ROUNDING
+from gyrocompass.analysis.approximation.roots import ROUNDING
 
 
 def _peak(values: ArrayLike) -> float:

@@ -18,7 +18,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from gyrocompass._files import atomic_write_bytes, atomic_write_text
-from gyrocompass.analysis.certification import Certification, ClauseResult
+from gyrocompass.analysis.marine.certification import Certification, ClauseResult
 
 
 def clause_figure(result: ClauseResult) -> Figure | None:

@@ -11,8 +11,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from gyrocompass._files import atomic_write_bytes
-from gyrocompass.analysis.rolling import RollingErrorTable
-from gyrocompass.analysis.speed_error import SpeedErrorTable
+from gyrocompass.analysis.marine.rolling import RollingErrorTable
+from gyrocompass.analysis.marine.speed_error import SpeedErrorTable
 from gyrocompass.plots._display import shown
 from gyrocompass.plots.certification import png_bytes
 

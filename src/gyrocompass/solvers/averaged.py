@@ -398,7 +398,7 @@ def start_nutation_growth(scenario: Scenario) -> float:
     decay; a circulatory torque, such as damping in tilt
     :math:`Q_\\alpha = -c_t\\sin\\beta`, makes it grow at the rate the slow mode decays
     (the trace of :math:`A` is zero without viscous damping).  At the settle point this
-    is :func:`gyrocompass.analysis.modes`' ``nutation_growth``.
+    is :func:`gyrocompass.analysis.steady.modes`' ``nutation_growth``.
     """
     system = _voyage_system(scenario)
     return _nutation_growth(system, system.initial_state(scenario), system.parameters(scenario))

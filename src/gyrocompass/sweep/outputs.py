@@ -21,8 +21,8 @@ from functools import partial
 from typing import Literal
 
 from gyrocompass.analysis import equilibrium, modes
-from gyrocompass.analysis.certification import HOUR, STANDARDS, certify
-from gyrocompass.analysis.settling import (
+from gyrocompass.analysis.marine.certification import HOUR, STANDARDS, certify
+from gyrocompass.analysis.marine.settling import (
     READING_STEP,
     SETTLE_INTERVAL,
     SETTLE_READINGS,

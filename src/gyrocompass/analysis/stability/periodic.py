@@ -22,9 +22,9 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from gyrocompass.analysis._linearise import Conditions, Dual, DualMath, refuse_liquid
-from gyrocompass.analysis.equilibrium import equilibrium, tilt_balance
 from gyrocompass.analysis.stability.floquet import FloquetResult, VariationalFlow, periodic_floquet
+from gyrocompass.analysis.steady.equilibrium import equilibrium, tilt_balance
+from gyrocompass.analysis.steady.linearise import Conditions, Dual, DualMath, refuse_liquid
 from gyrocompass.equations import System
 from gyrocompass.model import BaseMotion, Harmonic, InputError, Oscillation, Scenario
 
@@ -168,7 +168,7 @@ def quiet(scenario: Scenario) -> Scenario:
 def rest_point(scenario: Scenario) -> NDArray[np.float64]:
     r"""The steady state :math:`(\alpha^*, \beta^*, 0, 0)` of the quiet base.
 
-    With a horizontal base rate it is :func:`~gyrocompass.analysis.equilibrium`; on a
+    With a horizontal base rate it is :func:`~gyrocompass.analysis.steady.equilibrium`; on a
     laboratory base (no rate to point north) the azimuth is free, and the rest point is
     the initial azimuth with the tilt that balances the acceleration there.
     """
@@ -282,7 +282,7 @@ class PeriodicSystem:
     def mode_frequencies(self) -> tuple[float, float]:
         """:math:`(\\omega_n, \\omega_s)` of the quiet base: the largest and smallest
         imaginary parts of the state matrix's eigenvalues at the rest point (the split of
-        :func:`~gyrocompass.analysis.modes`; :math:`\\omega_s = 0` on a laboratory base)."""
+        :func:`~gyrocompass.analysis.steady.modes`; :math:`\\omega_s = 0` on a laboratory base)."""
         _, a0 = self.silent().jacobian(0.0, np.array(self.rest))
         lam = np.linalg.eigvals(a0)
         lam = lam[np.argsort(-np.abs(lam))]
@@ -370,7 +370,7 @@ class LinearPeriodicSystem:
         b(t) = \sum_{k \ge 1} c_k\cos k\nu t + s_k\sin k\nu t,
 
     with :math:`A_0` the state matrix of the quiet base (that of
-    :func:`~gyrocompass.analysis.modes`), :math:`A_1` the parametric excitation and
+    :func:`~gyrocompass.analysis.steady.modes`), :math:`A_1` the parametric excitation and
     :math:`b = f(t, y^*)` the direct forcing.  Coefficients are the exact Fourier
     coefficients of the Jacobian sampled over one period (``harmonics`` of them; the
     excitation of amplitude :math:`A` enters :math:`A_1` at order :math:`A^k` in the
@@ -564,7 +564,7 @@ def slow_floquet(
     nutation periods (81 minutes per point on the paper's example,
     ``benchmarks/stability_chart.py``).  The slow motion depends on :math:`J_e` only
     through terms of relative size :math:`J_e\omega/H` (the modes' expansion in
-    :func:`~gyrocompass.analysis.modes`), while the nutation frequency is
+    :func:`~gyrocompass.analysis.steady.modes`), while the nutation frequency is
     :math:`H/J_e`.  So :math:`J_e` is multiplied by
     :math:`k = \omega_n/(\text{separation}\cdot\max(\nu, \omega_s))`, which keeps the
     nutation ``separation`` times faster than both and cuts the steps by :math:`k`; the

@@ -360,7 +360,8 @@ def test_analyses_without_the_liquid_state_refuse_it() -> None:
     # The paper's first approximation and the Floquet analysis carry four states: for an
     # instrument with a ballistic they say so in one line instead of dropping its torques.
     from gyrocompass.analysis.approximation.first_order import first_approximation
-    from gyrocompass.analysis.stability.periodic import Excitation, floquet
+    from gyrocompass.analysis.stability.floquet import floquet
+    from gyrocompass.analysis.stability.periodic import Excitation
 
     sc = at_rest(ballistic(600.0))
     with pytest.raises(InputError, match=r"first approximation does not model the liquid"):

@@ -14,7 +14,8 @@ from gyrocompass.analysis.stability.chart import (
     stability_chart,
 )
 from gyrocompass.analysis.stability.exponent import LargestExponent, largest_floquet_exponent
-from gyrocompass.analysis.stability.floquet import (
+from gyrocompass.analysis.stability.floquet import floquet, slow_floquet
+from gyrocompass.analysis.stability.monodromy import (
     FloquetError,
     FloquetResult,
     VariationalFlow,
@@ -29,10 +30,8 @@ from gyrocompass.analysis.stability.periodic import (
     SlowFloquetResult,
     base_period,
     excited,
-    floquet,
     linear_periodic_system,
     rest_point,
-    slow_floquet,
 )
 
 __all__ = [

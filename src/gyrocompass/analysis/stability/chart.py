@@ -35,7 +35,7 @@ from numpy.typing import NDArray
 
 from gyrocompass._files import AtomicFile
 from gyrocompass._processes import end_workers, worker_setup
-from gyrocompass.analysis.stability.floquet import FloquetError, FloquetResult, VariationalFlow
+from gyrocompass.analysis.stability.monodromy import FloquetError, FloquetResult, VariationalFlow
 from gyrocompass.analysis.stability.periodic import (
     EXCITATION_AXES,
     SEPARATION,

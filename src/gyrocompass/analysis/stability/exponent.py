@@ -23,7 +23,7 @@ import math
 from dataclasses import dataclass
 from typing import Literal
 
-from gyrocompass.analysis.stability.floquet import FloquetResult
+from gyrocompass.analysis.stability.monodromy import FloquetResult
 from gyrocompass.analysis.stability.periodic import (
     SEPARATION,
     TOLERANCE,
@@ -32,7 +32,6 @@ from gyrocompass.analysis.stability.periodic import (
 )
 from gyrocompass.model import InputError, Scenario
 
-Method = Literal["auto", "direct", "slow"]
 METHODS: tuple[str, ...] = ("auto", "direct", "slow")
 # "auto" takes the slow analysis from this inertia scale k on: its three runs, at k, 2k
 # and 4k, cost 1/k + 1/(2k) + 1/(4k) of the direct one (under 44 % from k = 4), for an

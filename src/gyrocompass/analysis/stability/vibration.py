@@ -590,8 +590,9 @@ def compare_with_exact(
 
 def floquet_exponent(scenario: Scenario, axis: str) -> ExactExponent:
     """The exact engine for :func:`compare_with_exact`: the largest Floquet exponent of
-    :func:`gyrocompass.analysis.stability.floquet` for ``axis`` at (ν, ε)."""
-    from gyrocompass.analysis.stability import Excitation, floquet
+    :func:`gyrocompass.analysis.stability.floquet.floquet` for ``axis`` at (ν, ε)."""
+    from gyrocompass.analysis.stability.floquet import floquet
+    from gyrocompass.analysis.stability.periodic import Excitation
 
     def exact(nu: float, amplitude: float) -> float:
         return floquet(scenario, Excitation(axis, amplitude, nu)).largest_exponent  # type: ignore[arg-type]

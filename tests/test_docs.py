@@ -58,12 +58,15 @@ def test_the_floquet_oracle_imports_nothing_of_the_averaging() -> None:
     }
 
 
-def test_architecture_names_every_stability_module() -> None:
+def test_architecture_names_every_analysis_module() -> None:
+    # docs/ARCHITECTURE.md has a paragraph per analysis package naming each of its modules.
     text = (ROOT / "docs" / "ARCHITECTURE.md").read_text(encoding="utf-8")
-    folder = ROOT / "src" / "gyrocompass" / "analysis" / "stability"
-    modules = sorted(p.name for p in folder.glob("*.py") if not p.name.startswith("_"))
-    assert modules, folder
-    assert [m for m in modules if f"{m}:" not in text] == []
+    folder = ROOT / "src" / "gyrocompass" / "analysis"
+    modules = sorted(
+        p.name for p in folder.glob("*/**/*.py") if p.name not in ("__init__.py", "_generated.py")
+    )
+    assert len(modules) > 20, folder
+    assert [m for m in modules if f"`{m}`" not in text] == []
 
 
 def test_certify_prints_what_the_docs_show(capsys: pytest.CaptureFixture[str]) -> None:

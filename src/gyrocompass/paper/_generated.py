@@ -48,7 +48,7 @@ SECOND_ORDER_TERMS = (
 
 
 def second_order_terms(m, je, H, ml, g, w0x, w0y, w0z, a0x, a0y, a0z, alpha_0, beta_0, alphadot_r, betadot_r):  # noqa: PLR0913
-    """The derived coefficients of SECOND_ORDER_TERMS; arguments: analysis.approximation.PARAMETERS."""
+    """The derived coefficients of SECOND_ORDER_TERMS; arguments: analysis.approximation.symbolic.expansion.PARAMETERS."""
     sin_alpha_0 = m.sin(alpha_0)
     cos_alpha_0 = m.cos(alpha_0)
     sin_beta_0 = m.sin(beta_0)
@@ -164,7 +164,7 @@ PRINTED_SECOND_ORDER_TERMS = (
 
 
 def printed_second_order_terms(m, je, H, ml, g, w0x, w0y, w0z, a0x, a0y, a0z, alpha_0, beta_0, alphadot_r, betadot_r, A1, A2, A3, B1, B2, B3):  # noqa: PLR0913
-    """The printed coefficients of PRINTED_SECOND_ORDER_TERMS; arguments: analysis.approximation.PARAMETERS, then the printed A1 ... B3."""
+    """The printed coefficients of PRINTED_SECOND_ORDER_TERMS; arguments: analysis.approximation.symbolic.expansion.PARAMETERS, then the printed A1 ... B3."""
     sin_alpha_0 = m.sin(alpha_0)
     cos_alpha_0 = m.cos(alpha_0)
     sin_beta_0 = m.sin(beta_0)

@@ -60,7 +60,7 @@ def generate_source() -> str:
         PARAMETERS,
         [cf for *_, cf in terms],
         "The derived coefficients of SECOND_ORDER_TERMS; arguments: "
-        "analysis.approximation.PARAMETERS.",
+        "analysis.approximation.symbolic.expansion.PARAMETERS.",
     )
     printed = printed_terms()
     printed_keys = "".join(f"    {(eq, side, mon)!r},\n" for eq, side, mon, _ in printed)
@@ -69,7 +69,7 @@ def generate_source() -> str:
         (*PARAMETERS, *printed_coefficient_symbols()),
         [cf for *_, cf in printed],
         "The printed coefficients of PRINTED_SECOND_ORDER_TERMS; arguments: "
-        "analysis.approximation.PARAMETERS, then the printed A1 ... B3.",
+        "analysis.approximation.symbolic.expansion.PARAMETERS, then the printed A1 ... B3.",
     )
     return (
         head

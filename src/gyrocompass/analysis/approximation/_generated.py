@@ -11,7 +11,7 @@ Each function takes a math namespace ``m`` first and returns a flat tuple.
 
 
 def zeroth(m, je, H, ml, g, w0x, w0y, w0z, a0x, a0y, a0z, alpha_0, beta_0, alphadot_r, betadot_r):  # noqa: PLR0913
-    """r0 (alpha, beta rows); arguments: analysis.expansion.PARAMETERS."""
+    """r0 (alpha, beta rows); arguments: expansion.PARAMETERS."""
     sin_alpha_0 = m.sin(alpha_0)
     cos_alpha_0 = m.cos(alpha_0)
     sin_beta_0 = m.sin(beta_0)
@@ -47,13 +47,13 @@ def zeroth(m, je, H, ml, g, w0x, w0y, w0z, a0x, a0y, a0z, alpha_0, beta_0, alpha
 
 
 def mass(m, je, H, ml, g, w0x, w0y, w0z, a0x, a0y, a0z, alpha_0, beta_0, alphadot_r, betadot_r):  # noqa: PLR0913
-    """M0 (2x2, row by row); arguments: analysis.expansion.PARAMETERS."""
+    """M0 (2x2, row by row); arguments: expansion.PARAMETERS."""
     cos_beta_0 = m.cos(beta_0)
     return ((cos_beta_0*cos_beta_0)*je, 0, 0, je,)
 
 
 def velocity(m, je, H, ml, g, w0x, w0y, w0z, a0x, a0y, a0z, alpha_0, beta_0, alphadot_r, betadot_r):  # noqa: PLR0913
-    """C (2x2, row by row); arguments: analysis.expansion.PARAMETERS."""
+    """C (2x2, row by row); arguments: expansion.PARAMETERS."""
     sin_alpha_0 = m.sin(alpha_0)
     cos_alpha_0 = m.cos(alpha_0)
     sin_beta_0 = m.sin(beta_0)
@@ -67,7 +67,7 @@ def velocity(m, je, H, ml, g, w0x, w0y, w0z, a0x, a0y, a0z, alpha_0, beta_0, alp
 
 
 def stiffness(m, je, H, ml, g, w0x, w0y, w0z, a0x, a0y, a0z, alpha_0, beta_0, alphadot_r, betadot_r):  # noqa: PLR0913
-    """K (2x2, row by row); arguments: analysis.expansion.PARAMETERS."""
+    """K (2x2, row by row); arguments: expansion.PARAMETERS."""
     sin_alpha_0 = m.sin(alpha_0)
     cos_alpha_0 = m.cos(alpha_0)
     sin_beta_0 = m.sin(beta_0)
@@ -120,7 +120,7 @@ def stiffness(m, je, H, ml, g, w0x, w0y, w0z, a0x, a0y, a0z, alpha_0, beta_0, al
 
 
 def hessians(m, je, H, ml, g, w0x, w0y, w0z, a0x, a0y, a0z, alpha_0, beta_0, alphadot_r, betadot_r):  # noqa: PLR0913
-    """Hessians of N2 (2x6x6, row by row) in the small quantities; arguments: analysis.expansion.PARAMETERS."""
+    """Hessians of N2 (2x6x6, row by row) in the small quantities; arguments: expansion.PARAMETERS."""
     sin_alpha_0 = m.sin(alpha_0)
     cos_alpha_0 = m.cos(alpha_0)
     sin_beta_0 = m.sin(beta_0)
@@ -192,7 +192,7 @@ def hessians(m, je, H, ml, g, w0x, w0y, w0z, a0x, a0y, a0z, alpha_0, beta_0, alp
 
 
 def coefficients(m, je, H, ml, g, w0x, w0y, w0z, a0x, a0y, a0z, alpha_0, beta_0, alphadot_r, betadot_r):  # noqa: PLR0913
-    """A1, A2, A3, B1, B2, B3 of (16) at rest; arguments: analysis.expansion.PARAMETERS (reference rates unused)."""
+    """A1, A2, A3, B1, B2, B3 of (16) at rest; arguments: expansion.PARAMETERS (reference rates unused)."""
     sin_alpha_0 = m.sin(alpha_0)
     cos_alpha_0 = m.cos(alpha_0)
     sin_beta_0 = m.sin(beta_0)
@@ -238,7 +238,7 @@ def coefficients(m, je, H, ml, g, w0x, w0y, w0z, a0x, a0y, a0z, alpha_0, beta_0,
 
 
 def characteristic(m, je, H, ml, g, w0x, w0y, w0z, a0x, a0y, a0z, alpha_0, beta_0, alphadot_r, betadot_r):  # noqa: PLR0913
-    """Coefficients of (16) as derived, highest power first; arguments: analysis.expansion.PARAMETERS."""
+    """Coefficients of (16) as derived, highest power first; arguments: expansion.PARAMETERS."""
     sin_alpha_0 = m.sin(alpha_0)
     cos_alpha_0 = m.cos(alpha_0)
     sin_beta_0 = m.sin(beta_0)
@@ -396,7 +396,7 @@ def characteristic(m, je, H, ml, g, w0x, w0y, w0z, a0x, a0y, a0z, alpha_0, beta_
 
 
 def spun_up(m, je, H, ml, g, w0x, w0y, w0z, a0x, a0y, a0z, alpha_0, beta_0, alphadot_r, betadot_r):  # noqa: PLR0913
-    """Coefficients of (17) as derived, highest power first; arguments: analysis.expansion.PARAMETERS."""
+    """Coefficients of (17) as derived, highest power first; arguments: expansion.PARAMETERS."""
     sin_alpha_0 = m.sin(alpha_0)
     cos_alpha_0 = m.cos(alpha_0)
     sin_beta_0 = m.sin(beta_0)
@@ -459,7 +459,7 @@ def spun_up_means(m, je, h, beta_0, alphadot_0, betadot_0):  # noqa: PLR0913
 
 
 def printed_coefficients(m, a, b, c, d, k, je, H, ml, g, a0x, a0y, a0z, alpha_0, beta_0, alphadot_0, betadot_0):  # noqa: PLR0913
-    """A1 ... B3 by the printed expressions; arguments: paper_expressions.SYMBOLS."""
+    """A1 ... B3 by the printed expressions; arguments: printed_expressions.SYMBOLS."""
     sin_alpha_0 = m.sin(alpha_0)
     cos_alpha_0 = m.cos(alpha_0)
     sin_beta_0 = m.sin(beta_0)

@@ -60,7 +60,7 @@ def specifications() -> dict[str, Spec]:
     printed = pe.SYMBOLS
     coeffs = (pe.A1s, pe.A2s, pe.A3s, pe.B1s, pe.B2s, pe.B3s)
     cubic = sp.Poly(sp.cancel(pe.EQUATION_17 / ex.lam), ex.lam)
-    doc = "arguments: analysis.expansion.PARAMETERS"
+    doc = "arguments: expansion.PARAMETERS"
     return {
         "zeroth": (params, list(expn.zeroth), f"r0 (alpha, beta rows); {doc}."),
         "mass": (params, list(expn.mass), f"M0 (2x2, row by row); {doc}."),
@@ -95,7 +95,7 @@ def specifications() -> dict[str, Spec]:
         "printed_coefficients": (
             printed,
             [pe.COEFFICIENTS[n] for n in COEFFICIENT_NAMES],
-            "A1 ... B3 by the printed expressions; arguments: paper_expressions.SYMBOLS.",
+            "A1 ... B3 by the printed expressions; arguments: printed_expressions.SYMBOLS.",
         ),
         "printed_example_coefficients": (
             (ex.alpha_0, ex.beta_0),

@@ -292,7 +292,8 @@ def test_averaged_and_exact_models_agree_on_settling_while_rolling() -> None:
     # north-seeking motion) spun at 100 rad/s instead of 10: its nutation (100 rad/s) is
     # then 240 times the 15-s roll, inside the averaged model's rule (at most 1/100);
     # at 10 rad/s it is not (0.04), and the two models differ by degrees.
-    from gyrocompass.analysis.marine.certification import _run_up, rolling_base
+    from gyrocompass.analysis.marine.clauses import _run_up
+    from gyrocompass.analysis.marine.rolling_scan import rolling_base
     from gyrocompass.io import load_scenario
     from gyrocompass.solvers.averaged import choose_model
 
@@ -319,7 +320,8 @@ def test_the_static_and_manoeuvre_bases_leave_out_the_scenarios_own_motion() -> 
     # "On a level base at rest": a scenario that rolls (or heaves) is certified as the
     # instrument, its own deck oscillations dropped like its harmonics; the rolling clause
     # puts its own in.
-    from gyrocompass.analysis.marine.certification import _at_rest, rolling_base
+    from gyrocompass.analysis.marine.clauses import _at_rest
+    from gyrocompass.analysis.marine.rolling_scan import rolling_base
     from gyrocompass.model import Harmonic, Oscillation
 
     sc = at_rest(damped())

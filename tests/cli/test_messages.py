@@ -264,7 +264,7 @@ def test_a_simulation_that_fails_is_a_failed_computation(
     # The scenario and the options are valid: a run that fails is the computation's, exit 1.
     import importlib
 
-    analysis = importlib.import_module(f"gyrocompass.analysis.{module}")
+    analysis = importlib.import_module(f"gyrocompass.analysis.marine.{module}")
     monkeypatch.setattr(analysis, "simulate", lambda *args, **kwargs: _Stopped())
     argv = ["errors", SMALL, "--latitudes", "45", "--speeds", "10", "--courses", "45", *options]
     assert main([*argv, "--json"]) == 1

@@ -16,6 +16,7 @@ import ast
 import sys
 import tomllib
 from collections.abc import Iterable
+from dataclasses import dataclass
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -119,58 +120,59 @@ def layer_of(module: str, layers: list[list[str]]) -> int | None:
     return None
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--package", default="gyrocompass", help="subpackage to report on")
-    parser.add_argument("--edges", action="store_true", help="list the edges in cycles")
-    args = parser.parse_args(argv)
+@dataclass(frozen=True)
+class Report:
+    """The import graph of one package.
 
+    Attributes
+    ----------
+    lines
+        Lines of each module of the package.
+    cycles
+        The strongly connected components of more than one module, each sorted.
+    edges
+        The imports inside the package (importer -> imported modules).
+    by_name
+        The imports made through ``import_module`` (importer, imported).
+    upward
+        The imports against a ``layers`` contract (contract name, importer, imported).
+    """
+
+    lines: dict[str, int]
+    cycles: list[list[str]]
+    edges: dict[str, set[str]]
+    by_name: list[tuple[str, str]]
+    upward: list[tuple[str, str, str]]
+
+
+def report(package: str = "gyrocompass") -> Report:
+    """The import graph of ``package`` (a dotted name under ``src/``)."""
     paths = {module_name(p): p for p in sorted(SOURCES.rglob("*.py"))}
     modules = set(paths)
     graph: dict[str, set[str]] = {m: set() for m in modules}
     dynamic: list[tuple[str, str]] = []
     for name, path in paths.items():
         for target, by_name in imports(path, name, modules):
-            # A module's import of its own package (``from pkg import x`` inside pkg.y
-            # resolves to pkg.x) is kept; only self-edges are dropped.
             if target != name:
                 graph[name].add(target)
                 if by_name:
                     dynamic.append((name, target))
 
     def inside(module: str) -> bool:
-        return module == args.package or module.startswith(args.package + ".")
+        return module == package or module.startswith(package + ".")
 
     chosen = sorted(m for m in modules if inside(m))
     lines = {m: len(paths[m].read_text(encoding="utf-8").splitlines()) for m in chosen}
-    print(f"package {args.package}: {len(chosen)} modules, {sum(lines.values())} lines")
-    print("largest modules:")
-    for module in sorted(chosen, key=lambda m: -lines[m])[:5]:
-        print(f"  {lines[module]:5d}  {module}")
-
-    sub = {m: {t for t in graph[m] if inside(t)} for m in chosen}
-    cycles = [c for c in strongly_connected(sub) if len(c) > 1]
-    print(f"cycles (strongly connected components): {len(cycles)}")
-    for component in cycles:
-        print(f"  {len(component)} modules: {', '.join(component)}")
-        if args.edges:
-            for source in component:
-                for target in sorted(sub[source] & set(component)):
-                    print(f"    {source} -> {target}")
-
+    edges = {m: {t for t in graph[m] if inside(t)} for m in chosen}
+    cycles = [c for c in strongly_connected(edges) if len(c) > 1]
     by_name = [(s, t) for s, t in dynamic if inside(s)]
-    print(f"imports by name (import_module): {len(by_name)}")
-    for source, target in by_name:
-        print(f"  {source} -> {target}")
 
     config = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
-    contracts = config["tool"]["importlinter"]["contracts"]
     upward: list[tuple[str, str, str]] = []
-    for contract in contracts:
+    for contract in config["tool"]["importlinter"]["contracts"]:
         if contract["type"] != "layers":
             continue
-        containers = contract.get("containers", [""])
-        for container in containers:
+        for container in contract.get("containers", [""]):
             prefix = f"{container}." if container else ""
             layers = [
                 [prefix + entry.strip() for entry in layer.split("|")]
@@ -181,8 +183,32 @@ def main(argv: list[str] | None = None) -> int:
                     low, high = layer_of(source, layers), layer_of(target, layers)
                     if low is not None and high is not None and high < low:
                         upward.append((contract["name"], source, target))
-    print(f"upward imports against the layers contracts: {len(upward)}")
-    for contract_name, source, target in upward:
+    return Report(lines, cycles, edges, by_name, upward)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--package", default="gyrocompass", help="subpackage to report on")
+    parser.add_argument("--edges", action="store_true", help="list the edges in cycles")
+    args = parser.parse_args(argv)
+    found = report(args.package)
+    lines = found.lines
+    print(f"package {args.package}: {len(lines)} modules, {sum(lines.values())} lines")
+    print("largest modules:")
+    for module in sorted(lines, key=lambda m: -lines[m])[:5]:
+        print(f"  {lines[module]:5d}  {module}")
+    print(f"cycles (strongly connected components): {len(found.cycles)}")
+    for component in found.cycles:
+        print(f"  {len(component)} modules: {', '.join(component)}")
+        if args.edges:
+            for source in component:
+                for target in sorted(found.edges[source] & set(component)):
+                    print(f"    {source} -> {target}")
+    print(f"imports by name (import_module): {len(found.by_name)}")
+    for source, target in found.by_name:
+        print(f"  {source} -> {target}")
+    print(f"upward imports against the layers contracts: {len(found.upward)}")
+    for contract_name, source, target in found.upward:
         print(f"  {source} -> {target}  ({contract_name})")
     return 0
 

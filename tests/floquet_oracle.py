@@ -7,7 +7,7 @@ Jacobian taken by complex-step differentiation of those accelerations (exact to
 rounding).  The direction of the excitation is written out here from the conventions
 (course clockwise from north; surge along the track, sway to starboard, heave up).
 Nothing here uses the averaging's modules: not its excitation vectors, its forced
-response, its modal coupling, nor the dual numbers of ``analysis._linearise`` that its
+response, its modal coupling, nor the dual numbers of ``analysis.steady.linearise`` that its
 Jacobians come from; only the equations' frozen inputs (``Conditions``) and the
 equilibrium the shooting starts from.
 """
@@ -21,8 +21,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from gyrocompass.analysis._linearise import Conditions
-from gyrocompass.analysis.equilibrium import equilibrium
+from gyrocompass.analysis.steady.equilibrium import equilibrium
+from gyrocompass.analysis.steady.linearise import Conditions
 from gyrocompass.model import Scenario
 
 #: Imaginary step of the complex-step derivative: far below any rounding of the state.

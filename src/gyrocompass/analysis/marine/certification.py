@@ -1,0 +1,464 @@
+"""The marine performance standards for gyrocompasses, run as scenarios on an instrument.
+
+Each clause of a standard becomes a simulation (or an equilibrium computation) of the
+full nonlinear equations with the instrument of a scenario; its measured value is set
+against the clause's limit.  The limits and where they come from are in
+:data:`STANDARDS`; a clause whose exact text could not be confirmed says so in
+``source_note``, and the report repeats it.
+
+The heading error read off the instrument is :math:`\\alpha` less the corrections a
+navigator (or the compass's correctors) applies: the classical speed error
+:math:`\\delta` for the ship's speed, course and latitude and, for damping in tilt, the
+classical latitude error.  The positive sense is west of north, as :math:`\\alpha`.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from gyrocompass.analysis.marine.clauses import (
+    ClauseResult,
+    Options,
+    Progress,
+    SimulationStoppedError,
+    _at_rest,
+    _check,
+    _heading_error,
+    _manoeuvre_latitude,
+    _result,
+    _run_up,
+    _run_up_latitude,
+)
+from gyrocompass.analysis.marine.rolling_scan import (
+    RollingScan,
+    rolling_base,
+    rolling_clause,
+    rolling_scan,
+)
+from gyrocompass.analysis.marine.schuler import manoeuvre_start, undamped_period
+from gyrocompass.analysis.marine.settling import (
+    READING_STEP,
+    classical_latitude_error,
+)
+from gyrocompass.analysis.marine.stability_check import StabilityCheck, stability
+from gyrocompass.analysis.marine.standards import (
+    HOUR,
+    KNOT,
+    STANDARDS,
+    Limit,
+    Standard,
+    standard,
+)
+from gyrocompass.analysis.steady.equilibrium import classical_speed_error, equilibrium
+from gyrocompass.model import (
+    InputError,
+    Leg,
+    Scenario,
+)
+from gyrocompass.solvers import simulate
+
+
+@dataclass(frozen=True, eq=False)
+class Certification:
+    """Every clause of a standard run on one instrument."""
+
+    scenario: Scenario
+    standard: Standard
+    clauses: tuple[ClauseResult, ...]
+    wall_time: float
+    stopped: str = ""
+    stability: tuple[StabilityCheck, ...] = ()
+
+    @property
+    def unstable(self) -> tuple[StabilityCheck, ...]:
+        """The latitudes at which the instrument's nutation or slow mode grows."""
+        return tuple(c for c in self.stability if not c.stable)
+
+    @property
+    def passed(self) -> bool:
+        """True if the suite ran to the end and no clause failed (clauses not evaluated
+        are listed, not failed)."""
+        return not self.stopped and all(c.verdict != "fail" for c in self.clauses)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "scenario": self.scenario.name,
+            "standard": self.standard.key,
+            "standard_title": self.standard.title,
+            "passed": self.passed,
+            "wall_time_s": self.wall_time,
+            "stopped": self.stopped or None,
+            "stable": not self.unstable,
+            "stability": [c.to_dict() for c in self.stability],
+            "clauses": [c.to_dict() for c in self.clauses],
+        }
+
+
+def _static_clauses(
+    scenario: Scenario,
+    std: Standard,
+    options: Options,
+    progress: Callable[[str], Progress],
+    out: list[ClauseResult] | None = None,
+) -> list[ClauseResult]:
+    """The static clauses, appended to ``out`` as each is done (so that an interruption
+    keeps those done before it); returns ``out``."""
+    out = [] if out is None else out
+    phi = _run_up_latitude(scenario, std)
+    rest = _at_rest(scenario, phi)
+    start = time.perf_counter()
+    run = _run_up(
+        rest, std.settling.value, options.run_up_error, progress("settling"), options.model
+    )
+    wall = time.perf_counter() - start
+    lat = f"{math.degrees(phi):g} deg"
+    cond = (
+        f"run-up from a heading error of {math.degrees(options.run_up_error):g} deg on a level "
+        f"base at rest at latitude {lat}; settled: three readings 30 min apart within 0.7 deg"
+    )
+    out.append(
+        _result(
+            "settling",
+            "settling time (static)",
+            std,
+            std.settling,
+            phi,
+            cond,
+            run.settled_at / HOUR,
+            t=run.t,
+            error=run.error,
+            marker=run.settled_at if math.isfinite(run.settled_at) else None,
+            wall_time=wall,
+            model=run.model,
+        )
+    )
+    read_cond = f"mean of 10 readings at 20-min intervals after settling, latitude {lat}"
+    if len(run.readings) == 0:
+        note = "not settled within the run, so no readings"
+        for key, title, limit in (
+            ("settle_point", "settle point error", std.settle_point),
+            ("settle_rms", "RMS of the readings about their mean", std.settle_rms),
+            ("repeatability", "repeatability of the settle point", std.repeatability),
+        ):
+            out.append(
+                _result(
+                    key,
+                    title,
+                    std,
+                    limit,
+                    phi,
+                    read_cond,
+                    math.inf,
+                    verdict="fail",
+                    note=note,
+                    model=run.model,
+                )
+            )
+        return out
+    mean = float(np.mean(run.readings))
+    rms = float(np.sqrt(np.mean((run.readings - mean) ** 2)))
+    band = std.settle_point.at(phi)
+    out.append(
+        _result(
+            "settle_point",
+            "settle point error",
+            std,
+            std.settle_point,
+            phi,
+            read_cond,
+            abs(mean),
+            t=run.t,
+            error=run.error,
+            band=band,
+            marker=run.settled_at,
+            model=run.model,
+        )
+    )
+    out.append(
+        _result(
+            "settle_rms",
+            "RMS of the readings about their mean",
+            std,
+            std.settle_rms,
+            phi,
+            read_cond,
+            rms,
+            model=run.model,
+        )
+    )
+    start = time.perf_counter()
+    other = _run_up(
+        rest, std.settling.value, -options.run_up_error, progress("repeatability"), options.model
+    )
+    wall = time.perf_counter() - start
+    cond = (
+        f"second run-up from {-math.degrees(options.run_up_error):g} deg; difference of the "
+        "two settle point headings"
+    )
+    if len(other.readings) == 0:
+        out.append(
+            _result(
+                "repeatability",
+                "repeatability of the settle point",
+                std,
+                std.repeatability,
+                phi,
+                cond,
+                math.inf,
+                verdict="fail",
+                note="second run-up did not settle",
+                t=other.t,
+                error=other.error,
+                wall_time=wall,
+                model=other.model,
+            )
+        )
+        return out
+    diff = abs(float(np.mean(other.readings)) - mean)
+    out.append(
+        _result(
+            "repeatability",
+            "repeatability of the settle point",
+            std,
+            std.repeatability,
+            phi,
+            cond,
+            diff,
+            t=other.t,
+            error=other.error,
+            marker=other.settled_at,
+            wall_time=wall,
+            model=other.model,
+        )
+    )
+    return out
+
+
+def _manoeuvre(
+    scenario: Scenario,
+    std: Standard,
+    latitude: float,
+    leg: Leg,
+    start_speed: float,
+    start_course: float,
+    progress: Progress | None,
+    model: str,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], str]:
+    """Heading error over the manoeuvre and one undamped period after it."""
+    base = replace(_at_rest(scenario, latitude).base, speed=start_speed, course=start_course)
+    begin = manoeuvre_start(replace(scenario, base=base), leg)
+    t1 = begin.base.segments(1e12)[0].end
+    period = undamped_period(scenario.instrument, scenario.earth, latitude)
+    window = t1 + (period if math.isfinite(period) else 2 * HOUR)
+    step = max(1.0, min(READING_STEP, t1 / 20.0))
+    run = simulate(begin, duration=window, output_step=step, progress=progress, model=model)
+    _check(run, "manoeuvre")
+    return run.t, _heading_error(begin, run), run.model
+
+
+def residual_clause(scenario: Scenario, std: Standard, latitude: float) -> ClauseResult:
+    """The residual steady-state error after speed and course correction at the
+    standard's speed: the exact settle point less the classical speed and latitude
+    corrections, worst over courses 0-315 deg in 45 deg steps."""
+    phi = latitude
+    lat, kn = f"{math.degrees(phi):g} deg", std.speed / KNOT
+    start = time.perf_counter()
+    courses = np.radians(np.arange(0.0, 360.0, 45.0))
+    residual = []
+    for k in courses:
+        moving = replace(
+            scenario, base=replace(_at_rest(scenario, phi).base, speed=std.speed, course=float(k))
+        )
+        eq = equilibrium(moving)
+        corr = classical_speed_error(eq.rates) + (
+            classical_latitude_error(moving) if scenario.instrument.pendulosity > 0 else 0.0
+        )
+        residual.append(math.degrees(eq.alpha - corr))
+    res = np.asarray(residual)
+    return _result(
+        "residual",
+        "residual steady-state error after speed and course correction",
+        std,
+        std.residual,
+        phi,
+        f"exact settle point less the classical speed and latitude corrections at "
+        f"{kn:g} kn, courses 0-315 deg in 45 deg steps, latitude {lat}",
+        float(np.max(np.abs(res))),
+        t=np.degrees(courses),
+        error=res,
+        band=std.residual.at(phi),
+        wall_time=time.perf_counter() - start,
+        model="equilibrium",
+    )
+
+
+def _dynamic_clauses(
+    scenario: Scenario,
+    std: Standard,
+    options: Options,
+    progress: Callable[[str], Progress],
+    out: list[ClauseResult] | None = None,
+) -> list[ClauseResult]:
+    """The manoeuvre and residual clauses, appended to ``out`` as each is done; returns
+    ``out``."""
+    out = [] if out is None else out
+    phi = _manoeuvre_latitude(scenario, std, options)
+    lat, kn = f"{math.degrees(phi):g} deg", std.speed / KNOT
+    start = time.perf_counter()
+    leg = Leg.speed_change(0.0, std.acceleration)
+    t, err, used = _manoeuvre(
+        scenario, std, phi, leg, std.speed, 0.0, progress("speed_change"), options.model
+    )
+    cond = (
+        f"stop from {kn:g} kn on course north at {std.acceleration:g} m/s^2 at latitude {lat}, "
+        "settled before; error after speed correction over the stop and one undamped period; "
+        + std.conditions_note
+    )
+    out.append(
+        _result(
+            "speed_change",
+            "error after a rapid speed change",
+            std,
+            std.speed_change,
+            phi,
+            cond,
+            float(np.max(np.abs(err))),
+            t=t,
+            error=err,
+            band=std.speed_change.value,
+            wall_time=time.perf_counter() - start,
+            model=used,
+        )
+    )
+    start = time.perf_counter()
+    leg = Leg.turn(math.pi, std.turn_rate)
+    t, err, used = _manoeuvre(
+        scenario, std, phi, leg, std.speed, 1e-9, progress("course_change"), options.model
+    )
+    cond = (
+        f"180 deg turn from north to south at {math.degrees(std.turn_rate):g} deg/s and {kn:g} "
+        f"kn at latitude {lat}, settled before; error after speed correction; "
+        + std.conditions_note
+    )
+    out.append(
+        _result(
+            "course_change",
+            "error after a 180 deg course change",
+            std,
+            std.course_change,
+            phi,
+            cond,
+            float(np.max(np.abs(err))),
+            t=t,
+            error=err,
+            band=std.course_change.value,
+            wall_time=time.perf_counter() - start,
+            model=used,
+        )
+    )
+    out.append(residual_clause(scenario, std, phi))
+    return out
+
+
+def certify(
+    scenario: Scenario,
+    key: str = "a821",
+    *,
+    options: Options | None = None,
+    progress: Callable[[str], Progress] | None = None,
+) -> Certification:
+    """Run every clause of the standard ``key`` on ``scenario``'s instrument.
+
+    Parameters
+    ----------
+    scenario
+        The instrument (rotor, pendulum, damping, parts) and Earth; its latitude is that
+        of the manoeuvre clauses (capped at the standard's top latitude).
+    key
+        ``"a424"``, ``"a821"`` or ``"iso22090"``.
+    options
+        :class:`Options` (run-up heading error, latitude of the manoeuvres).
+    progress
+        ``progress(clause_key)`` returns the ``progress(t, t_end)`` callback of that
+        clause's simulations.
+
+    Returns
+    -------
+    Certification
+        Every clause's conditions, limit, measured value, margin and verdict.  If a
+        simulation is interrupted (Ctrl-C) or fails, the clauses completed before it are
+        kept and ``stopped`` says where and why.
+
+    Raises
+    ------
+    InputError
+        An unknown standard, or an instrument that has no settle point (for instance a
+        free gyroscope, ``pendulum.offset = 0``).
+    """
+    std = standard(key)
+    opts = options or Options()
+    if scenario.instrument.pendulosity <= 0.0:
+        raise InputError(
+            "certify needs a pendulous instrument (pendulum.offset > 0): a free gyroscope has "
+            "no north-seeking moment; got offset 0"
+        )
+    equilibrium(_at_rest(scenario, std.max_latitude))  # no settle point: fail before work
+    checks = stability(scenario, std, opts)
+    if opts.model == "averaged" and any(not c.stable for c in checks):
+        raise InputError(
+            "--model averaged cannot certify an instrument whose nutation or slow mode grows "
+            f"(it has no nutation to show): {next(c for c in checks if not c.stable).line()}; "
+            "use --model auto or exact, or add a nutation damper (damping.inner_viscous)"
+        )
+
+    def quiet(_key: str) -> Progress | None:
+        return None
+
+    bars: Callable[[str], Any] = progress or quiet
+    start = time.perf_counter()
+    clauses: list[ClauseResult] = []
+    try:
+        _static_clauses(scenario, std, opts, bars, clauses)
+        clauses.append(rolling_clause(scenario, std, opts, bars("rolling")))
+        _dynamic_clauses(scenario, std, opts, bars, clauses)
+    except (SimulationStoppedError, KeyboardInterrupt) as exc:
+        # Keep the clauses completed; say where and why the suite stopped.  Ctrl-C
+        # between two simulations reaches here as itself.
+        if isinstance(exc, SimulationStoppedError):
+            why = f"{exc} (status {exc.status})"
+        else:
+            why = "interrupted between two simulations"
+        done = ", ".join(c.key for c in clauses) or "none"
+        stopped = f"{why}; clauses completed before it: {done}"
+        wall = time.perf_counter() - start
+        return Certification(scenario, std, tuple(clauses), wall, stopped, checks)
+    return Certification(scenario, std, tuple(clauses), time.perf_counter() - start, "", checks)
+
+
+__all__ = [
+    "HOUR",
+    "KNOT",
+    "STANDARDS",
+    "Certification",
+    "ClauseResult",
+    "Limit",
+    "Options",
+    "RollingScan",
+    "SimulationStoppedError",
+    "StabilityCheck",
+    "Standard",
+    "certify",
+    "residual_clause",
+    "rolling_base",
+    "rolling_clause",
+    "rolling_scan",
+    "stability",
+    "standard",
+]

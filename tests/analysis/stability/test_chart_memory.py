@@ -13,9 +13,8 @@ import numpy as np
 import pytest
 
 from gyrocompass import InputError
-from gyrocompass.analysis.stability import chart as chart_module
+from gyrocompass.analysis.stability import pool as pool_module
 from gyrocompass.analysis.stability.chart import (
-    IN_FLIGHT,
     MAX_CHART_CELLS,
     STABLE,
     UNSTABLE,
@@ -38,7 +37,7 @@ def _stand_in(system: Any, flow: Any, nu: float, amp: float) -> tuple:
 def test_a_pool_gets_a_few_tasks_per_worker_at_a_time(
     monkeypatch: pytest.MonkeyPatch, tmp_path: Path
 ) -> None:
-    monkeypatch.setattr(chart_module, "_evaluate", _stand_in)  # inherited by the fork
+    monkeypatch.setattr(pool_module, "_evaluate", _stand_in)  # inherited by the fork
     pending: list[int] = []
     outstanding: set[Any] = set()
     submit = ProcessPoolExecutor.submit
@@ -57,7 +56,7 @@ def test_a_pool_gets_a_few_tasks_per_worker_at_a_time(
     )
     # 800 points in 50 tasks of 16; never more than IN_FLIGHT per worker waiting.
     assert len(pending) == 50
-    assert max(pending) <= IN_FLIGHT * 2
+    assert max(pending) <= pool_module.IN_FLIGHT * 2
     assert chart.complete and chart.computed == 800
     assert int(np.sum(chart.verdicts == UNSTABLE)) == 40 * 10  # amplitudes 5.26..10
     # The streamed files hold every cell.

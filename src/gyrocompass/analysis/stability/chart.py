@@ -17,12 +17,10 @@ from __future__ import annotations
 
 import contextlib
 import math
-import multiprocessing
-import os
 import time
 import warnings
-from collections.abc import Callable, Iterator, Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -30,9 +28,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from gyrocompass._processes import end_workers, worker_setup
 from gyrocompass.analysis.stability.checkpoint import (
-    FAILED,
     NO_PERIODIC_MOTION,
     NOT_COMPUTED,
     STABLE,
@@ -45,121 +41,61 @@ from gyrocompass.analysis.stability.checkpoint import (
     _save,
     _UnsavedError,
 )
-from gyrocompass.analysis.stability.monodromy import FloquetError, FloquetResult, VariationalFlow
-from gyrocompass.analysis.stability.periodic import (
-    EXCITATION_AXES,
-    SEPARATION,
-    TOLERANCE,
-    Excitation,
-    PeriodicSystem,
+from gyrocompass.analysis.stability.grid import (
+    CELL_BYTES,
+    MAX_CHART_CELLS,
+    ChartPlan,
+    chart_grid,
+    chart_plan,
+    finest_refinement,
 )
-from gyrocompass.model import InputError, Scenario
+from gyrocompass.analysis.stability.periodic import TOLERANCE
+from gyrocompass.analysis.stability.pool import (
+    CHUNK,
+    compute_here,
+    compute_pooled,
+    refine_edges,
+    start_pool,
+    stop_pool,
+)
+from gyrocompass.analysis.stability.regions import (
+    Boundary,
+    Region,
+    Resonance,
+    label_regions,
+    nearest_resonance,
+    resonances,
+)
+from gyrocompass.model import Scenario
+
+__all__ = [
+    "CELL_BYTES",
+    "MAX_CHART_CELLS",
+    "NOT_COMPUTED",
+    "NO_PERIODIC_MOTION",
+    "STABLE",
+    "UNSTABLE",
+    "VERDICTS",
+    "Boundary",
+    "CheckpointError",
+    "Progress",
+    "Region",
+    "Resonance",
+    "StabilityChart",
+    "chart_grid",
+    "finest_refinement",
+    "nearest_resonance",
+    "resonances",
+    "stability_chart",
+]
 
 Progress = Callable[[int, int], None]
 
-# Points per task handed to a worker, and the least time between checkpoint writes.
-CHUNK = 16
-LOCAL_CHUNK = 4  # in this process: progress (and Ctrl-C) seen every few points
+# The least time between checkpoint writes.
 CHECKPOINT_EVERY = 2.0
 # A checkpoint is written again only after this many times as long as the last write
 # took, so that a large chart spends at most a tenth of its time rewriting it.
 CHECKPOINT_SHARE = 10.0
-# Tasks waiting per worker: the pool is kept fed while the points not yet handed out
-# stay indices into the chart's arrays, not queued Python objects.
-IN_FLIGHT = 2
-MAX_ORDER = 3
-#: Most cells of a chart: its arrays take about :data:`CELL_BYTES` each (2000 x 2000
-#: cells, 0.4 GB), finer than any figure of it shows.
-MAX_CHART_CELLS = 4_000_000
-#: Bytes of the chart's arrays per cell: four complex multipliers, three reals, the
-#: verdict and the region label.
-CELL_BYTES = 4 * 16 + 3 * 8 + 8 + 8
-
-
-@dataclass(frozen=True)
-class Resonance:
-    r"""One resonance of the quiet base's modes.
-
-    Attributes
-    ----------
-    kind
-        ``"principal"``, ``"combination"`` or ``"direct"``.
-    label
-        For instance ``"2wn/1"``, ``"(wn+ws)/2"``, ``"ws/1"``.
-    angular_frequency
-        Its excitation frequency, rad/s.
-    order
-        :math:`n`.
-    """
-
-    kind: str
-    label: str
-    angular_frequency: float
-    order: int
-
-
-def resonances(nutation: float, slow: float, max_order: int = MAX_ORDER) -> tuple[Resonance, ...]:
-    """The candidate resonances of modes at ``nutation`` and ``slow`` (rad/s)."""
-    out: list[Resonance] = []
-    for n in range(1, max_order + 1):
-        for name, w in (("wn", nutation), ("ws", slow)):
-            if w > 0.0:
-                out.append(Resonance("principal", f"2{name}/{n}", 2.0 * w / n, n))
-                out.append(Resonance("direct", f"{name}/{n}", w / n, n))
-        if slow > 0.0:
-            out.append(Resonance("combination", f"(wn+ws)/{n}", (nutation + slow) / n, n))
-            out.append(Resonance("combination", f"(wn-ws)/{n}", (nutation - slow) / n, n))
-    return tuple(out)
-
-
-def nearest_resonance(nu: float, candidates: Sequence[Resonance]) -> Resonance | None:
-    """The candidate nearest to ``nu`` in relative frequency."""
-    if not candidates:
-        return None
-    return min(candidates, key=lambda r: abs(nu - r.angular_frequency) / r.angular_frequency)
-
-
-@dataclass(frozen=True)
-class Region:
-    """One connected region of unstable cells (an instability tongue, as far as the grid
-    shows it).
-
-    Attributes
-    ----------
-    index
-        Its number in :attr:`StabilityChart.regions` (1, 2, ...).
-    cells
-        How many grid cells it covers.
-    tip_frequency, tip_amplitude
-        The frequency and amplitude of its cell with the smallest amplitude (the tongue's
-        tip, where the resonance is read).
-    resonance
-        The resonance nearest to the tip (None if there is no candidate).
-    largest_exponent
-        The largest characteristic exponent inside it, 1/s.
-    """
-
-    index: int
-    cells: int
-    tip_frequency: float
-    tip_amplitude: float
-    resonance: Resonance | None
-    largest_exponent: float
-
-
-@dataclass(frozen=True)
-class Boundary:
-    """A stability boundary located by bisection in frequency at one amplitude.
-
-    ``stable_frequency`` and ``unstable_frequency`` bracket it (their distance is at most
-    the tolerance asked for); ``frequency`` is their midpoint.
-    """
-
-    amplitude: float
-    frequency: float
-    stable_frequency: float
-    unstable_frequency: float
-    evaluations: int
 
 
 @dataclass(frozen=True)
@@ -278,117 +214,6 @@ class StabilityChart:
         }
 
 
-def _grid(
-    name: str, values: Sequence[float] | NDArray[np.float64], positive: bool
-) -> NDArray[np.float64]:
-    arr = np.asarray(values, dtype=float)
-    if arr.ndim != 1 or len(arr) == 0:
-        raise InputError(f"{name} must be a non-empty list of numbers; got shape {arr.shape}")
-    if not np.all(np.isfinite(arr)):
-        raise InputError(f"{name} must be finite numbers; got {arr.tolist()!r}")
-    if positive and np.any(arr <= 0.0):
-        raise InputError(f"{name} must be positive; got {float(arr.min()):g}")
-    if len(arr) > 1 and np.any(np.diff(arr) <= 0.0):
-        raise InputError(f"{name} must increase strictly; got {arr.tolist()!r}")
-    return arr
-
-
-def finest_refinement(frequency: float) -> float:
-    """The finest bisection tolerance at ``frequency`` (rad/s): four units in the last
-    place, below which the midpoint of a bracket is one of its ends."""
-    return 4.0 * math.ulp(abs(frequency))
-
-
-def chart_grid(lower: float, upper: float, count: int, name: str) -> NDArray[np.float64]:
-    """``count`` evenly spaced values from ``lower`` to ``upper`` (a single value when
-    ``count`` is 1, then ``lower`` must equal ``upper`` or ``upper`` is ignored)."""
-    if isinstance(count, bool) or not isinstance(count, int | np.integer) or count < 1:
-        raise InputError(f"{name} grid size must be a positive integer; got {count!r}")
-    if not (math.isfinite(lower) and math.isfinite(upper)):
-        raise InputError(f"{name} range must be finite; got {lower!r}..{upper!r}")
-    if count > 1 and not upper > lower:
-        raise InputError(
-            f"{name} range must increase (lower < upper); got {lower:.9g}..{upper:.9g}"
-        )
-    return np.linspace(lower, upper, count) if count > 1 else np.array([float(lower)])
-
-
-# --- worker side -------------------------------------------------------------------
-
-_WORKER: dict[str, Any] = {}
-
-
-def _worker_init(
-    template: PeriodicSystem, tolerance: float, slow: tuple[float, float] | None = None
-) -> None:
-    _WORKER["system"] = template
-    _WORKER["flow"] = template.flow(tolerance)
-    _WORKER["slow"] = slow
-
-
-def _pool_worker_init(
-    parent: int, template: PeriodicSystem, tolerance: float, slow: tuple[float, float] | None
-) -> None:
-    """A worker process of the chart: stops with the chart's process (it leaves the
-    signals to it), then is set up as :func:`_worker_init`."""
-    worker_setup(parent)
-    _worker_init(template, tolerance, slow)
-
-
-def _evaluate(system: PeriodicSystem, flow: VariationalFlow, nu: float, amp: float) -> tuple:
-    ps = system.with_excitation(Excitation(system.axis, amp, nu))
-    slow = _WORKER.get("slow")
-    try:
-        if slow is None:
-            res: FloquetResult = ps.floquet(flow)
-            lam, stable, converged = res.largest_exponent, res.stable, res.converged
-        else:
-            reduced = ps.slow_floquet(flow, *slow)
-            res, lam, stable = reduced.scaled, reduced.largest_exponent, reduced.stable
-            converged = reduced.converged
-    except FloquetError:
-        return (FAILED, np.full(4, np.nan + 0j), math.nan, math.nan, math.nan)
-    code = STABLE if stable else (UNSTABLE if converged else NO_PERIODIC_MOTION)
-    return (code, res.multipliers, res.spectral_radius, lam, res.margin)
-
-
-def _work(points: list[tuple[int, int, float, float]]) -> list[tuple[int, int, tuple]]:
-    system, flow = _WORKER["system"], _WORKER["flow"]
-    return [(i, j, _evaluate(system, flow, nu, amp)) for i, j, nu, amp in points]
-
-
-def _bisect_work(task: tuple[float, float, float, float]) -> tuple[float, float, float, int]:
-    """Bisect between a stable and an unstable frequency at one amplitude."""
-    amp, stable_nu, unstable_nu, tol = task
-    system, flow = _WORKER["system"], _WORKER["flow"]
-    n = 0
-    while abs(unstable_nu - stable_nu) > tol:
-        mid = 0.5 * (stable_nu + unstable_nu)
-        code = _evaluate(system, flow, mid, amp)[0]
-        n += 1
-        if code == STABLE:
-            stable_nu = mid
-        else:
-            unstable_nu = mid
-    return amp, stable_nu, unstable_nu, n
-
-
-def _tasks(
-    verdicts: NDArray[np.int64], freqs: NDArray[np.float64], amps: NDArray[np.float64], size: int
-) -> Iterator[list[tuple[int, int, float, float]]]:
-    """The cells not computed yet, ``size`` at a time, as ``(i, j, nu, amplitude)``,
-    made as they are asked for (a row of the grid at a time)."""
-    batch: list[tuple[int, int, float, float]] = []
-    for i in range(len(amps)):
-        for j in np.flatnonzero(verdicts[i] == NOT_COMPUTED):
-            batch.append((i, int(j), float(freqs[j]), float(amps[i])))
-            if len(batch) == size:
-                yield batch
-                batch = []
-    if batch:
-        yield batch
-
-
 # --- the chart ---------------------------------------------------------------------
 
 
@@ -454,166 +279,162 @@ def stability_chart(
         how many points the file holds).  Only its last write failing, once every
         point is computed, is a :class:`UserWarning` and the chart is returned.
     """
-    if axis not in EXCITATION_AXES:
-        raise InputError(f"axis must be one of {', '.join(EXCITATION_AXES)}; got {axis!r}")
-    freqs = _grid("frequencies", frequencies, positive=True)
-    amps = _grid("amplitudes", amplitudes, positive=False)
-    if np.any(amps < 0.0):
-        raise InputError(f"amplitudes must not be negative; got {float(amps.min()):g}")
-    if refine is not None and not (math.isfinite(refine) and refine > 0.0):
-        raise InputError(f"refine must be a positive tolerance in rad/s; got {refine!r}")
-    if refine is not None and refine < finest_refinement(float(freqs[-1])):
-        # Finer than the numbers can tell apart: the bisection would never end.
-        raise InputError(
-            f"refine must be at least {finest_refinement(float(freqs[-1])):.3g} rad/s, what "
-            f"floating point resolves at {float(freqs[-1]):.9g} rad/s; got {refine:.3g}"
-        )
-    cells = len(freqs) * len(amps)
-    if cells > MAX_CHART_CELLS:
-        raise InputError(
-            f"frequencies x amplitudes must be at most {MAX_CHART_CELLS:,} cells (about "
-            f"{MAX_CHART_CELLS * CELL_BYTES / 1e9:.1f} GB of arrays); got {len(freqs):,} x "
-            f"{len(amps):,} = {cells:,}"
-        )
-    if workers is None:
-        workers = multiprocessing.cpu_count()
-    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
-        raise InputError(f"workers must be a positive integer; got {workers!r}")
-    # Validates the scenario and the excitation's axis and units before any work.
-    template = PeriodicSystem.of(scenario, Excitation(axis, float(amps[-1]), float(freqs[0])))  # type: ignore[arg-type]
-    w_n, w_s = template.mode_frequencies()
-    slow_modes = (w_n, w_s) if slow else None
-    if slow and w_n <= SEPARATION * max(float(freqs[-1]), w_s):
-        raise InputError(
-            f"slow charts need every frequency {SEPARATION:g} times below the nutation "
-            f"({w_n:.6g} rad/s); got up to {float(freqs[-1]):.6g} rad/s"
-        )
-
-    shape = (len(amps), len(freqs))
-    arrays: dict[str, NDArray[Any]] = {
-        "verdicts": np.full(shape, NOT_COMPUTED, dtype=np.int64),
-        "multipliers": np.full((*shape, 4), np.nan + 0j, dtype=np.complex128),
-        "spectral_radius": np.full(shape, np.nan),
-        "largest_exponent": np.full(shape, np.nan),
-        "margin": np.full(shape, np.nan),
-    }
-    inputs = {**_inputs(scenario, axis, freqs, amps, tolerance), "slow": slow}
-    key = _key(inputs)
+    plan = chart_plan(scenario, axis, frequencies, amplitudes, workers, refine, slow)
+    inputs = {**_inputs(scenario, axis, plan.freqs, plan.amps, tolerance), "slow": slow}
     path = None if checkpoint is None else Path(checkpoint)
-    resumed = 0
-    if path is not None:
-        stored = _load(path, key, arrays)
-        if stored is not None:
-            for name in arrays:
-                arrays[name] = stored[name].copy()
-            resumed = int(np.sum(arrays["verdicts"] != NOT_COMPUTED))
+    recorder = _Recorder(plan, path, _key(inputs), progress)
+    outcome = _compute(plan, recorder, tolerance, refine)
+    recorder.report(outcome.complete)
+    return _assemble(plan, recorder, outcome, tolerance, refine, inputs)
 
-    total = shape[0] * shape[1]
-    start = time.perf_counter()
-    done = resumed
-    remaining = total - done
-    last_save, save_interval = time.perf_counter(), CHECKPOINT_EVERY
-    saved = resumed  # points the checkpoint holds
-    save_error: OSError | None = None
 
-    def save() -> None:
-        nonlocal saved, save_error
-        assert path is not None
+class _Recorder:
+    """A chart's arrays as results come in: resumed from the checkpoint, stored, reported
+    to ``progress`` and written back to the checkpoint now and then."""
+
+    def __init__(
+        self, plan: ChartPlan, path: Path | None, key: str, progress: Progress | None
+    ) -> None:
+        shape = (len(plan.amps), len(plan.freqs))
+        self.arrays: dict[str, NDArray[Any]] = {
+            "verdicts": np.full(shape, NOT_COMPUTED, dtype=np.int64),
+            "multipliers": np.full((*shape, 4), np.nan + 0j, dtype=np.complex128),
+            "spectral_radius": np.full(shape, np.nan),
+            "largest_exponent": np.full(shape, np.nan),
+            "margin": np.full(shape, np.nan),
+        }
+        self.path, self.key, self.progress = path, key, progress
+        self.resumed = 0
+        if path is not None:
+            stored = _load(path, key, self.arrays)
+            if stored is not None:
+                for name in self.arrays:
+                    self.arrays[name] = stored[name].copy()
+                self.resumed = int(np.sum(self.arrays["verdicts"] != NOT_COMPUTED))
+        self.total = shape[0] * shape[1]
+        self.start = time.perf_counter()
+        self.done = self.resumed
+        self.remaining = self.total - self.done
+        self.last_save, self.save_interval = time.perf_counter(), CHECKPOINT_EVERY
+        self.saved = self.resumed  # points the checkpoint holds
+        self.save_error: OSError | None = None
+
+    def save(self) -> None:
+        """Write the checkpoint; a failure is kept for :meth:`report`."""
+        assert self.path is not None
         try:
-            _save(path, key, arrays)
+            _save(self.path, self.key, self.arrays)
         except OSError as exc:
-            save_error = save_error or exc
+            self.save_error = self.save_error or exc
             raise _UnsavedError from None
-        saved = int(np.sum(arrays["verdicts"] != NOT_COMPUTED))
+        self.saved = int(np.sum(self.arrays["verdicts"] != NOT_COMPUTED))
 
-    def store(batch: list[tuple[int, int, tuple]]) -> None:
-        nonlocal done, last_save, save_interval
+    def store(self, batch: list[tuple[int, int, tuple]]) -> None:
+        """Keep a batch of evaluated points."""
+        arrays = self.arrays
         for i, j, (code, mu, rho, lam, margin) in batch:
             arrays["verdicts"][i, j] = code
             arrays["multipliers"][i, j] = mu
             arrays["spectral_radius"][i, j] = rho
             arrays["largest_exponent"][i, j] = lam
             arrays["margin"][i, j] = margin
-        done += len(batch)
-        if progress is not None:
-            progress(done, total)
-        if path is not None and time.perf_counter() - last_save >= save_interval:
+        self.done += len(batch)
+        if self.progress is not None:
+            self.progress(self.done, self.total)
+        if self.path is not None and time.perf_counter() - self.last_save >= self.save_interval:
             took = time.perf_counter()
-            save()
-            last_save = time.perf_counter()
-            save_interval = max(CHECKPOINT_EVERY, CHECKPOINT_SHARE * (last_save - took))
+            self.save()
+            self.last_save = time.perf_counter()
+            self.save_interval = max(CHECKPOINT_EVERY, CHECKPOINT_SHARE * (self.last_save - took))
 
+    def report(self, complete: bool) -> None:
+        """Say that the checkpoint could not be written: a warning if nothing is lost,
+        else :class:`CheckpointError`."""
+        save_error, path = self.save_error, self.path
+        if save_error is not None and complete:  # only the last write failed: nothing is lost
+            warnings.warn(
+                f"the checkpoint {path} could not be written ({save_error.strerror}); "
+                "the chart is complete without it",
+                UserWarning,
+                stacklevel=3,
+            )
+        elif save_error is not None:
+            computed = int(np.sum(self.arrays["verdicts"] != NOT_COMPUTED))
+            raise CheckpointError(
+                save_error.errno,
+                f"the checkpoint {path} could not be written ({save_error.strerror}); the "
+                f"chart stopped after {computed} of {self.total} points; "
+                + (
+                    f"the checkpoint holds {self.saved} of them, which a rerun resumes from"
+                    if self.saved
+                    else "none could be kept"
+                ),
+            )
+
+
+@dataclass(frozen=True)
+class _Outcome:
+    """How a chart's computation ended: ``complete`` unless stopped, and its edges."""
+
+    complete: bool
+    boundaries: tuple[Boundary, ...]
+
+
+def _compute(
+    plan: ChartPlan, recorder: _Recorder, tolerance: float, refine: float | None
+) -> _Outcome:
+    """Evaluate the points not computed yet (here or on a pool), then refine the edges;
+    Ctrl-C or a failed checkpoint write stops it with what was computed."""
+    verdicts = recorder.arrays["verdicts"]
     complete, ended = True, False
     boundaries: tuple[Boundary, ...] = ()
     pool: ProcessPoolExecutor | None = None
     try:
-        if workers == 1 or remaining <= CHUNK:
-            _worker_init(template, tolerance, slow_modes)
-            for points in _tasks(arrays["verdicts"], freqs, amps, LOCAL_CHUNK):
-                store(_work(points))
-        else:
-            # Compile here, then fork: the workers inherit the imported modules and the
-            # compiled code (a fresh interpreter would spend seconds importing heyoka
-            # and compiling, per worker).  Without fork, they start afresh.
-            template.flow(tolerance)
-            method = "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
-            pool = ProcessPoolExecutor(
-                max_workers=workers,
-                mp_context=multiprocessing.get_context(method),
-                initializer=_pool_worker_init,
-                initargs=(os.getpid(), template, tolerance, slow_modes),
+        if plan.workers == 1 or recorder.remaining <= CHUNK:
+            compute_here(
+                plan.template,
+                tolerance,
+                plan.slow_modes,
+                verdicts,
+                plan.freqs,
+                plan.amps,
+                recorder.store,
             )
-            tasks = _tasks(arrays["verdicts"], freqs, amps, CHUNK)
-            futures: set[Future[Any]] = set()
-            while True:
-                # A few tasks per worker at a time: memory does not grow with the grid.
-                for points in tasks:
-                    futures.add(pool.submit(_work, points))
-                    if len(futures) >= IN_FLIGHT * workers:
-                        break
-                if not futures:
-                    break
-                finished, futures = wait(futures, return_when=FIRST_COMPLETED)
-                for fut in finished:
-                    store(fut.result())
+        else:
+            pool = start_pool(plan.template, tolerance, plan.slow_modes, plan.workers)
+            compute_pooled(pool, plan.workers, verdicts, plan.freqs, plan.amps, recorder.store)
         if refine is not None:
-            boundaries = _refine(arrays["verdicts"], freqs, amps, refine, pool)
+            boundaries = refine_edges(verdicts, plan.freqs, plan.amps, refine, pool)
         ended = True
     except (KeyboardInterrupt, _UnsavedError):
         complete = False
     finally:
         if pool is not None:
-            if ended:
-                pool.shutdown(wait=True)
-            else:  # stop now: the points under way are lost, those sent back are kept
-                end_workers(pool)
-        if path is not None:
-            with contextlib.suppress(_UnsavedError):  # the failure is reported below
-                save()
-    if save_error is not None and complete:  # only the last write failed: nothing is lost
-        warnings.warn(
-            f"the checkpoint {path} could not be written ({save_error.strerror}); "
-            "the chart is complete without it",
-            UserWarning,
-            stacklevel=2,
-        )
-    elif save_error is not None:
-        raise CheckpointError(
-            save_error.errno,
-            f"the checkpoint {path} could not be written ({save_error.strerror}); the chart "
-            f"stopped after {int(np.sum(arrays['verdicts'] != NOT_COMPUTED))} of {total} points; "
-            + (
-                f"the checkpoint holds {saved} of them, which a rerun resumes from"
-                if saved
-                else "none could be kept"
-            ),
-        )
+            stop_pool(pool, ended)
+        if recorder.path is not None:
+            with contextlib.suppress(_UnsavedError):  # the failure is reported after
+                recorder.save()
+    return _Outcome(complete, boundaries)
 
-    regions, info = _regions(arrays["verdicts"], arrays["largest_exponent"], freqs, amps, w_n, w_s)
+
+def _assemble(
+    plan: ChartPlan,
+    recorder: _Recorder,
+    outcome: _Outcome,
+    tolerance: float,
+    refine: float | None,
+    inputs: dict[str, Any],
+) -> StabilityChart:
+    """The chart of the computed arrays, its unstable regions labelled."""
+    arrays = recorder.arrays
+    w_n, w_s = plan.w_n, plan.w_s
+    regions, info = label_regions(
+        arrays["verdicts"], arrays["largest_exponent"], plan.freqs, plan.amps, w_n, w_s
+    )
     return StabilityChart(
-        axis=axis,
-        frequencies=freqs,
-        amplitudes=amps,
+        axis=plan.axis,
+        frequencies=plan.freqs,
+        amplitudes=plan.amps,
         multipliers=arrays["multipliers"],
         spectral_radius=arrays["spectral_radius"],
         largest_exponent=arrays["largest_exponent"],
@@ -625,72 +446,10 @@ def stability_chart(
         slow_frequency=w_s,
         resonances=resonances(w_n, w_s),
         tolerance=tolerance,
-        complete=complete and not np.any(arrays["verdicts"] == NOT_COMPUTED),
-        wall_time=time.perf_counter() - start,
-        resumed=resumed,
+        complete=outcome.complete and not np.any(arrays["verdicts"] == NOT_COMPUTED),
+        wall_time=time.perf_counter() - recorder.start,
+        resumed=recorder.resumed,
         inputs=inputs,
-        boundaries=boundaries,
+        boundaries=outcome.boundaries,
         boundary_tolerance=math.nan if refine is None else refine,
     )
-
-
-def _refine(
-    verdicts: NDArray[np.int64],
-    freqs: NDArray[np.float64],
-    amps: NDArray[np.float64],
-    tol: float,
-    pool: ProcessPoolExecutor | None,
-) -> tuple[Boundary, ...]:
-    """Bisect every stable/unstable pair of neighbouring cells along the frequency axis."""
-    tasks = []
-    for i in range(len(amps)):
-        for j in range(len(freqs) - 1):
-            a, b = verdicts[i, j], verdicts[i, j + 1]
-            if {int(a), int(b)} == {STABLE, UNSTABLE}:
-                s, u = (freqs[j], freqs[j + 1]) if a == STABLE else (freqs[j + 1], freqs[j])
-                tasks.append((float(amps[i]), float(s), float(u), tol))
-    if pool is None:  # this process was set up by the chart itself
-        results = [_bisect_work(t) for t in tasks]
-    else:
-        results = list(pool.map(_bisect_work, tasks))
-    return tuple(Boundary(a, 0.5 * (s + u), s, u, n) for a, s, u, n in results)
-
-
-def _regions(
-    verdicts: NDArray[np.int64],
-    exponents: NDArray[np.float64],
-    freqs: NDArray[np.float64],
-    amps: NDArray[np.float64],
-    w_n: float,
-    w_s: float,
-) -> tuple[NDArray[np.int64], tuple[Region, ...]]:
-    # Loaded here: the package's other users (the paper's claims) never label regions,
-    # and scipy.ndimage takes a tenth of a second to import.
-    from scipy import ndimage
-
-    unstable = (verdicts == UNSTABLE) | (verdicts == NO_PERIODIC_MOTION)
-    labels, _ = ndimage.label(unstable)
-    candidates = resonances(w_n, w_s)
-    info = []
-    # Each region looked at inside its bounding box: a noisy chart of many regions
-    # costs the cells once, not once per region.
-    for k, box in enumerate(ndimage.find_objects(labels), start=1):
-        assert box is not None  # labels run from 1 to count without gaps
-        rows, cols = np.nonzero(labels[box] == k)
-        rows, cols = rows + box[0].start, cols + box[1].start
-        i = int(rows.min())
-        at_tip = np.sort(cols[rows == i])
-        j = int(at_tip[len(at_tip) // 2])
-        nu = float(freqs[j])
-        lam = exponents[rows, cols]
-        info.append(
-            Region(
-                index=k,
-                cells=len(rows),
-                tip_frequency=nu,
-                tip_amplitude=float(amps[i]),
-                resonance=nearest_resonance(nu, candidates),
-                largest_exponent=float(np.nanmax(lam)) if np.any(np.isfinite(lam)) else math.nan,
-            )
-        )
-    return labels.astype(np.int64), tuple(info)

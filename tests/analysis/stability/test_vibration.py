@@ -249,9 +249,9 @@ def test_deck_oscillation_excitation(axis: str) -> None:
     # p_hat(nu) is fitted as a quadratic in nu from nu = 1, 2, 3: at nu = 5 it equals the
     # first harmonic sampled directly (the quadratic is exact to first order in A; the
     # central difference leaves ~A² = 1e-12 relative).
-    from gyrocompass.analysis.stability.vibration import (
+    from gyrocompass.analysis.stability.vibration import oscillation_excitation
+    from gyrocompass.analysis.stability.vibration_linearisation import (
         _oscillation_first_harmonic,
-        oscillation_excitation,
     )
 
     sc = paper_scenario()

@@ -6,7 +6,11 @@ The deck rolls by :math:`\\rho = A_r\\sin(\\nu t + \\psi_r)` and pitches by
 compass at height :math:`h` above the roll centre (``BaseMotion.lever_arm``).  The spin
 axis then swings at the roll period about a mean azimuth that differs from the static
 settle point :math:`\\alpha^*`; that difference is the rolling error.  It is computed
-here two ways, and :func:`measured_rolling_error` measures it on a simulation.
+here two ways, and :func:`measured_rolling_error` measures it on a simulation.  The
+periodic motion has a module of its own
+(:mod:`~gyrocompass.analysis.marine.rolling_motion`) and so has the measurement
+(:mod:`~gyrocompass.analysis.marine.rolling_measured`); their names are importable from
+here too.
 
 **The periodic motion** (:func:`rolling_error`, ``mean``): the steady response of the
 full equations of motion is periodic with the roll, :math:`y(t + T) = y(t)`.  It is found
@@ -78,138 +82,30 @@ pulls the axis towards north, so that a damping (latitude) error is mostly undon
 from __future__ import annotations
 
 import math
-import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import LinAlgWarning, lu_factor, lu_solve
 from scipy.optimize import brentq
 
+from gyrocompass.analysis.marine.rolling_measured import (
+    MeasuredRollingError as MeasuredRollingError,
+)
+from gyrocompass.analysis.marine.rolling_measured import (
+    measured_rolling_error as measured_rolling_error,
+)
+from gyrocompass.analysis.marine.rolling_motion import SAMPLES as SAMPLES
+from gyrocompass.analysis.marine.rolling_motion import (
+    PeriodicMotionError as PeriodicMotionError,
+)
+from gyrocompass.analysis.marine.rolling_motion import RollingMotion as RollingMotion
+from gyrocompass.analysis.marine.rolling_motion import continued_periodic_motion
+from gyrocompass.analysis.marine.rolling_motion import periodic_motion as periodic_motion
+from gyrocompass.analysis.marine.rolling_motion import rolling_scenario as rolling_scenario
 from gyrocompass.analysis.steady.equilibrium import equilibrium
-from gyrocompass.equations import System
-from gyrocompass.model import ComputationError, InitialState, InputError, Oscillation, Scenario
-from gyrocompass.solvers import simulate
-
-#: Samples per roll period of the harmonic balance: its harmonics fall as the tilt's
-#: powers, and 32 samples give the mean within 1e-11 rad of 64 at the standards' 5 deg
-#: roll and pitch (tests/analysis/marine/test_rolling.py).
-SAMPLES = 32
-_NEWTON_ITERATIONS = 40
-_NEWTON_TOLERANCE = 1e-12
-
-
-class PeriodicMotionError(ComputationError):
-    """Newton's method found no periodic motion near its start (the scenario and the
-    deck motion are valid; the search failed)."""
-
-
-@dataclass(frozen=True)
-class RollingMotion:
-    """The deck's roll and pitch and the compass's place above the roll centre.
-
-    Attributes
-    ----------
-    period
-        :math:`T`, s (roll and pitch share it).
-    roll, pitch
-        Amplitudes :math:`A_r, A_p`, rad.
-    pitch_phase
-        :math:`\\psi_p - \\psi_r`, rad (0: in phase).
-    height
-        :math:`h`, the compass above the roll centre, m.
-    """
-
-    period: float
-    roll: float
-    pitch: float
-    pitch_phase: float
-    height: float
-
-    def __post_init__(self) -> None:
-        if not (math.isfinite(self.period) and self.period > 0.0):
-            raise InputError(
-                f"the rolling period must be a positive number of s; got {self.period!r}"
-            )
-        for name in ("roll", "pitch"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and abs(value) < math.pi / 2):
-                raise InputError(
-                    f"the {name} amplitude must satisfy |amplitude| < 90 deg; got {value!r} rad"
-                )
-        if self.roll == 0.0 and self.pitch == 0.0:
-            raise InputError("rolling_error needs a roll or a pitch amplitude; got 0 and 0")
-        for name in ("pitch_phase", "height"):
-            if not math.isfinite(getattr(self, name)):
-                raise InputError(f"the {name} must be finite; got {getattr(self, name)!r}")
-
-    @property
-    def angular_frequency(self) -> float:
-        return 2.0 * math.pi / self.period
-
-    @property
-    def tilt_amplitude(self) -> float:
-        """The largest tilt of the deck, :math:`\\max_t|\\boldsymbol\\phi|`, rad
-        (small-angle: :math:`\\rho\\mathbf f + \\theta\\mathbf s`)."""
-        c = math.cos(self.pitch_phase)
-        a, b = self.roll**2, self.pitch**2
-        return math.sqrt(0.5 * (a + b) + 0.5 * math.sqrt((a - b) ** 2 + 4.0 * a * b * c * c))
-
-    @classmethod
-    def with_acceleration(
-        cls, period: float, roll: float, pitch: float, pitch_phase: float, acceleration: float
-    ) -> RollingMotion:
-        """The compass at the height that gives ``acceleration`` (m/s²) as its largest
-        horizontal acceleration, :math:`h\\nu^2\\max|\\boldsymbol\\phi|` (as the
-        standards state the rolling test)."""
-        probe = cls(period, roll, pitch, pitch_phase, 0.0)
-        if not (math.isfinite(acceleration) and acceleration >= 0.0):
-            raise InputError(
-                f"the horizontal acceleration must be a non-negative number of m/s^2; got "
-                f"{acceleration!r}"
-            )
-        h = acceleration / (probe.tilt_amplitude * probe.angular_frequency**2)
-        return cls(period, roll, pitch, pitch_phase, h)
-
-    def oscillations(self) -> tuple[Oscillation, ...]:
-        out = []
-        if self.roll != 0.0:
-            out.append(Oscillation("roll", self.roll, self.period))
-        if self.pitch != 0.0:
-            out.append(Oscillation("pitch", self.pitch, self.period, self.pitch_phase))
-        return tuple(out)
-
-    def to_dict(self) -> dict[str, float]:
-        return {
-            "period_s": self.period,
-            "roll_deg": math.degrees(self.roll),
-            "pitch_deg": math.degrees(self.pitch),
-            "pitch_phase_deg": math.degrees(self.pitch_phase),
-            "height_m": self.height,
-            "max_horizontal_acceleration_m_s2": self.height
-            * self.angular_frequency**2
-            * self.tilt_amplitude,
-        }
-
-
-def rolling_scenario(scenario: Scenario, motion: RollingMotion, course: float) -> Scenario:
-    """``scenario``'s instrument and Earth on a steady ship (its latitude and speed) on
-    ``course``, rolling and pitching as ``motion`` says, the compass at ``motion.height``
-    on the deck normal through the roll centre, started at the static settle point."""
-    base = replace(
-        scenario.base,
-        course=course,
-        legs=(),
-        harmonics=(),
-        follow_latitude=False,
-        oscillations=motion.oscillations(),
-        lever_arm=(0.0, 0.0, motion.height),
-    )
-    quiet = replace(scenario, base=replace(base, oscillations=(), lever_arm=(0.0, 0.0, 0.0)))
-    eq = equilibrium(quiet)
-    return replace(scenario, base=base, initial=InitialState(alpha=eq.alpha, beta=eq.beta))
+from gyrocompass.model import InputError, Scenario
 
 
 @dataclass(frozen=True, eq=False)
@@ -269,108 +165,6 @@ class RollingError:
             "mean_tilt_deg": math.degrees(self.mean_tilt),
             "tilt_swing_deg": math.degrees(self.tilt_swing),
         }
-
-
-def _spectral_derivative(n: int, period: float) -> NDArray[np.float64]:
-    """The matrix that differentiates the trigonometric interpolant of ``n`` equally
-    spaced samples of a ``period``-periodic function (the Nyquist mode dropped)."""
-    k = np.fft.fftfreq(n, d=1.0 / n)
-    if n % 2 == 0:
-        k[n // 2] = 0.0
-    nu = 2.0 * math.pi / period
-    return np.real(np.fft.ifft(1j * nu * k[:, None] * np.fft.fft(np.eye(n), axis=0), axis=0))
-
-
-def periodic_motion(
-    scenario: Scenario,
-    period: float,
-    *,
-    samples: int = SAMPLES,
-    start: NDArray[np.float64] | None = None,
-) -> tuple[NDArray[np.float64], int]:
-    """The ``period``-periodic solution of ``scenario``'s equations (a steady ship whose
-    deck oscillates with that period), by harmonic balance (module notes).
-
-    Returns
-    -------
-    (y, iterations)
-        ``y`` is ``(4, samples)``: :math:`\\alpha, \\beta, \\dot\\alpha, \\dot\\beta` at
-        :math:`t_j = jT/N`, and a fifth row, the liquid's imbalance :math:`x`, for an
-        instrument with a liquid ballistic.
-
-    Raises
-    ------
-    InputError
-        If the ship is not steady (legs, a followed latitude).
-    PeriodicMotionError
-        If Newton's method does not converge (no periodic motion near the start).
-    """
-    system = System.of(scenario)
-    if not system.periodic:
-        raise InputError("periodic_motion needs a steady ship (no legs, latitude not followed)")
-    p = system.parameters(scenario)
-    n = samples
-    t = np.arange(n) * period / n
-    d = _spectral_derivative(n, period)
-    if start is None:
-        y0 = np.array(system.initial_state(scenario), dtype=float)
-        y = np.tile(y0[:, None], (1, n))
-    else:
-        y = np.array(start, dtype=float)
-
-    def f(state: NDArray[np.float64]) -> NDArray[np.float64]:
-        return np.array(system.rhs(np, t, list(state), p), dtype=float)
-
-    idx = np.arange(n)
-    m = len(y)  # 4, or 5 with a liquid ballistic's imbalance
-    for it in range(1, _NEWTON_ITERATIONS + 1):
-        residual = (d @ y.T).T - f(y)
-        jac = np.zeros((m, n, m, n))
-        for i in range(m):
-            jac[i, :, i, :] += d
-        for j in range(m):
-            # The Jacobian only steers Newton's steps; the residual is exact.
-            step = np.zeros((m, 1))
-            step[j] = 1e-7
-            column = (f(y + step) - f(y - step)) / 2e-7
-            for i in range(m):
-                jac[i, idx, j, idx] -= column[i]
-        with warnings.catch_warnings():
-            warnings.simplefilter("error", LinAlgWarning)
-            try:
-                lu = lu_factor(jac.reshape(m * n, m * n), check_finite=False)
-            except LinAlgWarning:  # a singular step: no periodic motion from here
-                break
-        delta = lu_solve(lu, residual.reshape(-1), check_finite=False).reshape(m, n)
-        y = y - delta
-        if not np.all(np.isfinite(y)):
-            break
-        if float(np.max(np.abs(delta[:2]))) < _NEWTON_TOLERANCE:
-            return y, it
-    raise PeriodicMotionError(
-        f"no periodic motion found at the {period:g}-s roll period (Newton's method did not "
-        f"converge in {_NEWTON_ITERATIONS} iterations)"
-    )
-
-
-def _solve_periodic(
-    scenario: Scenario, motion: RollingMotion, samples: int, start: NDArray[np.float64] | None
-) -> tuple[NDArray[np.float64], int]:
-    """:func:`periodic_motion`, continued in the amplitude from the level deck when a
-    direct start does not converge."""
-    try:
-        return periodic_motion(scenario, motion.period, samples=samples, start=start)
-    except PeriodicMotionError:
-        pass
-    y: NDArray[np.float64] | None = None
-    total = 0
-    for fraction in (0.25, 0.5, 0.75, 1.0):
-        part = replace(motion, roll=motion.roll * fraction, pitch=motion.pitch * fraction)
-        step = replace(scenario, base=replace(scenario.base, oscillations=part.oscillations()))
-        y, it = periodic_motion(step, motion.period, samples=samples, start=y)
-        total += it
-    assert y is not None
-    return y, total
 
 
 def classical_rolling_error(scenario: Scenario, motion: RollingMotion, course: float) -> float:
@@ -454,7 +248,7 @@ def rolling_error(
         No periodic motion was found.
     """
     rolling = rolling_scenario(scenario, motion, course)
-    y, iterations = _solve_periodic(rolling, motion, samples, start)
+    y, iterations = continued_periodic_motion(rolling, motion, samples, start)
     settle = rolling.initial.alpha
     return RollingError(
         course=course,
@@ -469,106 +263,6 @@ def rolling_error(
         tilt_swing=_swing(y[1]),
         iterations=iterations,
         states=y,
-    )
-
-
-@dataclass(frozen=True)
-class MeasuredRollingError:
-    """The rolling error measured on a simulation.
-
-    Attributes
-    ----------
-    course, motion
-        As in :class:`RollingError`.
-    settle_point
-        :math:`\\alpha^*` (the run starts there, the compass settled on a level deck).
-    mean, error
-        The mean azimuth over the last ``window`` (whole roll periods) and
-        ``mean - settle_point``, rad.
-    swing
-        Half the peak-to-peak azimuth over the window, rad.
-    duration, window
-        s.
-    model
-        The model that ran (``"exact"`` or ``"averaged"``) and why.
-    """
-
-    course: float
-    motion: RollingMotion
-    settle_point: float
-    mean: float
-    error: float
-    swing: float
-    duration: float
-    window: float
-    model: str
-
-    def to_dict(self) -> dict[str, Any]:
-        return {
-            "course_deg": math.degrees(self.course),
-            **self.motion.to_dict(),
-            "settle_point_deg": math.degrees(self.settle_point),
-            "mean_deg": math.degrees(self.mean),
-            "error_deg": math.degrees(self.error),
-            "swing_deg": math.degrees(self.swing),
-            "duration_s": self.duration,
-            "window_s": self.window,
-            "model": self.model,
-        }
-
-
-def measured_rolling_error(
-    scenario: Scenario,
-    motion: RollingMotion,
-    course: float,
-    *,
-    duration: float = 8.0 * 3600.0,
-    window: float = 3600.0,
-    model: str = "auto",
-    samples_per_period: int = 16,
-) -> MeasuredRollingError:
-    """Simulate the compass settled at :math:`\\alpha^*` on a level deck that starts to
-    roll and pitch as ``motion`` says, and take the mean azimuth over the last
-    ``window`` s (rounded down to whole roll periods) of ``duration`` s.
-
-    The transient is the north-seeking swing the rolling starts; a damped instrument
-    must have settled by ``duration - window`` (its decay time :math:`2H/c_t` for
-    damping in tilt), an undamped one keeps swinging and its mean is taken over the
-    window as it is.  ``model`` is :func:`~gyrocompass.solvers.simulate`'s.
-
-    Raises
-    ------
-    InputError
-        A window shorter than one roll period or longer than the run.
-    ComputationError
-        A run that did not complete.
-    """
-    period = motion.period
-    periods = math.floor(window / period + 1e-9)
-    if periods < 1 or not (window <= duration):
-        raise InputError(
-            f"the window must hold a whole roll period ({period:g} s) and fit in the run "
-            f"({duration:g} s); got {window!r} s"
-        )
-    rolling = rolling_scenario(scenario, motion, course)
-    n = periods * samples_per_period
-    start = duration - periods * period
-    times = start + np.arange(n) * (period / samples_per_period)
-    run = simulate(rolling, duration=duration, output_step=period, times=times, model=model)
-    if not run.completed:
-        raise ComputationError(f"the rolling simulation did not complete: {run.message}")
-    alpha = np.asarray(run.alpha[: len(times)])
-    settle = rolling.initial.alpha
-    return MeasuredRollingError(
-        course=course,
-        motion=motion,
-        settle_point=settle,
-        mean=float(np.mean(alpha)),
-        error=float(np.mean(alpha)) - settle,
-        swing=0.5 * float(np.ptp(alpha)),
-        duration=duration,
-        window=periods * period,
-        model=f"{run.model} ({run.model_reason})",
     )
 
 

@@ -35,6 +35,7 @@ from gyrocompass.analysis.marine.clauses import (
     _result,
     _run_up,
     _run_up_latitude,
+    _RunUp,
 )
 from gyrocompass.analysis.marine.rolling_scan import (
     RollingScan,
@@ -113,15 +114,38 @@ def _static_clauses(
     out = [] if out is None else out
     phi = _run_up_latitude(scenario, std)
     rest = _at_rest(scenario, phi)
+    run = _settling_clause(rest, std, options, phi, progress("settling"), out)
+    if len(run.readings) == 0:
+        _unsettled_reading_clauses(std, phi, run, out)
+        return out
+    mean = _reading_clauses(std, phi, run, out)
+    _repeatability_clause(rest, std, options, phi, progress("repeatability"), mean, out)
+    return out
+
+
+def _readings_condition(phi: float) -> str:
+    """How the settle point's readings are taken at latitude ``phi``."""
+    lat = math.degrees(phi)
+    return f"mean of 10 readings at 20-min intervals after settling, latitude {lat:g} deg"
+
+
+def _settling_clause(
+    rest: Scenario,
+    std: Standard,
+    options: Options,
+    phi: float,
+    progress: Progress,
+    out: list[ClauseResult],
+) -> _RunUp:
+    """The run-up from switch-on and the settling time it shows, appended to ``out``;
+    returns the run-up, whose readings the next clauses judge."""
     start = time.perf_counter()
-    run = _run_up(
-        rest, std.settling.value, options.run_up_error, progress("settling"), options.model
-    )
+    run = _run_up(rest, std.settling.value, options.run_up_error, progress, options.model)
     wall = time.perf_counter() - start
-    lat = f"{math.degrees(phi):g} deg"
     cond = (
         f"run-up from a heading error of {math.degrees(options.run_up_error):g} deg on a level "
-        f"base at rest at latitude {lat}; settled: three readings 30 min apart within 0.7 deg"
+        f"base at rest at latitude {math.degrees(phi):g} deg; settled: three readings 30 min "
+        "apart within 0.7 deg"
     )
     out.append(
         _result(
@@ -139,32 +163,41 @@ def _static_clauses(
             model=run.model,
         )
     )
-    read_cond = f"mean of 10 readings at 20-min intervals after settling, latitude {lat}"
-    if len(run.readings) == 0:
-        note = "not settled within the run, so no readings"
-        for key, title, limit in (
-            ("settle_point", "settle point error", std.settle_point),
-            ("settle_rms", "RMS of the readings about their mean", std.settle_rms),
-            ("repeatability", "repeatability of the settle point", std.repeatability),
-        ):
-            out.append(
-                _result(
-                    key,
-                    title,
-                    std,
-                    limit,
-                    phi,
-                    read_cond,
-                    math.inf,
-                    verdict="fail",
-                    note=note,
-                    model=run.model,
-                )
+    return run
+
+
+def _unsettled_reading_clauses(
+    std: Standard, phi: float, run: _RunUp, out: list[ClauseResult]
+) -> None:
+    """The clauses on the readings, failed because the run-up never settled."""
+    note = "not settled within the run, so no readings"
+    for key, title, limit in (
+        ("settle_point", "settle point error", std.settle_point),
+        ("settle_rms", "RMS of the readings about their mean", std.settle_rms),
+        ("repeatability", "repeatability of the settle point", std.repeatability),
+    ):
+        out.append(
+            _result(
+                key,
+                title,
+                std,
+                limit,
+                phi,
+                _readings_condition(phi),
+                math.inf,
+                verdict="fail",
+                note=note,
+                model=run.model,
             )
-        return out
+        )
+
+
+def _reading_clauses(std: Standard, phi: float, run: _RunUp, out: list[ClauseResult]) -> float:
+    """The settle point error and the readings' RMS about their mean, appended to
+    ``out``; returns the mean reading (rad)."""
     mean = float(np.mean(run.readings))
     rms = float(np.sqrt(np.mean((run.readings - mean) ** 2)))
-    band = std.settle_point.at(phi)
+    read_cond = _readings_condition(phi)
     out.append(
         _result(
             "settle_point",
@@ -176,7 +209,7 @@ def _static_clauses(
             abs(mean),
             t=run.t,
             error=run.error,
-            band=band,
+            band=std.settle_point.at(phi),
             marker=run.settled_at,
             model=run.model,
         )
@@ -193,10 +226,22 @@ def _static_clauses(
             model=run.model,
         )
     )
+    return mean
+
+
+def _repeatability_clause(
+    rest: Scenario,
+    std: Standard,
+    options: Options,
+    phi: float,
+    progress: Progress,
+    mean: float,
+    out: list[ClauseResult],
+) -> None:
+    """A second run-up from the opposite heading error and the difference of the two
+    settle points (``mean`` the first one's, rad), appended to ``out``."""
     start = time.perf_counter()
-    other = _run_up(
-        rest, std.settling.value, -options.run_up_error, progress("repeatability"), options.model
-    )
+    other = _run_up(rest, std.settling.value, -options.run_up_error, progress, options.model)
     wall = time.perf_counter() - start
     cond = (
         f"second run-up from {-math.degrees(options.run_up_error):g} deg; difference of the "
@@ -220,7 +265,7 @@ def _static_clauses(
                 model=other.model,
             )
         )
-        return out
+        return
     diff = abs(float(np.mean(other.readings)) - mean)
     out.append(
         _result(
@@ -238,7 +283,6 @@ def _static_clauses(
             model=other.model,
         )
     )
-    return out
 
 
 def _manoeuvre(

@@ -14,6 +14,7 @@ import sympy as sp
 
 from gyrocompass import simulate
 from gyrocompass.analysis import approximation as ap
+from gyrocompass.analysis.approximation import averager
 from gyrocompass.analysis.approximation import averaging as av
 from gyrocompass.analysis.approximation import drift as dr
 from gyrocompass.analysis.approximation import printed_numbers as pf
@@ -324,8 +325,8 @@ def test_coefficients_moving_with_the_precession_close_the_beta_gap() -> None:
     exact, _, avg = _measured("paper, beta0 = 0.3")
     fa = ap.first_approximation(s, corrected=True)
     nu = np.array([0.0, 0.0, 1.0, 0.5])
-    frozen = av._Averager(fa.linearisation).second_order(nu).rate
-    moving = av._Averager(fa.linearisation, av._generator_rate(fa)).moving_rate(nu)
+    frozen = averager.Averager(fa.linearisation).second_order(nu).rate
+    moving = averager.Averager(fa.linearisation, averager.generator_rate(fa)).moving_rate(nu)
     ex = exact.beta_even
     assert abs(frozen[1] - ex.slope) > 0.008 * abs(ex.slope)
     assert avg.beta_rate == pytest.approx(frozen[1] + moving[1], rel=1e-12)

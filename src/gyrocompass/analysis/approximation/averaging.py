@@ -41,165 +41,41 @@ the centre shift are both quadratic in the initial rates.
 About the precession the coefficients move with the reference :math:`q_0 + \\dot q_rt`.
 Their rate of change is of the order of the torque, like the β drift where the large
 terms cancel, and it adds a mean drift that does not grow with :math:`t`
-(:meth:`_Averager.moving_rate`; 1 % of the β drift at :math:`\\beta_0 = 0.3` in the
-paper's example, negligible for α); it is part of the complete drift.
+(:meth:`~gyrocompass.analysis.approximation.averager.Averager.moving_rate`; 1 % of the
+β drift at :math:`\\beta_0 = 0.3` in the paper's example, negligible for α); it is part
+of the complete drift.
 
-The symbolic counterparts (the means of the spun-up nutation, the paper's rule with the
-derived coefficients) are in :mod:`gyrocompass.analysis.approximation.symbolic.expansion`,
-importable from here
-too (with SymPy, on first use); the numbers use the generated module.
+The averaging itself is in :mod:`~gyrocompass.analysis.approximation.averager`, the
+second approximation as a solution in
+:mod:`~gyrocompass.analysis.approximation.second_approximation` (its names importable
+from here).  The symbolic counterparts (the means of the spun-up nutation, the paper's
+rule with the derived coefficients) are in
+:mod:`gyrocompass.analysis.approximation.symbolic.expansion`, importable from here too
+(with SymPy, on first use); the numbers use the generated module.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import NDArray
 
 from gyrocompass.analysis import approximation as ap
 from gyrocompass.analysis.approximation._kernels import kernels
-from gyrocompass.analysis.approximation.first_order import SMALL_NAMES
+from gyrocompass.analysis.approximation.averager import Averager, MeanProducts, generator_rate
+from gyrocompass.analysis.approximation.second_approximation import (
+    CombinationFrequency as CombinationFrequency,
+)
+from gyrocompass.analysis.approximation.second_approximation import (
+    SecondApproximation as SecondApproximation,
+)
+from gyrocompass.analysis.approximation.second_approximation import (
+    second_approximation as second_approximation,
+)
 from gyrocompass.model import Scenario
-
-# ---------------------------------------------------------------------------------------
-# Numbers
-# ---------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True, eq=False)
-class MeanProducts:
-    """Means over one nutation period of the products of the first approximation.
-
-    Attributes
-    ----------
-    matrix
-        :math:`\\langle y_iy_j\\rangle` (6×6) for :math:`y = (\\alpha_1, \\beta_1,
-        \\dot\\alpha_1, \\dot\\beta_1, \\ddot\\alpha_1, \\ddot\\beta_1)` (rad, rad/s,
-        rad/s²): the nutation part averaged, the nutation centre (slow part) taken at
-        :math:`t = 0`.
-    """
-
-    matrix: NDArray[np.float64]
-
-    def mean(self, x: str, y: str) -> float:
-        """:math:`\\langle xy\\rangle` by the names of :data:`SMALL_NAMES`."""
-        return float(self.matrix[SMALL_NAMES.index(x), SMALL_NAMES.index(y)])
-
-    def as_dict(self) -> dict[str, float]:
-        """``{"alpha_1*beta_1": ..., ...}`` for the 21 distinct products."""
-        out = {}
-        for i, x in enumerate(SMALL_NAMES):
-            for j in range(i, 6):
-                out[f"{x}*{SMALL_NAMES[j]}"] = float(self.matrix[i, j])
-        return out
-
-
-@dataclass(frozen=True, eq=False)
-class _SecondOrder:
-    means: MeanProducts
-    forcing: NDArray[np.float64]
-    balance: NDArray[np.float64]
-    centre_shift: NDArray[np.float64]
-    rate: NDArray[np.float64]
-
-
-#: Points of the trapezoidal rule on the contour of :meth:`_Averager.moving_rate`.
-_CONTOUR_POINTS = 64
-
-
-class _Averager:
-    """The second-order mean drift as a function of the first approximation's initial
-    state, for one linearisation."""
-
-    def __init__(self, lin: ap.Linearisation, moving: NDArray[np.float64] | None = None) -> None:
-        self.lin = lin
-        self.g0 = _generator(lin)
-        self.g1 = np.zeros_like(self.g0) if moving is None else moving
-        self.a = lin.state_matrix
-        self.e = lin.acceleration_rows()
-        minv = np.linalg.inv(lin.mass)
-        # State forcing of a torque f: x' = Ax + B f.
-        self.b = np.vstack([np.zeros((2, 2)), minv])
-        split = ap.ModalSplit.of(self.a, np.zeros(4))
-        self.lam = split.nutation_root
-        self.ps = split.projector
-        # Orthonormal basis of the slow invariant subspace: (mu - A) is inverted on it
-        # alone, where it is regular (on the whole space mu = lambda_n is an eigenvalue).
-        u, _, _ = np.linalg.svd(self.ps)
-        self.basis = u[:, :2]
-        self.a_slow = self.basis.T @ self.a @ self.basis
-
-    def _forcing(self, u: NDArray[Any], v: NDArray[Any]) -> NDArray[Any]:
-        """:math:`-\\tfrac12(u^TQ_iv + v^TQ_iu)` for the two equations."""
-        q = self.lin.hessians
-        return np.array([-0.5 * (u @ q[i] @ v + v @ q[i] @ u) for i in range(2)])
-
-    def _slow_solve(self, mu: complex, y: NDArray[Any]) -> NDArray[np.complex128]:
-        coords = self.basis.T @ (self.ps @ y)
-        return self.basis @ np.linalg.solve(mu * np.eye(2) - self.a_slow, coords)
-
-    def moving_rate(self, x0: ArrayLike) -> NDArray[np.float64]:
-        """The mean drift added by the coefficients moving with the reference,
-        :math:`G(t) = G_0 + G_1t` (see :meth:`SecondApproximation.evaluate`).
-
-        Notes
-        -----
-        The slow part of a solution of :math:`\\dot z = Gz` is :math:`\\Pi z`, with
-        :math:`\\Pi = \\tfrac{1}{2\\pi i}\\oint(\\zeta - G)^{-1}d\\zeta` over the circle
-        :math:`|\\zeta| = \\omega_0/2`, which separates the slow exponents (near zero)
-        from those at :math:`\\omega_0` and :math:`2\\omega_0`.  For the system
-        :math:`(Z, W, \\delta Z)` the resolvent is lower block-triangular: with
-        :math:`R = (\\zeta - G_0)^{-1}`, :math:`u_1 = Rz_0`, :math:`u_2 = Ru_1`,
-        :math:`u_3 = RG_1u_2`.  The initial rate of the slow part of :math:`\\delta Z`
-        is :math:`G_1\\Pi_2z_0 + G_0\\Pi_3z_0`, its :math:`\\dot q_2` rows the
-        correction.  (With :math:`G_1 = 0` the same quadrature of :math:`G_0\\Pi_1z_0`
-        gives the closed form of :meth:`second_order` to 1e-6.)  The trapezoidal rule
-        on the circle converges geometrically, as :math:`2^{-N}` here.
-        """
-        if not np.any(self.g1):
-            return np.zeros(2)
-        x = np.asarray(x0, dtype=float)
-        z0 = np.concatenate([np.kron(x, x), np.zeros(4)])
-        n, radius = len(self.g0), abs(self.lam.imag) / 2.0
-        s2 = np.zeros(n, dtype=complex)
-        s3 = np.zeros(n, dtype=complex)
-        for k in range(_CONTOUR_POINTS):
-            zeta = radius * np.exp(2j * np.pi * (k + 0.5) / _CONTOUR_POINTS)
-            m = zeta * np.eye(n) - self.g0
-            u2 = np.linalg.solve(m, np.linalg.solve(m, z0))
-            u3 = np.linalg.solve(m, self.g1 @ u2)
-            s2 += zeta * u2
-            s3 += zeta * u3
-        rate = (self.g1 @ s2 + self.g0 @ s3) / _CONTOUR_POINTS
-        return np.real(rate[16:18])
-
-    def second_order(self, x0: ArrayLike) -> _SecondOrder:
-        split = ap.ModalSplit.of(self.a, x0)
-        yz = self.e @ split.nutation
-        ys = self.e @ split.slow
-        means = np.outer(ys, ys) + 2.0 * np.real(np.outer(yz, yz.conj()))
-        q = self.lin.hessians
-        f0 = np.array([-0.5 * np.sum(q[i] * means) for i in range(2)])
-        w2 = self._forcing(yz, yz) / 2.0  # e^{2 lambda t}
-        w1 = self._forcing(yz, ys)  # e^{lambda t}
-        delta = -2.0 * np.real(
-            self._slow_solve(2.0 * self.lam, self.b @ w2) + self._slow_solve(self.lam, self.b @ w1)
-        )
-        rate = (self.a @ delta + self.ps @ (self.b @ f0))[:2] + self.moving_rate(x0)
-        balance = np.linalg.solve(self.lin.velocity, f0)
-        return _SecondOrder(
-            means=MeanProducts(means),
-            forcing=f0,
-            balance=balance,
-            centre_shift=delta[:2],
-            rate=np.real(rate),
-        )
-
-    def first_order(self, x0: ArrayLike) -> NDArray[np.float64]:
-        return ap.ModalSplit.of(self.a, x0).slow[2:]
 
 
 @dataclass(frozen=True, eq=False)
@@ -316,7 +192,7 @@ def averaged_drift(scenario: Scenario, *, corrected: bool = True) -> AveragedDri
     fa = ap.first_approximation(scenario, corrected=corrected)
     cond = fa.conditions
     lin = fa.linearisation
-    av = _Averager(lin, _generator_rate(fa))
+    av = Averager(lin, generator_rate(fa))
     nu = np.array([0.0, 0.0, cond.alpha_rate, cond.beta_rate])
     ref = np.array([0.0, 0.0, *lin.reference_rates])
     second = av.second_order(nu)
@@ -348,154 +224,3 @@ def averaged_drift(scenario: Scenario, *, corrected: bool = True) -> AveragedDri
         total_beta_rate=float(total[1]),
         nutation_frequency=fa.nutation_frequency,
     )
-
-
-# ---------------------------------------------------------------------------------------
-# The second approximation as a solution, and its frequencies
-# ---------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class CombinationFrequency:
-    """One exponent :math:`\\mu = \\lambda_i + \\lambda_j` of the forcing of the second
-    approximation (products of two first-approximation modes).
-
-    Attributes
-    ----------
-    label
-        Which modes: ``n`` the nutation root :math:`\\lambda_n`, ``n*`` its conjugate,
-        ``s1``, ``s2`` the slow roots.
-    exponent
-        :math:`\\mu`, 1/s.
-    """
-
-    label: str
-    exponent: complex
-
-    @property
-    def angular_frequency(self) -> float:
-        """:math:`|\\operatorname{Im}\\mu|`, rad/s."""
-        return abs(self.exponent.imag)
-
-
-@dataclass(frozen=True, eq=False)
-class SecondApproximation:
-    """The second approximation of a scenario.
-
-    Attributes
-    ----------
-    first
-        The first approximation it is built on.
-    characteristic
-        (24) as derived: the characteristic polynomial of the operator of (22)–(23),
-        which is that of (15), so its roots are those of (16) (of the operator used).
-    combination_frequencies
-        The exponents of the forcing: the constant part (:math:`\\lambda_n +
-        \\bar\\lambda_n`, slow + slow), the nutation harmonic (nutation + slow, resonant:
-        secular growth, a shift of the nutation frequency) and :math:`2\\omega_0`.
-    """
-
-    first: ap.FirstApproximation
-    characteristic: ap.Characteristic
-    combination_frequencies: tuple[CombinationFrequency, ...]
-
-    def evaluate(self, t: ArrayLike) -> ap.ApproximateMotion:
-        """:math:`q_0 + \\dot q_r t + q_1(t) + q_2(t)` at times ``t``.
-
-        Notes
-        -----
-        :math:`q_2` is solved exactly: the products :math:`P = x_1\\otimes x_1` obey the
-        linear system :math:`\\dot P = (A\\otimes I + I\\otimes A)P`, and
-        :math:`\\dot x_2 = Ax_2 + B\\,f(P)`, so :math:`(P, x_2)` is propagated by one
-        20×20 generator :math:`G` (no averaging, no truncation of harmonics).  The
-        products are those of the homogeneous first approximation (about the precession,
-        the response to the ramp of the reference is first order in the torque and its
-        products are left out).
-
-        About the precession the coefficients move with the reference
-        :math:`q_0 + \\dot q_rt`: :math:`G(t) = G_0 + G_1t`, :math:`G_1 = (\\dot q_r
-        \\cdot\\partial_q)G`.  That is kept to first order in :math:`G_1` exactly by
-        the constant system :math:`\\dot Z = G_0Z`, :math:`\\dot W = G_0W + Z`
-        (:math:`W = tZ`), :math:`\\dot{\\delta Z} = G_0\\delta Z + G_1W`.  It is not of
-        higher order: :math:`G_1` is of the order of the torque, like the β drift where
-        its large terms cancel, and it changes the mean β drift by a rate that does not
-        grow with :math:`t` (1 % at :math:`\\beta_0 = 0.3` in the paper's example).
-        """
-        tt = ap.times(t)
-        fa = self.first
-        lin = fa.linearisation
-        g0 = _generator(lin)
-        n = len(g0)
-        big = np.zeros((3 * n, 3 * n))
-        for k in range(3):
-            big[k * n : (k + 1) * n, k * n : (k + 1) * n] = g0
-        big[n : 2 * n, :n] = np.eye(n)
-        big[2 * n :, n : 2 * n] = _generator_rate(fa)
-        x0 = fa.initial_state
-        z0 = np.zeros(3 * n)
-        z0[:16] = np.kron(x0, x0)
-        z = ap.propagate(big, z0, tt)
-        x2 = z[:, 16:20] + z[:, 2 * n + 16 : 2 * n + 20]
-        first = fa.evaluate(tt)
-        return ap.ApproximateMotion(
-            t=tt,
-            alpha=first.alpha + x2[:, 0],
-            beta=first.beta + x2[:, 1],
-            alpha_rate=first.alpha_rate + x2[:, 2],
-            beta_rate=first.beta_rate + x2[:, 3],
-        )
-
-
-def _generator(lin: ap.Linearisation) -> NDArray[np.float64]:
-    """The 20×20 generator of :math:`(x_1\\otimes x_1, x_2)` for one linearisation."""
-    a_mat = lin.state_matrix
-    e = lin.acceleration_rows()
-    minv = np.linalg.inv(lin.mass)
-    quad = np.array([(-0.5 * e.T @ lin.hessians[i] @ e).ravel() for i in range(2)])
-    gen = np.zeros((20, 20))
-    eye = np.eye(4)
-    gen[:16, :16] = np.kron(a_mat, eye) + np.kron(eye, a_mat)
-    gen[16:, 16:] = a_mat
-    gen[18:20, :16] = minv @ quad
-    return gen
-
-
-def _generator_rate(fa: ap.FirstApproximation) -> NDArray[np.float64]:
-    """:math:`G_1 = (\\dot q_r\\cdot\\partial_q)G`: the rate of change of the generator
-    along the reference :math:`q_0 + \\dot q_rt` (zero about rest)."""
-    lin = fa.linearisation
-    ref = lin.reference_rates
-    if not any(ref):
-        return np.zeros((20, 20))
-    cond = fa.conditions
-    # Central difference over a step moving the axis by 1e-3 rad: truncation ~1e-6
-    # relative, rounding ~1e-13.
-    dt = 1e-3 / max(abs(ref[0]), abs(ref[1]))
-
-    def moved(s: float) -> NDArray[np.float64]:
-        c = replace(cond, alpha=cond.alpha + ref[0] * s, beta=cond.beta + ref[1] * s)
-        return _generator(ap.Linearisation.at(c, ref))
-
-    return (moved(dt) - moved(-dt)) / (2.0 * dt)
-
-
-def second_approximation(scenario: Scenario, *, corrected: bool = False) -> SecondApproximation:
-    """The second approximation (eqs. 22–24) of ``scenario``.
-
-    Parameters
-    ----------
-    scenario
-        Instrument, base motion (frozen at the start) and initial state.
-    corrected
-        Expand about the steady precession (True) or, as the paper, about rest.
-    """
-    fa = ap.first_approximation(scenario, corrected=corrected)
-    char = fa.operator_characteristic
-    roots = char.roots
-    labels = ("n", "n*", "s1", "s2")
-    combos = []
-    for i in range(4):
-        for j in range(i, 4):
-            combos.append(CombinationFrequency(f"{labels[i]}+{labels[j]}", roots[i] + roots[j]))
-    combos.sort(key=lambda cf: (cf.angular_frequency, cf.label))
-    return SecondApproximation(first=fa, characteristic=char, combination_frequencies=tuple(combos))

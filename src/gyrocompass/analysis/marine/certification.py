@@ -33,9 +33,6 @@ from gyrocompass.analysis.marine.clauses import (
     _heading_error,
     _manoeuvre_latitude,
     _result,
-    _run_up,
-    _run_up_latitude,
-    _RunUp,
 )
 from gyrocompass.analysis.marine.rolling_scan import (
     RollingScan,
@@ -57,6 +54,7 @@ from gyrocompass.analysis.marine.standards import (
     Standard,
     standard,
 )
+from gyrocompass.analysis.marine.static_clauses import static_clauses
 from gyrocompass.analysis.steady.equilibrium import classical_speed_error, equilibrium
 from gyrocompass.model import (
     InputError,
@@ -100,189 +98,6 @@ class Certification:
             "stability": [c.to_dict() for c in self.stability],
             "clauses": [c.to_dict() for c in self.clauses],
         }
-
-
-def _static_clauses(
-    scenario: Scenario,
-    std: Standard,
-    options: Options,
-    progress: Callable[[str], Progress],
-    out: list[ClauseResult] | None = None,
-) -> list[ClauseResult]:
-    """The static clauses, appended to ``out`` as each is done (so that an interruption
-    keeps those done before it); returns ``out``."""
-    out = [] if out is None else out
-    phi = _run_up_latitude(scenario, std)
-    rest = _at_rest(scenario, phi)
-    run = _settling_clause(rest, std, options, phi, progress("settling"), out)
-    if len(run.readings) == 0:
-        _unsettled_reading_clauses(std, phi, run, out)
-        return out
-    mean = _reading_clauses(std, phi, run, out)
-    _repeatability_clause(rest, std, options, phi, progress("repeatability"), mean, out)
-    return out
-
-
-def _readings_condition(phi: float) -> str:
-    """How the settle point's readings are taken at latitude ``phi``."""
-    lat = math.degrees(phi)
-    return f"mean of 10 readings at 20-min intervals after settling, latitude {lat:g} deg"
-
-
-def _settling_clause(
-    rest: Scenario,
-    std: Standard,
-    options: Options,
-    phi: float,
-    progress: Progress,
-    out: list[ClauseResult],
-) -> _RunUp:
-    """The run-up from switch-on and the settling time it shows, appended to ``out``;
-    returns the run-up, whose readings the next clauses judge."""
-    start = time.perf_counter()
-    run = _run_up(rest, std.settling.value, options.run_up_error, progress, options.model)
-    wall = time.perf_counter() - start
-    cond = (
-        f"run-up from a heading error of {math.degrees(options.run_up_error):g} deg on a level "
-        f"base at rest at latitude {math.degrees(phi):g} deg; settled: three readings 30 min "
-        "apart within 0.7 deg"
-    )
-    out.append(
-        _result(
-            "settling",
-            "settling time (static)",
-            std,
-            std.settling,
-            phi,
-            cond,
-            run.settled_at / HOUR,
-            t=run.t,
-            error=run.error,
-            marker=run.settled_at if math.isfinite(run.settled_at) else None,
-            wall_time=wall,
-            model=run.model,
-        )
-    )
-    return run
-
-
-def _unsettled_reading_clauses(
-    std: Standard, phi: float, run: _RunUp, out: list[ClauseResult]
-) -> None:
-    """The clauses on the readings, failed because the run-up never settled."""
-    note = "not settled within the run, so no readings"
-    for key, title, limit in (
-        ("settle_point", "settle point error", std.settle_point),
-        ("settle_rms", "RMS of the readings about their mean", std.settle_rms),
-        ("repeatability", "repeatability of the settle point", std.repeatability),
-    ):
-        out.append(
-            _result(
-                key,
-                title,
-                std,
-                limit,
-                phi,
-                _readings_condition(phi),
-                math.inf,
-                verdict="fail",
-                note=note,
-                model=run.model,
-            )
-        )
-
-
-def _reading_clauses(std: Standard, phi: float, run: _RunUp, out: list[ClauseResult]) -> float:
-    """The settle point error and the readings' RMS about their mean, appended to
-    ``out``; returns the mean reading (rad)."""
-    mean = float(np.mean(run.readings))
-    rms = float(np.sqrt(np.mean((run.readings - mean) ** 2)))
-    read_cond = _readings_condition(phi)
-    out.append(
-        _result(
-            "settle_point",
-            "settle point error",
-            std,
-            std.settle_point,
-            phi,
-            read_cond,
-            abs(mean),
-            t=run.t,
-            error=run.error,
-            band=std.settle_point.at(phi),
-            marker=run.settled_at,
-            model=run.model,
-        )
-    )
-    out.append(
-        _result(
-            "settle_rms",
-            "RMS of the readings about their mean",
-            std,
-            std.settle_rms,
-            phi,
-            read_cond,
-            rms,
-            model=run.model,
-        )
-    )
-    return mean
-
-
-def _repeatability_clause(
-    rest: Scenario,
-    std: Standard,
-    options: Options,
-    phi: float,
-    progress: Progress,
-    mean: float,
-    out: list[ClauseResult],
-) -> None:
-    """A second run-up from the opposite heading error and the difference of the two
-    settle points (``mean`` the first one's, rad), appended to ``out``."""
-    start = time.perf_counter()
-    other = _run_up(rest, std.settling.value, -options.run_up_error, progress, options.model)
-    wall = time.perf_counter() - start
-    cond = (
-        f"second run-up from {-math.degrees(options.run_up_error):g} deg; difference of the "
-        "two settle point headings"
-    )
-    if len(other.readings) == 0:
-        out.append(
-            _result(
-                "repeatability",
-                "repeatability of the settle point",
-                std,
-                std.repeatability,
-                phi,
-                cond,
-                math.inf,
-                verdict="fail",
-                note="second run-up did not settle",
-                t=other.t,
-                error=other.error,
-                wall_time=wall,
-                model=other.model,
-            )
-        )
-        return
-    diff = abs(float(np.mean(other.readings)) - mean)
-    out.append(
-        _result(
-            "repeatability",
-            "repeatability of the settle point",
-            std,
-            std.repeatability,
-            phi,
-            cond,
-            diff,
-            t=other.t,
-            error=other.error,
-            marker=other.settled_at,
-            wall_time=wall,
-            model=other.model,
-        )
-    )
 
 
 def _manoeuvre(
@@ -469,7 +284,7 @@ def certify(
     start = time.perf_counter()
     clauses: list[ClauseResult] = []
     try:
-        _static_clauses(scenario, std, opts, bars, clauses)
+        static_clauses(scenario, std, opts, bars, clauses)
         clauses.append(rolling_clause(scenario, std, opts, bars("rolling")))
         _dynamic_clauses(scenario, std, opts, bars, clauses)
     except (SimulationStoppedError, KeyboardInterrupt) as exc:

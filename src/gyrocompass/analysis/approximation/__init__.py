@@ -41,15 +41,21 @@ The method is split by concern:
 * :mod:`~gyrocompass.analysis.approximation.symbolic` -- everything symbolic, derived from
   the equations of motion, never typed in (SymPy), and the paper's printed expressions;
   this package does not import it;
-* :mod:`~gyrocompass.analysis.approximation.first_order` -- the conditions, the linear
-  operator, the steady precession, the first approximation and the closed form, in numbers
-  (evaluated by the module generated from the expansion: no SymPy at run time); its names
-  are importable from here;
+* :mod:`~gyrocompass.analysis.approximation.first_order` -- the first approximation, in
+  numbers (evaluated by the module generated from the expansion: no SymPy at run time),
+  with its parts: :mod:`~gyrocompass.analysis.approximation.linear_operator` (the
+  conditions, the linear operator, the steady precession),
+  :mod:`~gyrocompass.analysis.approximation.motion` (a sampled motion and its
+  propagation) and :mod:`~gyrocompass.analysis.approximation.closed_form` (the closed
+  form); their names are importable from here;
 * :mod:`~gyrocompass.analysis.approximation.roots` -- the characteristic polynomials and
   their roots (importable from here);
-* :mod:`~gyrocompass.analysis.approximation.averaging` -- the second approximation and the
-  averaged drift; :mod:`~gyrocompass.analysis.approximation.drift` -- the drift measured on
-  the exact solution; :mod:`~gyrocompass.analysis.approximation.printed_numbers` -- the
+* :mod:`~gyrocompass.analysis.approximation.averaging` -- the averaged drift, on the
+  averaging over the nutation (:mod:`~gyrocompass.analysis.approximation.averager`), and
+  the second approximation
+  (:mod:`~gyrocompass.analysis.approximation.second_approximation`);
+  :mod:`~gyrocompass.analysis.approximation.drift` -- the drift measured on the exact
+  solution; :mod:`~gyrocompass.analysis.approximation.printed_numbers` -- the
   printed formulas' numbers for a scenario.
 """
 

@@ -33,8 +33,6 @@ from gyrocompass.analysis.marine.clauses import (
     _heading_error,
     _manoeuvre_latitude,
     _result,
-    _run_up,
-    _run_up_latitude,
 )
 from gyrocompass.analysis.marine.rolling_scan import (
     RollingScan,
@@ -56,6 +54,7 @@ from gyrocompass.analysis.marine.standards import (
     Standard,
     standard,
 )
+from gyrocompass.analysis.marine.static_clauses import static_clauses
 from gyrocompass.analysis.steady.equilibrium import classical_speed_error, equilibrium
 from gyrocompass.model import (
     InputError,
@@ -99,146 +98,6 @@ class Certification:
             "stability": [c.to_dict() for c in self.stability],
             "clauses": [c.to_dict() for c in self.clauses],
         }
-
-
-def _static_clauses(
-    scenario: Scenario,
-    std: Standard,
-    options: Options,
-    progress: Callable[[str], Progress],
-    out: list[ClauseResult] | None = None,
-) -> list[ClauseResult]:
-    """The static clauses, appended to ``out`` as each is done (so that an interruption
-    keeps those done before it); returns ``out``."""
-    out = [] if out is None else out
-    phi = _run_up_latitude(scenario, std)
-    rest = _at_rest(scenario, phi)
-    start = time.perf_counter()
-    run = _run_up(
-        rest, std.settling.value, options.run_up_error, progress("settling"), options.model
-    )
-    wall = time.perf_counter() - start
-    lat = f"{math.degrees(phi):g} deg"
-    cond = (
-        f"run-up from a heading error of {math.degrees(options.run_up_error):g} deg on a level "
-        f"base at rest at latitude {lat}; settled: three readings 30 min apart within 0.7 deg"
-    )
-    out.append(
-        _result(
-            "settling",
-            "settling time (static)",
-            std,
-            std.settling,
-            phi,
-            cond,
-            run.settled_at / HOUR,
-            t=run.t,
-            error=run.error,
-            marker=run.settled_at if math.isfinite(run.settled_at) else None,
-            wall_time=wall,
-            model=run.model,
-        )
-    )
-    read_cond = f"mean of 10 readings at 20-min intervals after settling, latitude {lat}"
-    if len(run.readings) == 0:
-        note = "not settled within the run, so no readings"
-        for key, title, limit in (
-            ("settle_point", "settle point error", std.settle_point),
-            ("settle_rms", "RMS of the readings about their mean", std.settle_rms),
-            ("repeatability", "repeatability of the settle point", std.repeatability),
-        ):
-            out.append(
-                _result(
-                    key,
-                    title,
-                    std,
-                    limit,
-                    phi,
-                    read_cond,
-                    math.inf,
-                    verdict="fail",
-                    note=note,
-                    model=run.model,
-                )
-            )
-        return out
-    mean = float(np.mean(run.readings))
-    rms = float(np.sqrt(np.mean((run.readings - mean) ** 2)))
-    band = std.settle_point.at(phi)
-    out.append(
-        _result(
-            "settle_point",
-            "settle point error",
-            std,
-            std.settle_point,
-            phi,
-            read_cond,
-            abs(mean),
-            t=run.t,
-            error=run.error,
-            band=band,
-            marker=run.settled_at,
-            model=run.model,
-        )
-    )
-    out.append(
-        _result(
-            "settle_rms",
-            "RMS of the readings about their mean",
-            std,
-            std.settle_rms,
-            phi,
-            read_cond,
-            rms,
-            model=run.model,
-        )
-    )
-    start = time.perf_counter()
-    other = _run_up(
-        rest, std.settling.value, -options.run_up_error, progress("repeatability"), options.model
-    )
-    wall = time.perf_counter() - start
-    cond = (
-        f"second run-up from {-math.degrees(options.run_up_error):g} deg; difference of the "
-        "two settle point headings"
-    )
-    if len(other.readings) == 0:
-        out.append(
-            _result(
-                "repeatability",
-                "repeatability of the settle point",
-                std,
-                std.repeatability,
-                phi,
-                cond,
-                math.inf,
-                verdict="fail",
-                note="second run-up did not settle",
-                t=other.t,
-                error=other.error,
-                wall_time=wall,
-                model=other.model,
-            )
-        )
-        return out
-    diff = abs(float(np.mean(other.readings)) - mean)
-    out.append(
-        _result(
-            "repeatability",
-            "repeatability of the settle point",
-            std,
-            std.repeatability,
-            phi,
-            cond,
-            diff,
-            t=other.t,
-            error=other.error,
-            marker=other.settled_at,
-            wall_time=wall,
-            model=other.model,
-        )
-    )
-    return out
 
 
 def _manoeuvre(
@@ -425,7 +284,7 @@ def certify(
     start = time.perf_counter()
     clauses: list[ClauseResult] = []
     try:
-        _static_clauses(scenario, std, opts, bars, clauses)
+        static_clauses(scenario, std, opts, bars, clauses)
         clauses.append(rolling_clause(scenario, std, opts, bars("rolling")))
         _dynamic_clauses(scenario, std, opts, bars, clauses)
     except (SimulationStoppedError, KeyboardInterrupt) as exc:

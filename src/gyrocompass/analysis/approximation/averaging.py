@@ -50,8 +50,8 @@ second approximation as a solution in
 :mod:`~gyrocompass.analysis.approximation.second_approximation` (its names importable
 from here).  The symbolic counterparts (the means of the spun-up nutation, the paper's
 rule with the derived coefficients) are in
-:mod:`gyrocompass.analysis.approximation.symbolic.expansion`, importable from here too
-(with SymPy, on first use); the numbers use the generated module.
+:mod:`gyrocompass.analysis.approximation.symbolic.expansion` (which needs SymPy); the
+numbers here use the generated module.
 """
 
 from __future__ import annotations

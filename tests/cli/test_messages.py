@@ -251,7 +251,11 @@ class _Stopped:
     ("module", "options", "what"),
     [
         ("schuler", ["--manoeuvres"], "the manoeuvre's simulation"),
-        ("rolling", ["--rolling", "--measure", "--periods", "6"], "the rolling simulation"),
+        (
+            "rolling_measured",
+            ["--rolling", "--measure", "--periods", "6"],
+            "the rolling simulation",
+        ),
     ],
 )
 def test_a_simulation_that_fails_is_a_failed_computation(

@@ -6,46 +6,28 @@ a short window since the imports are lazy, longer on a loaded machine.  Python's
 handling would raise :class:`KeyboardInterrupt` in the middle of that import and print a
 traceback, or end the process by the signal's default action.  This module is the first
 of the command line the script imports; it installs at once a handler that ends the
-process with exit status 130 and one line (:func:`gyrocompass.cli._signals.at_start`),
-and :func:`gyrocompass.cli.main.main` replaces it as its first step with the handler
-every command runs under.  Once the command has returned, the signals are ignored while
-the process exits (:func:`gyrocompass.cli._signals.finish`).
+process with exit status 130 and one line (:func:`gyrocompass.cli._entry.start`), and
+:func:`gyrocompass.cli.main.main` replaces it as its first step with the handler every
+command runs under.  Once the command has returned, the signals are ignored while the
+process exits (:func:`gyrocompass.cli._entry.run`).
 
 It also runs the linear algebra on one BLAS thread, unless the environment says
-otherwise.  Every matrix the commands factorise is small (a few hundred rows at most):
-BLAS threads cannot speed it up, and between calls they spin, taking a core from the
-commands' own threads (on two cores, 0.4 s of CPU from ``approximate`` and 0.5-1.2 s
-from ``paper``; ``benchmarks/analytic_start.py``).  It has to be set before NumPy loads
-its BLAS, so here, before anything else is imported.
+otherwise (:data:`gyrocompass.cli._entry.BLAS_THREADS`): that has to be set before NumPy
+loads its BLAS, so here, before anything else is imported.
 """
 
 from __future__ import annotations
 
-import gc
-import os
+from gyrocompass.cli import _entry
+from gyrocompass.cli._entry import BLAS_THREADS
 
-from gyrocompass.cli import _signals
+__all__ = ["BLAS_THREADS", "main"]
 
-#: The BLAS libraries' thread-count variables (OpenBLAS, which NumPy's and SciPy's wheels
-#: carry, and MKL), each set to 1 where the environment leaves it unset.
-BLAS_THREADS = ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
-for _name in BLAS_THREADS:
-    os.environ.setdefault(_name, "1")
-
-# Only in place of the default actions: a script started with a signal ignored (in the
-# background, under nohup) keeps it ignored.
-_signals.at_start()
+_entry.start()
 
 
 def main() -> int:
     """Run the command line (:func:`gyrocompass.cli.main.main`) on ``sys.argv``."""
     from gyrocompass.cli.main import main as run
 
-    code = run()
-    # The command is done and has closed its files.  The interpreter's teardown would
-    # now have the garbage collector walk every object the run made (some 170 000 after
-    # `paper`: SymPy, matplotlib, the analyses' caches), 0.3 s, to free memory the
-    # process returns at exit anyway.  Frozen, they are skipped; the exit handlers and
-    # the modules' teardown still run.
-    gc.freeze()
-    return _signals.finish(code)
+    return _entry.run(run)

@@ -355,6 +355,7 @@ def _main(argv: Sequence[str] | None) -> int:
 
 
 if __name__ == "__main__":  # python -m gyrocompass.cli.main runs as the installed script
-    from gyrocompass.cli import console
+    from gyrocompass.cli import _entry
 
-    sys.exit(console.main())
+    _entry.start()
+    sys.exit(_entry.run(main))

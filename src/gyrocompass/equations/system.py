@@ -25,14 +25,26 @@ from dataclasses import dataclass, replace
 from typing import Any, Literal
 
 from gyrocompass.equations import _generated as gen
-from gyrocompass.model import (
-    BaseMotion,
-    Gyrocompass,
-    Harmonic,
-    InputError,
-    Oscillation,
-    Scenario,
+from gyrocompass.equations.deck import (
+    DIRECTED_PARAMETERS as DIRECTED_PARAMETERS,
 )
+from gyrocompass.equations.deck import (
+    OSCILLATION_PARAMETERS as OSCILLATION_PARAMETERS,
+)
+from gyrocompass.equations.deck import (
+    HarmonicLayout,
+    add_harmonics,
+    deck_motion,
+    harmonic_parameters,
+    turn_z,
+)
+from gyrocompass.equations.deck import (
+    Vector as Vector,
+)
+from gyrocompass.equations.deck import (
+    harmonic_direction as harmonic_direction,
+)
+from gyrocompass.model import Gyrocompass, InputError, Scenario
 
 STATE = ("alpha", "beta", "alpha_rate", "beta_rate", "latitude", "speed_over_radius", "course")
 PARAMETERS = (
@@ -159,112 +171,6 @@ def gyro_rates(
     return [acc[0] + q_alpha / m_alpha, acc[1] + q_beta / m_beta, rate]
 
 
-@dataclass(frozen=True)
-class HarmonicLayout:
-    """How many harmonics act along each ship axis, how many angular oscillations about
-    each deck axis, and whether the suspension point sits off the roll centre (together
-    they fix the compiled system's shape).
-
-    ``directed`` counts harmonics whose direction is a parameter too (the geographic
-    components of their ship axis, :func:`harmonic_direction`): one compiled system
-    then serves surge, sway and heave alike.  Only for a ship on a steady course (the
-    periodic system), whose ship axes keep their geographic directions.
-    """
-
-    surge: int = 0
-    sway: int = 0
-    heave: int = 0
-    roll: int = 0
-    pitch: int = 0
-    yaw: int = 0
-    lever: bool = False
-    directed: int = 0
-
-    @classmethod
-    def of(
-        cls,
-        harmonics: Sequence[Harmonic],
-        oscillations: Sequence[Oscillation] = (),
-        lever: bool = False,
-        directed: bool = False,
-    ) -> HarmonicLayout:
-        n = {axis: 0 for axis in ("surge", "sway", "heave", "roll", "pitch", "yaw")}
-        for axis in [h.axis for h in harmonics] + [o.axis for o in oscillations]:
-            n[axis] += 1
-        if directed:
-            pooled = n.pop("surge") + n.pop("sway") + n.pop("heave")
-            return cls(**n, lever=lever, directed=pooled)
-        return cls(**n, lever=lever)
-
-    @classmethod
-    def of_base(cls, base: BaseMotion) -> HarmonicLayout:
-        """The layout of a base motion (the lever arm counts only when it is not zero)."""
-        return cls.of(base.harmonics, base.oscillations, any(x != 0.0 for x in base.lever_arm))
-
-    @property
-    def n_harmonics(self) -> int:
-        return self.surge + self.sway + self.heave + self.directed
-
-    @property
-    def n_harmonic_parameters(self) -> int:
-        """Parameters taken by the harmonics (those of the oscillations follow them)."""
-        return 3 * (self.surge + self.sway + self.heave) + DIRECTED_PARAMETERS * self.directed
-
-    @property
-    def n_oscillations(self) -> int:
-        return self.roll + self.pitch + self.yaw
-
-    @property
-    def deck(self) -> bool:
-        """True when the deck turns or the suspension is off the roll centre."""
-        return self.n_oscillations > 0 or self.lever
-
-    @property
-    def n_parameters(self) -> int:
-        """Parameters taken by the harmonics, oscillations and lever arm."""
-        return (
-            self.n_harmonic_parameters
-            + OSCILLATION_PARAMETERS * self.n_oscillations
-            + 3 * self.lever
-        )
-
-
-# Per oscillation: amplitude A, angular frequency nu, phase psi, and the products A*nu,
-# A*nu**2 (precomputed: a product of parameters would be one more Taylor series).
-OSCILLATION_PARAMETERS = 5
-# Per directed harmonic: amplitude, angular frequency, phase and the direction (E, N, Up).
-DIRECTED_PARAMETERS = 6
-
-
-def harmonic_direction(axis: str, sin_k: Any, cos_k: Any) -> tuple[Any, Any, Any]:
-    """The geographic components (E, N, Up) of the ship axis ``axis`` (``"surge"``: along
-    the track, ``"sway"``: to starboard, ``"heave"``: up) at the course :math:`K`."""
-    return {
-        "surge": (sin_k, cos_k, 0.0),
-        "sway": (cos_k, -sin_k, 0.0),
-        "heave": (0.0, 0.0, 1.0),
-    }[axis]
-
-
-def _harmonic_parameters(base: BaseMotion, directed: bool = False) -> list[float]:
-    """Harmonics (surge, sway, heave), oscillations (roll, pitch, yaw) as parameters;
-    ``directed``: each harmonic followed by its direction (see :class:`HarmonicLayout`)."""
-    p: list[float] = []
-    sin_k, cos_k = math.sin(base.course), math.cos(base.course)
-    for axis in ("surge", "sway", "heave"):
-        for h in base.harmonics:
-            if h.axis == axis:
-                p += [h.amplitude, h.angular_frequency, h.phase]
-                if directed:
-                    p += harmonic_direction(axis, sin_k, cos_k)
-    for axis in ("roll", "pitch", "yaw"):
-        for o in base.oscillations:
-            if o.axis == axis:
-                a, nu = o.amplitude, o.angular_frequency
-                p += [a, nu, o.phase, a * nu, a * nu * nu]
-    return p
-
-
 def parameters(
     scenario: Scenario, speed_rate: float = 0.0, course_rate: float = 0.0
 ) -> list[float]:
@@ -282,7 +188,7 @@ def parameters(
         1.0 if base.follow_latitude else 0.0,
         1.0 if base.coriolis else 0.0,
         *base.acceleration,
-        *_harmonic_parameters(base),
+        *harmonic_parameters(base),
     ]
     if HarmonicLayout.of_base(base).lever:
         p += base.lever_arm
@@ -335,210 +241,7 @@ def _add_given_acceleration(
 ) -> tuple[Any, Any, Any]:
     """``acc`` plus the constant acceleration and the harmonics of the parameters."""
     acc = [acc[i] + p[_P[name]] for i, name in enumerate(("accel_east", "accel_north", "accel_up"))]
-    return _add_harmonics(m, t, m.sin(K), m.cos(K), acc, p[len(PARAMETERS) :], layout)
-
-
-def _add_harmonics(
-    m: Any, t: Any, sin_k: Any, cos_k: Any, acc: list[Any], p: Sequence[Any], layout: HarmonicLayout
-) -> tuple[Any, Any, Any]:
-    """``acc`` plus the surge, sway and heave harmonics whose parameters start ``p``,
-    then the directed ones."""
-    k = 0
-    for axis, count in (("surge", layout.surge), ("sway", layout.sway), ("heave", layout.heave)):
-        direction = harmonic_direction(axis, sin_k, cos_k)
-        for _ in range(count):
-            value = p[k] * m.sin(p[k + 1] * t + p[k + 2])
-            k += 3
-            # Only the components that can be nonzero: heave adds nothing east or north.
-            for i, component in enumerate(direction):
-                if not (isinstance(component, float) and component == 0.0):
-                    acc[i] = acc[i] + value * component
-    for _ in range(layout.directed):
-        value = p[k] * m.sin(p[k + 1] * t + p[k + 2])
-        acc = [acc[i] + value * p[k + 3 + i] for i in range(3)]
-        k += DIRECTED_PARAMETERS
-    return acc[0], acc[1], acc[2]
-
-
-Vector = list[Any]
-
-
-def _cross(a: Sequence[Any], b: Sequence[Any]) -> Vector:
-    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-
-
-# Turns of a vector's components into a frame turned by an angle (cosine c, sine s)
-# about z, x, y: the rows of derivation.rot_z, rot_x, rot_y applied to v.
-def _turn_z(c: Any, s: Any, v: Sequence[Any]) -> Vector:
-    return [c * v[0] + s * v[1], c * v[1] - s * v[0], v[2]]
-
-
-def _turn_x(c: Any, s: Any, v: Sequence[Any]) -> Vector:
-    return [v[0], c * v[1] + s * v[2], c * v[2] - s * v[1]]
-
-
-def _turn_y(c: Any, s: Any, v: Sequence[Any]) -> Vector:
-    return [c * v[0] - s * v[2], v[1], s * v[0] + c * v[2]]
-
-
-@dataclass(frozen=True)
-class _Angle:
-    """An oscillation angle and its first two derivatives, with its sine and cosine."""
-
-    angle: Any
-    rate: Any
-    acceleration: Any
-    sin: Any
-    cos: Any
-
-
-def _angles(m: Any, t: Any, p: Sequence[Any], layout: HarmonicLayout) -> dict[str, _Angle | None]:
-    """Roll, pitch and yaw :math:`\\theta = \\sum A\\sin(\\nu t + \\psi)` and their rates from
-    the oscillation parameters that start ``p``; ``None`` for an axis without any."""
-    out: dict[str, _Angle | None] = {}
-    k = 0
-    for axis, count in (("roll", layout.roll), ("pitch", layout.pitch), ("yaw", layout.yaw)):
-        if count == 0:
-            out[axis] = None
-            continue
-        angle: Any = 0.0
-        rate: Any = 0.0
-        acc: Any = 0.0
-        for _ in range(count):
-            arg = p[k + 1] * t + p[k + 2]
-            sin_arg, cos_arg = m.sin(arg), m.cos(arg)
-            angle = angle + p[k] * sin_arg
-            rate = rate + p[k + 3] * cos_arg
-            acc = acc - p[k + 4] * sin_arg
-            k += OSCILLATION_PARAMETERS
-        out[axis] = _Angle(angle, rate, acc, m.sin(angle), m.cos(angle))
-    return out
-
-
-def deck_motion(
-    m: Any,
-    t: Any,
-    sin_k: Any,
-    cos_k: Any,
-    k_dot: Any,
-    rates: Sequence[Any],
-    rate_derivatives: Sequence[Any] | None,
-    acceleration: Sequence[Any],
-    g: Any,
-    p: Sequence[Any],
-    lever: Sequence[Any] | None,
-    layout: HarmonicLayout,
-) -> tuple[Vector, Vector, Vector]:
-    r"""Base rates, their derivatives and the effective acceleration in the deck frame.
-
-    The outer gimbal axis is fixed to the deck, so the frame of :math:`\alpha` is the deck
-    frame :math:`D`, the geographic frame carried by the ship's roll, pitch and yaw:
-
-    .. math::
-
-        D = R_z(K)\,R_y(\rho)\,R_x(\theta)\,R_z(-K-\psi),
-
-    (rows are the turned axes; heading :math:`K+\psi`, then pitch :math:`\theta` about the
-    athwartships axis, then roll :math:`\rho` about the fore-and-aft axis; the last turn
-    :math:`R_z(K)` makes :math:`D` the geographic frame when the deck is level, so
-    :math:`\alpha` is still the azimuth from north on a level deck).  With the turns'
-    axes :math:`\mathbf u_k` and rates :math:`\dot\theta_k` (heading
-    :math:`-(\dot K + \dot\psi)`, pitch, roll, then :math:`\dot K`) in deck axes, the
-    deck's rate relative to the geographic frame and its derivative are
-
-    .. math::
-
-        \boldsymbol\omega_r = \sum_k \dot\theta_k\mathbf u_k, \qquad
-        \dot{\boldsymbol\omega}_r = \sum_k \ddot\theta_k\mathbf u_k
-            + \sum_{j>k}\dot\theta_k\dot\theta_j\,\mathbf u_k\times\mathbf u_j,
-
-    and the quantities of the equations of motion (derived for an arbitrary frame) are
-
-    .. math::
-
-        \boldsymbol\omega_0^D = D\boldsymbol\omega_0 + \boldsymbol\omega_r,\quad
-        \dot{\boldsymbol\omega}_0^D = D\dot{\boldsymbol\omega}_0
-            - \boldsymbol\omega_r\times D\boldsymbol\omega_0 + \dot{\boldsymbol\omega}_r,
-        \quad
-        \mathbf a^D = D\mathbf a + \boldsymbol\varepsilon\times\boldsymbol\ell
-            + \boldsymbol\omega_s\times(\boldsymbol\omega_s\times\boldsymbol\ell)
-            + g\,(D\mathbf e_z - \mathbf e_z).
-
-    The last term carries gravity's tilt in deck axes: the generalised force is
-    :math:`m(\mathbf g - \mathbf a)` with :math:`\mathbf g = -gD\mathbf e_z` in deck axes,
-    which is :math:`m(-g\mathbf e_z - \mathbf a^D)`.  :math:`\boldsymbol\ell` is the lever
-    arm from the roll centre to the suspension point (deck axes),
-    :math:`\boldsymbol\omega_s = \boldsymbol\omega_r - \dot K\mathbf e_z` the ship's
-    rate and :math:`\boldsymbol\varepsilon = \dot{\boldsymbol\omega}_r - \dot K\,
-    \boldsymbol\omega_r\times\mathbf e_z` its angular acceleration, both relative to
-    the geographic frame: the transport rate :math:`v/R` and the Earth's rate (below
-    :math:`10^{-4}` rad/s) are left out of the lever-arm terms.
-
-    ``k_dot`` and ``rate_derivatives`` may be ``None`` (zero: a constant course and
-    constant base rates); ``lever`` is ``None`` when the arm is zero.
-    """
-    ang = _angles(m, t, p, layout)
-    roll, pitch, yaw = ang["roll"], ang["pitch"], ang["yaw"]
-    e_z: Vector = [0.0, 0.0, 1.0]
-
-    def to_deck(v: Sequence[Any]) -> Vector:
-        w = _turn_z(cos_k, -sin_k, v)
-        if yaw is not None:
-            w = _turn_z(yaw.cos, -yaw.sin, w)
-        if pitch is not None:
-            w = _turn_x(pitch.cos, pitch.sin, w)
-        if roll is not None:
-            w = _turn_y(roll.cos, roll.sin, w)
-        return _turn_z(cos_k, sin_k, w)
-
-    # Turn axes in deck components, with their rates and angular accelerations.
-    turns: list[tuple[Vector, Any, Any]] = []
-    up = [0.0, 0.0, 1.0]  # heading axis, carried through the pitch and roll turns
-    if pitch is not None:
-        up = _turn_x(pitch.cos, pitch.sin, up)
-    if roll is not None:
-        up = _turn_y(roll.cos, roll.sin, up)
-    up = _turn_z(cos_k, sin_k, up)
-    heading_rate: Any = 0.0 if k_dot is None else -k_dot
-    heading_acc: Any = 0.0
-    if yaw is not None:
-        heading_rate, heading_acc = heading_rate - yaw.rate, -yaw.acceleration
-    if yaw is not None or k_dot is not None:
-        turns.append((up, heading_rate, heading_acc))
-    if pitch is not None:
-        ex = [1.0, 0.0, 0.0] if roll is None else [roll.cos, 0.0, roll.sin]
-        turns.append((_turn_z(cos_k, sin_k, ex), pitch.rate, pitch.acceleration))
-    if roll is not None:
-        turns.append(([sin_k, cos_k, 0.0], roll.rate, roll.acceleration))
-    if k_dot is not None:
-        turns.append((e_z, k_dot, 0.0))
-
-    w_r: Vector = [0.0, 0.0, 0.0]
-    dw_r: Vector = [0.0, 0.0, 0.0]
-    for k, (u, rate, acc) in enumerate(turns):
-        w_r = [w_r[i] + rate * u[i] for i in range(3)]
-        dw_r = [dw_r[i] + acc * u[i] for i in range(3)]
-        for u_j, rate_j, _ in turns[k + 1 :]:
-            c = _cross(u, u_j)
-            dw_r = [dw_r[i] + (rate * rate_j) * c[i] for i in range(3)]
-
-    w0 = to_deck(rates)
-    cross = _cross(w_r, w0)
-    dw0 = [dw_r[i] - cross[i] for i in range(3)]
-    if rate_derivatives is not None:
-        d = to_deck(rate_derivatives)
-        dw0 = [dw0[i] + d[i] for i in range(3)]
-    acc = to_deck(acceleration)
-    acc = [acc[0] + g * up[0], acc[1] + g * up[1], acc[2] + g * up[2] - g]
-    if lever is not None:
-        w_s, eps = list(w_r), list(dw_r)
-        if k_dot is not None:
-            w_s[2] = w_s[2] - k_dot
-            eps = [eps[0] - k_dot * w_r[1], eps[1] + k_dot * w_r[0], eps[2]]
-        tangential = _cross(eps, lever)
-        centripetal = _cross(w_s, _cross(w_s, lever))
-        acc = [acc[i] + tangential[i] + centripetal[i] for i in range(3)]
-    return [w0[i] + w_r[i] for i in range(3)], dw0, acc
+    return add_harmonics(m, t, m.sin(K), m.cos(K), acc, p[len(PARAMETERS) :], layout)
 
 
 def rhs(
@@ -569,8 +272,8 @@ def rhs(
     w: Sequence[Any] = kin[:3]
     dw: Sequence[Any] = kin[3:6]
     if layout.deck:
-        k = len(PARAMETERS) + layout.n_harmonic_parameters
-        lever = _turn_z(m.cos(K), m.sin(K), p[n - 3 : n]) if layout.lever else None
+        k = len(PARAMETERS) + layout.nharmonic_parameters
+        lever = turn_z(m.cos(K), m.sin(K), p[n - 3 : n]) if layout.lever else None
         w, dw, a = deck_motion(
             m, t, m.sin(K), m.cos(K), K_dot, w, dw, a, p[_P["g"]], p[k:], lever, layout
         )
@@ -648,9 +351,9 @@ def periodic_parameters(scenario: Scenario, directed: bool = False) -> list[floa
     base = scenario.base
     p = _steady_values(replace(scenario, base=replace(base, harmonics=())))
     sin_k, cos_k = math.sin(base.course), math.cos(base.course)
-    p += [sin_k, cos_k, *_harmonic_parameters(base, directed)]
+    p += [sin_k, cos_k, *harmonic_parameters(base, directed)]
     if HarmonicLayout.of_base(base).lever:
-        p += _turn_z(cos_k, sin_k, base.lever_arm)
+        p += turn_z(cos_k, sin_k, base.lever_arm)
     return p + _options(scenario.instrument, scenario.earth.gravity)
 
 
@@ -671,10 +374,10 @@ def rhs_periodic(
     sin_k, cos_k = p[n0 - 2], p[n0 - 1]  # the last two of PERIODIC_PARAMETERS
     w: Sequence[Any] = p[_S_RATES]
     dw: Sequence[Any] = (0.0, 0.0, 0.0)
-    a: Sequence[Any] = _add_harmonics(m, t, sin_k, cos_k, list(p[_S_ACCEL]), p[n0:], layout)
+    a: Sequence[Any] = add_harmonics(m, t, sin_k, cos_k, list(p[_S_ACCEL]), p[n0:], layout)
     n = n0 + layout.n_parameters
     if layout.deck:
-        k = n0 + layout.n_harmonic_parameters
+        k = n0 + layout.nharmonic_parameters
         lever = p[n - 3 : n] if layout.lever else None
         g = p[_S["g"]]
         w, dw, a = deck_motion(m, t, sin_k, cos_k, None, w, None, a, g, p[k:], lever, layout)
@@ -690,7 +393,7 @@ class System:
     system shape."""
 
     steady: bool
-    layout: HarmonicLayout = HarmonicLayout()
+    layout: HarmonicLayout = HarmonicLayout()  # noqa: RUF009 (a frozen dataclass)
     periodic: bool = False
     instrument: InstrumentKind = "plain"
     liquid: bool = False

@@ -34,12 +34,12 @@ from gyrocompass.sweep.spec import (
 
 _LAZY = {
     "MANIFEST": "gyrocompass.sweep.run",
-    "WORKERS_PER_CORE": "gyrocompass.sweep.run",
-    "WORKER_TIMEOUT": "gyrocompass.sweep.run",
-    "ClusterError": "gyrocompass.sweep.run",
-    "check_scheduler": "gyrocompass.sweep.run",
-    "check_worker_timeout": "gyrocompass.sweep.run",
-    "check_workers": "gyrocompass.sweep.run",
+    "WORKERS_PER_CORE": "gyrocompass.sweep.cluster",
+    "WORKER_TIMEOUT": "gyrocompass.sweep.cluster",
+    "ClusterError": "gyrocompass.sweep.cluster",
+    "check_scheduler": "gyrocompass.sweep.cluster",
+    "check_worker_timeout": "gyrocompass.sweep.cluster",
+    "check_workers": "gyrocompass.sweep.cluster",
     "SweepRun": "gyrocompass.sweep.run",
     "schema": "gyrocompass.sweep.run",
     "sweep": "gyrocompass.sweep.run",

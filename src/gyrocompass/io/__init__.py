@@ -23,12 +23,8 @@ if TYPE_CHECKING:
         write_csv,
         write_summary_json,
     )
-    from gyrocompass.io.scenario import (
-        load_scenario,
-        parse_scenario,
-        scenario_to_dict,
-        scenario_to_toml,
-    )
+    from gyrocompass.io.scenario import load_scenario, parse_scenario
+    from gyrocompass.io.scenario_writer import scenario_to_dict, scenario_to_toml
     from gyrocompass.io.units import KINDS, Kind, QuantityKind, format_quantity, parse_quantity
 
 _LAZY = {
@@ -47,10 +43,8 @@ _LAZY = {
         ),
         "gyrocompass.io.export",
     ),
-    **dict.fromkeys(
-        ("load_scenario", "parse_scenario", "scenario_to_dict", "scenario_to_toml"),
-        "gyrocompass.io.scenario",
-    ),
+    **dict.fromkeys(("load_scenario", "parse_scenario"), "gyrocompass.io.scenario"),
+    **dict.fromkeys(("scenario_to_dict", "scenario_to_toml"), "gyrocompass.io.scenario_writer"),
     **dict.fromkeys(
         ("KINDS", "Kind", "QuantityKind", "format_quantity", "parse_quantity"),
         "gyrocompass.io.units",

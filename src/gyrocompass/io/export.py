@@ -130,7 +130,7 @@ def trajectory_summary(trajectory: Trajectory) -> dict[str, Any]:
     None so the result is strict JSON.
     """
     # The scenario's writer needs pint: loaded with the first summary, not with to_json.
-    from gyrocompass.io.scenario import scenario_to_dict
+    from gyrocompass.io.scenario_writer import scenario_to_dict
 
     tr = trajectory
     n = tr.n_samples

@@ -30,7 +30,8 @@ from typing import Any, Literal
 import numpy as np
 
 from gyrocompass.io import ScenarioError, parse_scenario
-from gyrocompass.io.scenario import check_name, parse_toml, read_file
+from gyrocompass.io.files import parse_toml, read_file
+from gyrocompass.io.scenario import check_name
 from gyrocompass.io.units import registry
 from gyrocompass.model import InputError, Scenario
 from gyrocompass.sweep.limits import MAX_AXIS_VALUES, check_size, is_run_setting

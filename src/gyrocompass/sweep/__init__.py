@@ -13,6 +13,7 @@ first use, so that a worker process that only computes points loads neither.
 """
 
 from gyrocompass._lazy import lazy_exports
+from gyrocompass.sweep.axes import DISTRIBUTIONS, GridAxis, RandomAxis
 from gyrocompass.sweep.evaluate import evaluate_chunk, evaluate_point
 from gyrocompass.sweep.outputs import (
     OUTPUTS,
@@ -23,14 +24,7 @@ from gyrocompass.sweep.outputs import (
     register_output,
     select,
 )
-from gyrocompass.sweep.spec import (
-    DISTRIBUTIONS,
-    GridAxis,
-    RandomAxis,
-    Sweep,
-    load_sweep,
-    parse_sweep,
-)
+from gyrocompass.sweep.spec import Sweep, load_sweep, parse_sweep
 
 _LAZY = {
     "MANIFEST": "gyrocompass.sweep.run",

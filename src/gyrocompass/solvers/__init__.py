@@ -1,14 +1,14 @@
 """Integrators behind one interface: heyoka's Taylor method (default), SciPy as reference."""
 
-from gyrocompass.solvers.averaged import (
+from gyrocompass.solvers.averaged import simulate_averaged
+from gyrocompass.solvers.averaged_system import guiding_centre
+from gyrocompass.solvers.batch import batch_key, recommended_lanes, simulate_batch
+from gyrocompass.solvers.model_choice import (
     MODELS,
     ModelChoice,
     choose_model,
-    guiding_centre,
-    simulate_averaged,
     start_nutation_growth,
 )
-from gyrocompass.solvers.batch import batch_key, recommended_lanes, simulate_batch
 from gyrocompass.solvers.simulate import simulate
 from gyrocompass.solvers.trajectory import Trajectory
 

@@ -39,21 +39,17 @@ of the initial state, and where a leg of the voyage begins the base acceleration
 
 from __future__ import annotations
 
-import cmath
 import copy
 import math
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, replace
-from functools import cache
-from typing import Any, Literal
+from dataclasses import replace
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from gyrocompass.equations import System
-from gyrocompass.equations.system import LIQUID_STATE, HarmonicLayout, instrument_kind
-from gyrocompass.model import InputError, Scenario, Segment
+from gyrocompass.model import Scenario, Segment
 from gyrocompass.solvers._grid import output_grid
 from gyrocompass.solvers._run import (
     RunEnd,
@@ -62,413 +58,43 @@ from gyrocompass.solvers._run import (
     stopped_message,
     trajectory,
 )
+from gyrocompass.solvers.averaged_system import (
+    AVERAGED_STATE,
+    Fields,
+    averaged_states,
+    centre_of,
+    guiding_centre,
+    integrator,
+    voyage_system,
+)
+from gyrocompass.solvers.model_choice import (
+    MAX_NUTATION_GROWTH,
+    MAX_RATE_RATIO,
+    MODELS,
+    ModelChoice,
+    ModelName,
+    check_model,
+    choose_model,
+    start_nutation_growth,
+)
 from gyrocompass.solvers.trajectory import Status, Trajectory
 
+__all__ = [
+    "AVERAGED_STATE",
+    "MAX_NUTATION_GROWTH",
+    "MAX_RATE_RATIO",
+    "MODELS",
+    "ModelChoice",
+    "ModelName",
+    "Progress",
+    "check_model",
+    "choose_model",
+    "guiding_centre",
+    "simulate_averaged",
+    "start_nutation_growth",
+]
+
 Progress = Callable[[float, float], None]
-ModelName = Literal["exact", "averaged"]
-MODELS = ("auto", "exact", "averaged")
-
-#: Largest ratio of the base's fastest rate to the nutation frequency for which
-#: ``auto`` takes the averaged model: its error is :math:`O(\epsilon^2)` of the slow
-#: rates (see docs/voyages.md for the measured table).
-MAX_RATE_RATIO = 1e-2
-
-#: Largest growth of the nutation's amplitude over the run, :math:`\sigma_n T` (the
-#: nutation pair's growth rate at the start times the duration), for which ``auto``
-#: takes the averaged model: ``1e-3`` lets the amplitude grow by 0.1 %.  The averaged
-#: model has no nutation, so it cannot show one that grows (a circulatory force, such as
-#: damping in tilt without a nutation damper, destabilises it: Kelvin-Tait-Chetaev).
-MAX_NUTATION_GROWTH = 1e-3
-
-#: States of the averaged model: the guiding centre's angles and the ship (then the
-#: liquid ballistic's imbalance, a slow state, when the instrument has one).
-AVERAGED_STATE = ("alpha", "beta", "latitude", "speed_over_radius", "course")
-
-
-def _states(system: System) -> tuple[str, ...]:
-    return (*AVERAGED_STATE, LIQUID_STATE) if system.liquid else AVERAGED_STATE
-
-
-@dataclass(frozen=True)
-class _Expressions:
-    """The averaged system as heyoka expressions (see the module notes)."""
-
-    states: list[Any]
-    rhs: list[Any]
-    rates: list[Any]
-    gyroscopic: list[Any]
-
-
-def _expressions(system: System, n_pars: int) -> _Expressions:
-    import heyoka as hy
-
-    slow = hy.make_vars(*_states(system))
-    al, be, phi, r, k = slow[:5]
-    # heyoka differentiates with respect to variables only: time is a variable until the
-    # end, then substituted.
-    ad, bd, clock = hy.make_vars("alpha_rate", "beta_rate", "clock")
-    p = [hy.par[i] for i in range(n_pars)]
-    full = system.rhs(hy, clock, [al, be, ad, bd, phi, r, k, *slow[5:]], p)
-    f = [full[2], full[3]]
-    # The ship's states and the liquid's imbalance: rates free of the nutation's.
-    ship = full[4:]
-    rest = {"alpha_rate": hy.expression(0.0), "beta_rate": hy.expression(0.0)}
-    f0 = hy.subs(f, rest)
-    b0 = hy.subs([hy.diff(fi, v) for fi in f for v in (ad, bd)], rest)
-    solve = _solver(b0)
-    ua = solve([-f0[0], -f0[1]])
-    # One Newton step on the invariance equation (see the module notes); a second one
-    # gains a factor eps but costs 4x the run time and 10x the compile time.
-    flow = [ua[0], ua[1], *ship, hy.expression(1.0)]
-    args = [*slow, clock]
-    dua = [hy.sum([hy.diff(ui, a) * fa for a, fa in zip(args, flow, strict=True)]) for ui in ua]
-    fa = hy.subs(f, {"alpha_rate": ua[0], "beta_rate": ua[1]})
-    corr = solve([dua[0] - fa[0], dua[1] - fa[1]])
-    u = [ua[0] + corr[0], ua[1] + corr[1]]
-    now = {"clock": hy.time}
-    rates, ship, b0 = hy.subs(u, now), hy.subs(ship, now), hy.subs(b0, now)
-    return _Expressions(list(slow), [*rates, *ship], rates, b0)
-
-
-def _voyage_system(scenario: Scenario) -> System:
-    """The 7-state voyage system of ``scenario``'s base and instrument (its damping and
-    added parts included, and the liquid ballistic's state), which the averaged model
-    reduces."""
-    layout = HarmonicLayout.of_base(scenario.base)
-    inst = scenario.instrument
-    return System(
-        False, layout, instrument=instrument_kind(inst), liquid=inst.damping.has_ballistic
-    )
-
-
-def _solver(b: list[Any]) -> Callable[[list[Any]], list[Any]]:
-    """``x -> B^{-1} x`` for the 2x2 matrix ``b`` (row-major), by Cramer's rule."""
-    det = b[0] * b[3] - b[1] * b[2]
-
-    def solve(x: list[Any]) -> list[Any]:
-        return [(b[3] * x[0] - b[1] * x[1]) / det, (b[0] * x[1] - b[2] * x[0]) / det]
-
-    return solve
-
-
-@cache
-def _expressions_cached(system: System, n_pars: int) -> _Expressions:
-    return _expressions(system, n_pars)
-
-
-@cache
-def _integrator(system: System, tolerance: float, n_pars: int) -> Any:
-    """JIT-compile the averaged system (cached per process).  Compact mode: the
-    differentiated right-hand side is large, and the default mode's compile time grows
-    with it far faster than its run time falls."""
-    import heyoka as hy
-
-    ex = _expressions_cached(system, n_pars)
-    return hy.taylor_adaptive(
-        list(zip(ex.states, ex.rhs, strict=True)),
-        [0.0] * len(ex.states),
-        pars=[0.0] * n_pars,
-        tol=tolerance,
-        compact_mode=True,
-    )
-
-
-@cache
-def _fields_function(system: System, n_pars: int) -> Any:
-    """Compiled (u_alpha, u_beta, B0 row-major) of the averaged state (cached)."""
-    import heyoka as hy
-
-    ex = _expressions_cached(system, n_pars)
-    return hy.cfunc(ex.rates + ex.gyroscopic, ex.states, compact_mode=True)
-
-
-class _Fields:
-    """Numeric slow rates :math:`u` and gyroscopic matrix :math:`B_0` at one point."""
-
-    def __init__(self, system: System, n_pars: int) -> None:
-        self._cf = _fields_function(system, n_pars)
-
-    def __call__(
-        self, state: NDArray[np.float64], pars: list[float], t: float
-    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        out = self._cf(np.asarray(state, dtype=float), pars=np.asarray(pars), time=t)
-        return np.asarray(out[:2]), np.asarray(out[2:]).reshape(2, 2)
-
-    def rates(
-        self, states: NDArray[np.float64], pars: list[float], t: NDArray[np.float64]
-    ) -> NDArray[np.float64]:
-        """:math:`u` at many points at once: ``states`` is ``(n, 5)`` (``(n, 6)`` with a
-        liquid ballistic), the result ``(n, 2)``."""
-        n = len(t)
-        p = np.repeat(np.asarray(pars, dtype=float)[:, None], n, axis=1)
-        out = self._cf(np.ascontiguousarray(states.T), pars=p, time=np.asarray(t, dtype=float))
-        return np.asarray(out[:2]).T
-
-
-@dataclass(frozen=True)
-class ModelChoice:
-    """Which model a run uses and why.
-
-    Attributes
-    ----------
-    model
-        ``"exact"`` (the full equations, nutation resolved) or ``"averaged"``.
-    requested
-        What was asked for: ``"auto"``, ``"exact"`` or ``"averaged"``.
-    reason
-        One sentence: the rule and the numbers it was decided on.
-    valid
-        Whether the averaged model's validity rule holds for the scenario.
-    nutation_angular_frequency
-        :math:`\\omega_n = \\sqrt{\\det B_0}` at the start, rad/s.
-    fastest_rate
-        The base's fastest rate: the largest of the angular frequencies of the harmonics
-        and of the deck's roll, pitch and yaw, the turn rates and the precession rate at
-        the start, rad/s.
-    rate_ratio
-        ``fastest_rate / nutation_angular_frequency``; the rule asks for at most
-        :data:`MAX_RATE_RATIO`.
-    resolves_nutation
-        Whether the output step is shorter than half a nutation period (the samples
-        would show the nutation, which the averaged model leaves out).
-    nutation_growth
-        :math:`\\sigma_n`, 1/s: the largest real part of the nutation pair of the
-        linearised full equations at the start (:func:`start_nutation_growth`);
-        positive grows.
-    nutation_grows
-        Whether :math:`\\sigma_n T` exceeds :data:`MAX_NUTATION_GROWTH` over the run's
-        duration :math:`T` (the averaged model is then invalid).
-    """
-
-    model: ModelName
-    requested: str
-    reason: str
-    valid: bool
-    nutation_angular_frequency: float
-    fastest_rate: float
-    rate_ratio: float
-    resolves_nutation: bool
-    nutation_growth: float
-    nutation_grows: bool
-
-    def to_dict(self) -> dict[str, Any]:
-        return {
-            "model": self.model,
-            "requested": self.requested,
-            "reason": self.reason,
-            "averaged_valid": self.valid,
-            "nutation_rad_s": self.nutation_angular_frequency,
-            "fastest_base_rate_rad_s": self.fastest_rate,
-            "rate_ratio": self.rate_ratio,
-            "max_rate_ratio": MAX_RATE_RATIO,
-            "output_resolves_nutation": self.resolves_nutation,
-            "nutation_growth_1_s": self.nutation_growth,
-            "nutation_grows": self.nutation_grows,
-            "max_nutation_growth": MAX_NUTATION_GROWTH,
-        }
-
-
-def check_model(model: str) -> str:
-    """``model`` if it is one of :data:`MODELS`, else :class:`InputError`."""
-    if model not in MODELS:
-        raise InputError(f"model must be one of {', '.join(MODELS)}; got {model!r}")
-    return model
-
-
-def choose_model(scenario: Scenario, model: str = "auto") -> ModelChoice:
-    """Apply the averaged model's validity rule and pick the model for a run.
-
-    Parameters
-    ----------
-    scenario
-        The problem (its start state gives :math:`\\omega_n` and the precession rate)
-        and the run's settings (output step, solver).
-    model
-        ``"auto"``, ``"exact"`` or ``"averaged"``.  An explicit choice is honoured and
-        the rule still reported.
-
-    Raises
-    ------
-    InputError
-        For an unknown ``model``, or ``"averaged"`` with a solver other than
-        ``"taylor"`` (the averaged model is built and integrated by heyoka).
-
-    Notes
-    -----
-    The rule: the base's fastest rate :math:`\\nu` (angular frequencies of the harmonics
-    and of the deck's oscillations, turn rates, the precession rate) satisfies
-    :math:`\\nu/\\omega_n \\le 10^{-2}`, :math:`\\omega_n` is real
-    (:math:`\\det B_0 > 0`: the spin dominates, the nutation is an oscillation), and the
-    nutation does not grow over the run: :math:`\\sigma_n T \\le`
-    :data:`MAX_NUTATION_GROWTH`, with :math:`\\sigma_n` the nutation pair's growth rate
-    at the start (:func:`start_nutation_growth`) and :math:`T` the duration.
-    The neglected terms are of relative order :math:`(\\nu/\\omega_n)^2` (measured:
-    the error of a forced oscillation is that fraction of its amplitude, see
-    docs/voyages.md); the ship's harmonics themselves are followed, not averaged, so the
-    slow mode's resonances with them are in the model.  The resonances of the nutation
-    with the base (at :math:`\\nu \\approx \\omega_n`, :math:`2\\omega_n`,
-    :math:`\\omega_n \\pm \\omega_s`) all lie far above the rule's bound.  ``auto``
-    takes the averaged model where the rule holds and the output step does not resolve the
-    nutation (samples closer than half a nutation period are asked for to see it).  An
-    explicit ``"averaged"`` on an instrument whose nutation grows is honoured (the slow
-    motion it computes is still the guiding centre's) and its ``reason`` says that the
-    nutation grows and the averaged model cannot show it.
-    """
-    check_model(model)
-    settings = scenario.simulation
-    if model == "averaged" and settings.solver != "taylor":
-        raise InputError(
-            "model 'averaged' is integrated with heyoka: simulation.solver must be taylor; "
-            f"got {settings.solver!r}"
-        )
-    step = settings.step()
-    system = _voyage_system(scenario)
-    pars = system.parameters(scenario)
-    fields = _Fields(system, len(pars))
-    y0 = system.initial_state(scenario)
-    u, b = fields(_averaged_state(y0), pars, 0.0)
-    det = float(np.linalg.det(b))
-    w_n = math.sqrt(det) if det > 0.0 else 0.0
-    rates = [float(np.hypot(*u))]
-    rates += [h.angular_frequency for h in scenario.base.harmonics]
-    rates += [o.angular_frequency for o in scenario.base.oscillations]
-    rates += [leg.turn_rate for leg in scenario.base.legs if leg.turn_rate is not None]
-    nu = max(rates)
-    ratio = nu / w_n if w_n > 0.0 else math.inf
-    growth = _nutation_growth(system, y0, pars)
-    grows = growth * settings.duration > MAX_NUTATION_GROWTH
-    valid = ratio <= MAX_RATE_RATIO and not grows
-    resolves = w_n > 0.0 and step < math.pi / w_n
-    if grows:
-        why = (
-            f"the nutation grows at {growth:.3g} 1/s (e-fold in {_duration(1.0 / growth)}): "
-            "the averaged model cannot follow it"
-        )
-    elif not valid:
-        why = (
-            f"the base's fastest rate {nu:.3g} rad/s is not below {MAX_RATE_RATIO:g} of the "
-            f"nutation frequency {w_n:.6g} rad/s"
-            if w_n > 0.0
-            else "the gyroscopic matrix has no oscillating nutation (det B0 <= 0)"
-        )
-    else:
-        why = (
-            f"the base's fastest rate {nu:.3g} rad/s is {ratio:.2g} of the nutation "
-            f"frequency {w_n:.6g} rad/s (rule: at most {MAX_RATE_RATIO:g})"
-        )
-    if model == "auto":
-        taylor = settings.solver == "taylor"
-        chosen: ModelName = "averaged" if valid and not resolves and taylor else "exact"
-        if valid and resolves:
-            why += f"; but the output step {step:.3g} s resolves the nutation"
-        elif valid and not taylor:
-            why += f"; but the solver {settings.solver} was asked for (averaged: taylor only)"
-        reason = f"auto chose the {chosen} model: {why}"
-    else:
-        chosen = "averaged" if model == "averaged" else "exact"
-        reason = f"{chosen} model as requested; averaged-model rule: {why}"
-    return ModelChoice(chosen, model, reason, valid, w_n, nu, ratio, resolves, growth, grows)
-
-
-def _duration(seconds: float) -> str:
-    """A time span in the unit that reads best (s, min or h)."""
-    if seconds < 120.0:
-        return f"{seconds:.3g} s"
-    if seconds < 7200.0:
-        return f"{seconds / 60.0:.3g} min"
-    return f"{seconds / 3600.0:.3g} h"
-
-
-def start_nutation_growth(scenario: Scenario) -> float:
-    """Growth rate of the nutation of the full equations linearised at the start.
-
-    Parameters
-    ----------
-    scenario
-        The problem; linearised at its initial state, the base frozen at :math:`t = 0`.
-
-    Returns
-    -------
-    float
-        :math:`\\sigma_n = \\max \\operatorname{Re}\\lambda` over the nutation pair
-        (the two eigenvalues of largest modulus) of :math:`A = \\partial f/\\partial y`,
-        1/s, for :math:`y = (\\alpha, \\beta, \\dot\\alpha, \\dot\\beta)` and the
-        liquid ballistic's imbalance if the instrument has one.
-
-    Notes
-    -----
-    :math:`A` is taken by the complex step, :math:`\\partial f/\\partial y_k =
-    \\operatorname{Im} f(y + ih\\,e_k)/h` with :math:`h = 10^{-30}`, on the same
-    right-hand side (:meth:`~gyrocompass.equations.System.rhs`) the integrators run: no
-    subtraction, so exact to rounding.  Without damping the nutation is neutral
-    (:math:`\\sigma_n = 0` to rounding); viscous damping at the gimbal axes makes it
-    decay; a circulatory torque, such as damping in tilt
-    :math:`Q_\\alpha = -c_t\\sin\\beta`, makes it grow at the rate the slow mode decays
-    (the trace of :math:`A` is zero without viscous damping).  At the settle point this
-    is :func:`gyrocompass.analysis.steady.modes`' ``nutation_growth``.
-    """
-    system = _voyage_system(scenario)
-    return _nutation_growth(system, system.initial_state(scenario), system.parameters(scenario))
-
-
-#: Step of the complex-step derivative: far below any change of f, so the first-order
-#: term is exact to rounding, and far above the smallest normal number.
-_COMPLEX_STEP = 1e-30
-
-
-def _nutation_growth(system: System, y0: list[float], pars: list[float]) -> float:
-    gyro = [0, 1, 2, 3, *([len(system.states) - 1] if system.liquid else [])]
-    a = np.empty((len(gyro), len(gyro)))
-    for j, k in enumerate(gyro):
-        y = [complex(v) for v in y0]
-        y[k] += 1j * _COMPLEX_STEP
-        f = system.rhs(cmath, 0.0, y, pars)
-        a[:, j] = [complex(f[i]).imag / _COMPLEX_STEP for i in gyro]
-    lam = sorted(np.linalg.eigvals(a), key=abs, reverse=True)
-    return float(max(lam[0].real, lam[1].real))
-
-
-def _averaged_state(y: list[float] | NDArray[np.float64]) -> NDArray[np.float64]:
-    """The averaged model's state (α, β, φ, v/R, K and the liquid's imbalance, if any)
-    from the voyage vector."""
-    return np.array([y[0], y[1], *y[4:]], dtype=float)
-
-
-def guiding_centre(
-    scenario: Scenario, state: tuple[float, float, float, float] | None = None
-) -> tuple[float, float]:
-    """The guiding centre :math:`q_c = q - B_0^{-1}(\\dot q - u)` of a full state at the
-    start of the voyage.
-
-    Parameters
-    ----------
-    scenario
-        The problem.
-    state
-        (α, β, α̇, β̇), rad and rad/s; default the scenario's initial state.
-
-    Returns
-    -------
-    tuple of float
-        :math:`(\\alpha_c, \\beta_c)`, rad, to first order in the nutation's amplitude.
-    """
-    system = _voyage_system(scenario)
-    pars = system.parameters(scenario)
-    y = system.initial_state(scenario)
-    if state is not None:
-        y[:4] = list(state)
-    fields = _Fields(system, len(pars))
-    centre = _centre(fields, np.asarray(y, dtype=float), pars, 0.0)
-    return float(centre[0]), float(centre[1])
-
-
-def _centre(
-    fields: _Fields, y: NDArray[np.float64], pars: list[float], t: float
-) -> NDArray[np.float64]:
-    x = _averaged_state(y)
-    u, b = fields(x, pars, t)
-    x[:2] -= np.linalg.solve(b, y[2:4] - u)
-    return x
 
 
 def _each_step(ta: Any) -> bool:
@@ -524,11 +150,11 @@ def simulate_averaged(
     if choice is None:
         choice = choose_model(scenario, "averaged")
     grid = output_grid(settings, times)
-    system = _voyage_system(scenario)
+    system = voyage_system(scenario)
     n_pars = system.n_parameters(scenario)
     start = time.perf_counter()
-    ta = copy.deepcopy(_integrator(system, settings.tolerance, n_pars))
-    fields = _Fields(system, n_pars)
+    ta = copy.deepcopy(integrator(system, settings.tolerance, n_pars))
+    fields = Fields(system, n_pars)
     setup = time.perf_counter() - start
     plan = [
         (seg, system.parameters(scenario, seg.speed_rate, seg.course_rate))
@@ -537,7 +163,7 @@ def simulate_averaged(
     y0 = np.asarray(system.initial_state(scenario))
     legs = _Legs(ta, fields, grid, progress, settings.duration)
     end = legs.run(y0, plan)
-    n_slow = len(_states(system))
+    n_slow = len(averaged_states(system))
     data = np.concatenate(legs.chunks) if legs.chunks else np.empty((0, n_slow + 2))
     t = np.asarray(grid[: len(data)], dtype=np.float64)
     t_reached = float(ta.time) if math.isfinite(ta.time) else (float(t[-1]) if len(t) else 0.0)
@@ -566,7 +192,7 @@ class _Legs:
     def __init__(
         self,
         ta: Any,
-        fields: _Fields,
+        fields: Fields,
         grid: NDArray[np.float64],
         progress: Progress | None,
         t_end: float,
@@ -593,7 +219,7 @@ class _Legs:
     def _legs(self, y0: NDArray[np.float64], plan: list[tuple[Segment, list[float]]]) -> None:
         ta, fields, grid = self.ta, self.fields, self.grid
         ta.time = 0.0
-        ta.state[:] = _centre(fields, y0, plan[0][1], 0.0)
+        ta.state[:] = centre_of(fields, y0, plan[0][1], 0.0)
         previous = plan[0][1]
         for k, (seg, pars) in enumerate(plan):
             if k:  # the base acceleration jumps: so does the guiding centre

@@ -25,12 +25,8 @@ from gyrocompass.solvers._run import (
     stopped_message,
     trajectory,
 )
-from gyrocompass.solvers.averaged import (
-    ModelChoice,
-    check_model,
-    choose_model,
-    simulate_averaged,
-)
+from gyrocompass.solvers.averaged import simulate_averaged
+from gyrocompass.solvers.model_choice import ModelChoice, check_model, choose_model
 from gyrocompass.solvers.reference import ScipyStepper
 from gyrocompass.solvers.taylor import TaylorStepper
 from gyrocompass.solvers.trajectory import SampleStats, Status, Trajectory

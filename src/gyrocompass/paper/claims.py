@@ -1,0 +1,110 @@
+"""A claim of the paper and its evidence: what :mod:`gyrocompass.paper.conclusions` makes.
+
+Each :class:`Claim` holds the statement, the numbers that test it (:class:`Evidence`)
+and its verdict; :data:`NOTICEABLE` and :data:`MUCH_LARGER` are the thresholds the
+verdicts are decided against.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from typing import Any, Literal
+
+from gyrocompass.model import Scenario
+
+ClaimVerdict = Literal["holds", "holds in part", "does not hold"]
+
+
+#: A deviation of the spin axis that counts as noticeable: 0.1° (the heading accuracy
+#: expected of a marine gyrocompass is of this order).
+NOTICEABLE = math.radians(0.1)
+
+
+#: A ratio of mean drift rates that counts as "far exceeds".
+MUCH_LARGER = 10.0
+
+
+#: Amplitude of the base vibration for the stability claims, m/s² (the paper's example
+#: acceleration).
+VIBRATION = 1.0
+
+
+#: Amplitude at which the combination tongue is checked, m/s².
+COMBINATION_CHECK = 0.01
+
+
+@dataclass(frozen=True)
+class Evidence:
+    """One number behind a claim.
+
+    Attributes
+    ----------
+    quantity
+        What it is.
+    approximate
+        By the paper's method (first or second approximation, averaging), or ``None``.
+    exact
+        From the exact solution of the full equations (or their exact linearisation),
+        or ``None`` where none applies.
+    unit
+        SI unit.
+    """
+
+    quantity: str
+    approximate: float | None
+    exact: float | None
+    unit: str
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "quantity": self.quantity,
+            "approximate": self.approximate,
+            "exact": self.exact,
+            "unit": self.unit,
+        }
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One statement of the paper with its evidence and verdict.
+
+    Attributes
+    ----------
+    place
+        Where the paper makes it (``"introduction"``, ``"after (21)"``, ``"after (23)"``,
+        ``"after (24)"``, ``"conclusion"``).
+    claim
+        The statement, in English.
+    evidence
+        The numbers that test it.
+    verdict
+        ``"holds"``, ``"holds in part"`` or ``"does not hold"``, decided from the
+        evidence (the exact values where there are some).
+    note
+        Why, in one or two sentences with the numbers.
+    """
+
+    place: str
+    claim: str
+    evidence: tuple[Evidence, ...]
+    verdict: ClaimVerdict
+    note: str
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "place": self.place,
+            "claim": self.claim,
+            "evidence": [e.to_dict() for e in self.evidence],
+            "verdict": self.verdict,
+            "note": self.note,
+        }
+
+
+def deg(x: float) -> str:
+    return f"{math.degrees(x):.3g}°"
+
+
+def fixed(sc: Scenario) -> Scenario:
+    """The same instrument on a base at rest on the Earth."""
+    return replace(sc, base=replace(sc.base, speed=0.0, acceleration=(0.0, 0.0, 0.0)))

@@ -1,4 +1,4 @@
-"""tools/import_graph.py on the package: the analysis has no circle of imports and no
+"""tools/import_graph.py on the package: no circle of imports anywhere in it, and no
 import made by name around the import-linter contracts."""
 
 from __future__ import annotations
@@ -21,6 +21,14 @@ def test_the_analysis_has_no_cycle_and_no_import_by_name() -> None:
     assert found.cycles == []
     assert found.by_name == []
     assert found.upward == []
+
+
+def test_the_package_has_no_cycle() -> None:
+    # The command line's two entries (the installed script, python -m) share cli._entry
+    # rather than importing each other.
+    found = import_graph.report("gyrocompass")
+    assert found.cycles == []
+    assert found.by_name == []
 
 
 def test_a_cycle_and_an_import_by_name_are_found() -> None:

@@ -19,35 +19,25 @@ from gyrocompass.equations import derivation as d
 
 STATE = (d.alpha, d.beta, d.alpha_dot, d.beta_dot)
 
-
 BASE = (d.w0x, d.w0y, d.w0z, d.dw0x, d.dw0y, d.dw0z, d.a0x, d.a0y, d.a0z)
-
 
 PARAMS = (d.Je, d.H, d.ml, d.g)
 
-
 KIN_STATE = (d.phi, d.speed, d.course)
-
 
 KIN_RATES = (d.phi_dot, d.speed_dot, d.course_dot)
 
-
 EARTH = (d.earth_rate, d.earth_radius)
-
 
 # The instrument's options; dry friction enters through k_f = 1/q_f, so that the
 # integrator multiplies by a parameter instead of dividing.
 friction_gain = sp.Symbol("k_f", positive=True)
 
-
 DAMPING = (d.c_tilt, d.c_outer, d.c_inner, d.f_outer, d.f_inner, friction_gain)
-
 
 PARTS = (d.J_x, d.J_y, d.J_z, d.J_o)
 
-
 BALLISTIC = (d.ml_b, d.ml_be, d.lag_gain)
-
 
 TRIG_NAMES = {
     sp.sin(d.alpha): sp.Symbol("sin_alpha"),
@@ -55,7 +45,6 @@ TRIG_NAMES = {
     sp.sin(d.beta): sp.Symbol("sin_beta"),
     sp.cos(d.beta): sp.Symbol("cos_beta"),
 }
-
 
 follow, coriolis = sp.symbols("follow coriolis", real=True)
 
@@ -249,12 +238,10 @@ KIN_TRIG = {
     sp.cos(d.course): sp.Symbol("cos_K"),
 }
 
-
 # The voyage system's state v/R and its parameter-only products, which the voyage
 # parameter vector carries precomputed (a product of parameters would otherwise be one
 # more Taylor series in heyoka).
 speed_over_radius = sp.Symbol("r", real=True)
-
 
 DERIVED = {
     sp.Symbol("follow_Omega"): follow * d.earth_rate,
@@ -263,7 +250,6 @@ DERIVED = {
     sp.Symbol("coriolis_R"): coriolis * d.earth_radius,
     sp.Symbol("coriolis_2_Omega_R"): 2 * coriolis * d.earth_rate * d.earth_radius,
 }
-
 
 VOYAGE_ARGS = (
     d.phi,

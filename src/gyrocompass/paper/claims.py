@@ -15,20 +15,16 @@ from gyrocompass.model import Scenario
 
 ClaimVerdict = Literal["holds", "holds in part", "does not hold"]
 
-
 #: A deviation of the spin axis that counts as noticeable: 0.1° (the heading accuracy
 #: expected of a marine gyrocompass is of this order).
 NOTICEABLE = math.radians(0.1)
 
-
 #: A ratio of mean drift rates that counts as "far exceeds".
 MUCH_LARGER = 10.0
-
 
 #: Amplitude of the base vibration for the stability claims, m/s² (the paper's example
 #: acceleration).
 VIBRATION = 1.0
-
 
 #: Amplitude at which the combination tongue is checked, m/s².
 COMBINATION_CHECK = 0.01

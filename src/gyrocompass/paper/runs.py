@@ -18,13 +18,10 @@ from gyrocompass.solvers import Trajectory, simulate
 #: Initial rate used to excite the nutation in the exact runs, rad/s.
 NUTATION_RATE = 0.01
 
-
 #: Length and output step of the exact runs that measure the nutation.
 NUTATION_RUN = 0.05
 
-
 NUTATION_STEP = 2e-5
-
 
 #: Length of the exact runs that measure the mean drift, s (290 nutation periods).
 DRIFT_RUN = 0.5

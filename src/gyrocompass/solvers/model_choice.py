@@ -20,15 +20,12 @@ from gyrocompass.solvers.averaged_system import Fields, averaged_state, voyage_s
 
 ModelName = Literal["exact", "averaged"]
 
-
 MODELS = ("auto", "exact", "averaged")
-
 
 #: Largest ratio of the base's fastest rate to the nutation frequency for which
 #: ``auto`` takes the averaged model: its error is :math:`O(\epsilon^2)` of the slow
 #: rates (see docs/voyages.md for the measured table).
 MAX_RATE_RATIO = 1e-2
-
 
 #: Largest growth of the nutation's amplitude over the run, :math:`\sigma_n T` (the
 #: nutation pair's growth rate at the start times the duration), for which ``auto``

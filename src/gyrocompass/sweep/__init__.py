@@ -13,6 +13,7 @@ first use, so that a worker process that only computes points loads neither.
 """
 
 from gyrocompass._lazy import lazy_exports
+from gyrocompass.sweep.axes import DISTRIBUTIONS, GridAxis, RandomAxis
 from gyrocompass.sweep.evaluate import evaluate_chunk, evaluate_point
 from gyrocompass.sweep.outputs import (
     OUTPUTS,
@@ -23,23 +24,16 @@ from gyrocompass.sweep.outputs import (
     register_output,
     select,
 )
-from gyrocompass.sweep.spec import (
-    DISTRIBUTIONS,
-    GridAxis,
-    RandomAxis,
-    Sweep,
-    load_sweep,
-    parse_sweep,
-)
+from gyrocompass.sweep.spec import Sweep, load_sweep, parse_sweep
 
 _LAZY = {
     "MANIFEST": "gyrocompass.sweep.run",
-    "WORKERS_PER_CORE": "gyrocompass.sweep.run",
-    "WORKER_TIMEOUT": "gyrocompass.sweep.run",
-    "ClusterError": "gyrocompass.sweep.run",
-    "check_scheduler": "gyrocompass.sweep.run",
-    "check_worker_timeout": "gyrocompass.sweep.run",
-    "check_workers": "gyrocompass.sweep.run",
+    "WORKERS_PER_CORE": "gyrocompass.sweep.cluster",
+    "WORKER_TIMEOUT": "gyrocompass.sweep.cluster",
+    "ClusterError": "gyrocompass.sweep.cluster",
+    "check_scheduler": "gyrocompass.sweep.cluster",
+    "check_worker_timeout": "gyrocompass.sweep.cluster",
+    "check_workers": "gyrocompass.sweep.cluster",
     "SweepRun": "gyrocompass.sweep.run",
     "schema": "gyrocompass.sweep.run",
     "sweep": "gyrocompass.sweep.run",

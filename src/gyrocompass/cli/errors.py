@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import math
+from dataclasses import dataclass
 from typing import Any
 
 from gyrocompass.cli import _common
@@ -101,10 +102,19 @@ def _numbers(text: str, option: str) -> list[float]:
     return values
 
 
-def run(args: argparse.Namespace) -> int:
-    from gyrocompass.analysis.marine.schuler import ballistic_deflection
-    from gyrocompass.analysis.marine.speed_error import speed_error_table
-    from gyrocompass.model import InputError, Leg
+@dataclass(frozen=True)
+class _Grid:
+    """The speed error table's axes in SI, and the rate of the 180 deg turn."""
+
+    latitudes: list[float]
+    speeds: list[float]
+    courses: list[float]
+    turn_rate: float
+
+
+def _grid(args: argparse.Namespace) -> _Grid:
+    """The table's options and --turn-rate in SI, checked before any work."""
+    from gyrocompass.model import InputError
 
     lat = [math.radians(x) for x in _numbers(args.latitudes, "--latitudes")]
     knots = _numbers(args.speeds, "--speeds")
@@ -125,14 +135,30 @@ def run(args: argparse.Namespace) -> int:
             f"--turn-rate must be a finite rate other than 0 (a turn at 0 never ends); "
             f"got {args.turn_rate!r}"
         )
-    rolling = _rolling_options(args) if args.rolling else None
-    counts = {"--latitudes": len(lat), "--speeds": len(spd), "--courses": len(crs)}
+    return _Grid(lat, spd, crs, rate)
+
+
+def _check_sizes(grid: _Grid, rolling: dict[str, object] | None) -> None:
+    """Refuse, before any work, a speed error or rolling table with too many rows."""
+    counts = {
+        "--latitudes": len(grid.latitudes),
+        "--speeds": len(grid.speeds),
+        "--courses": len(grid.courses),
+    }
     _check_size(counts, MAX_TABLE_ROWS, "speed error table")
     if rolling is not None:
         periods = rolling["periods"]
         assert isinstance(periods, list)
-        counts = {"--periods": len(periods), "--courses": len(crs)}
+        counts = {"--periods": len(periods), "--courses": len(grid.courses)}
         _check_size(counts, MAX_ROLLING_ROWS, "rolling table")
+
+
+def run(args: argparse.Namespace) -> int:
+    from gyrocompass.analysis.marine.speed_error import speed_error_table
+
+    grid = _grid(args)
+    rolling = _rolling_options(args) if args.rolling else None
+    _check_sizes(grid, rolling)
     # The figures' files are checked before the work, not after it.
     plot = _common.output_file(args.plot, "--plot") if args.plot is not None else None
     rolling_plot = (
@@ -141,45 +167,71 @@ def run(args: argparse.Namespace) -> int:
         else None
     )
     scenario = _common.load(args.scenario)
-    _check_bases(scenario, lat, spd, crs, rolling)
+    _check_bases(scenario, grid.latitudes, grid.speeds, grid.courses, rolling)
     if args.manoeuvres:
-        _check_turn(scenario, rate, args.turn_rate)
-    table = speed_error_table(scenario, lat, spd, crs)
+        _check_turn(scenario, grid.turn_rate, args.turn_rate)
+    table = speed_error_table(scenario, grid.latitudes, grid.speeds, grid.courses)
     out: dict[str, object] = {"scenario": scenario.name, "speed_error": table.rows()}
     if args.manoeuvres:
-        from dataclasses import replace
-
-        top = max(spd)
-        moving = replace(scenario, base=replace(scenario.base, speed=top, course=0.0, legs=()))
-        stop = ballistic_deflection(moving, Leg.speed_change(0.0, 0.5))
-        turn = ballistic_deflection(moving, Leg.turn(math.pi, rate))
-        out["stop"] = stop.to_dict()
-        out["turn_180"] = turn.to_dict()
+        out.update(_manoeuvres(scenario, grid))
     if plot is not None:
         from gyrocompass.plots.errors import plot_speed_errors
 
         _common.note(f"wrote {plot_speed_errors(table, plot)}")
     roll_table = None
     if rolling is not None:
-        roll_table, measured = _rolling(scenario, rolling, crs)
-        out["rolling_error"] = roll_table.rows()
-        if measured:
-            out["rolling_error_measured"] = [m.to_dict() for m in measured]
-        if rolling_plot is not None:
-            from gyrocompass.plots.errors import plot_rolling_errors
-
-            _common.note(f"wrote {plot_rolling_errors(roll_table, rolling_plot)}")
+        roll_table = _rolling_output(scenario, rolling, grid.courses, rolling_plot, out)
     if args.json:
         _common.print_json(out)
         return 0
-    print(f"{scenario.name}: steady deviation (deg; + west), exact vs classical")
+    _print_report(scenario.name, table, out, rolling=roll_table is not None)
+    return 0
+
+
+def _manoeuvres(scenario: Any, grid: _Grid) -> dict[str, object]:
+    """The deflections of a stop from the largest speed and of a 180 deg turn, as the
+    output's ``stop`` and ``turn_180``."""
+    from dataclasses import replace
+
+    from gyrocompass.analysis.marine.schuler import ballistic_deflection
+    from gyrocompass.model import Leg
+
+    top = max(grid.speeds)
+    moving = replace(scenario, base=replace(scenario.base, speed=top, course=0.0, legs=()))
+    stop = ballistic_deflection(moving, Leg.speed_change(0.0, 0.5))
+    turn = ballistic_deflection(moving, Leg.turn(math.pi, grid.turn_rate))
+    return {"stop": stop.to_dict(), "turn_180": turn.to_dict()}
+
+
+def _rolling_output(
+    scenario: Any,
+    rolling: dict[str, Any],
+    courses: list[float],
+    rolling_plot: Any,
+    out: dict[str, object],
+) -> Any:
+    """Compute the rolling table into ``out`` (and its figure, if asked); return it."""
+    roll_table, measured = _rolling(scenario, rolling, courses)
+    out["rolling_error"] = roll_table.rows()
+    if measured:
+        out["rolling_error_measured"] = [m.to_dict() for m in measured]
+    if rolling_plot is not None:
+        from gyrocompass.plots.errors import plot_rolling_errors
+
+        _common.note(f"wrote {plot_rolling_errors(roll_table, rolling_plot)}")
+    return roll_table
+
+
+def _print_report(scenario_name: str, table: Any, out: dict[str, Any], *, rolling: bool) -> None:
+    """Print the speed error table, the rolling table and the manoeuvres for a reader."""
+    print(f"{scenario_name}: steady deviation (deg; + west), exact vs classical")
     print(f"  {'lat':>5} {'kn':>5} {'course':>6} {'exact':>9} {'classical':>9} {'diff':>10}")
     for r in table.rows():
         print(
             f"  {r['latitude_deg']:5.0f} {r['speed_kn']:5.1f} {r['course_deg']:6.0f} "
             f"{r['exact_deg']:9.4f} {r['classical_deg']:9.4f} {r['difference_deg']:10.2e}"
         )
-    if roll_table is not None:
+    if rolling:
         _print_rolling(out)
     for name in ("stop", "turn_180"):
         if name in out:
@@ -190,7 +242,6 @@ def run(args: argparse.Namespace) -> int:
                 f"{d['classical_deg']:.4f} deg, settle point change "
                 f"{d['settle_point_change_deg']:.4f} deg, left to swing {d['residual_deg']:.4f} deg"
             )
-    return 0
 
 
 def _check_bases(

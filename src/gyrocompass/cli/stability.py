@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import math
 import re
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -311,7 +312,6 @@ def _chart(
 ) -> int:
     """Compute the chart into ``out`` (checked and locked), write and report it."""
     from gyrocompass.analysis.stability import stability_chart
-    from gyrocompass.io.stability import write_chart_csv, write_chart_json, write_chart_npz
 
     n, m = len(freqs), len(amps)
     checkpoint = out / CHECKPOINT_NAME
@@ -327,34 +327,12 @@ def _chart(
             slow=args.slow,
             progress=lambda done, total: bar(float(done), float(total)),
         )
-    files = {"csv": out / CSV_NAME, "npz": out / NPZ_NAME, "json": out / JSON_NAME}
-    curves: list[Any] = []
-    # A signal now waits until the files are written.  An interrupted chart is not
-    # drawn: the figure takes seconds, and the rerun that completes it draws it.
+    # A signal now waits until the files are written.
     with _common.signals_deferred(_common.STOP_SIGNALS, "writing the chart") as deferred:
-        try:
-            write_chart_csv(chart, files["csv"])
-            write_chart_npz(chart, files["npz"])
-            write_chart_json(chart, files["json"])
-            if not args.no_plots and chart.complete:
-                from gyrocompass import plots
-
-                curves = _predicted(scenario, args.axis, freqs, amps)
-                files["plot"] = plots.plot_stability_chart(
-                    chart, out / PLOT_NAME, title=scenario.name, predicted=curves
-                )
-        except OSError as exc:  # the checkpoint, written last by the chart, keeps the points
-            kept = (
-                f"the {chart.computed} points computed are in {checkpoint}, from which a rerun "
-                "writes the chart"
-                if checkpoint.is_file()
-                else "the points computed could not be kept"
-            )
-            _common.note(
-                f"gyrocompass stability: error: {exc.filename or out} could not be written "
-                f"({exc.strerror}); {kept}"
-            )
+        result = _write_chart(scenario, args, chart, freqs, amps, out)
+        if result is None:
             return 1
+    files = result.files
     # A figure left by an earlier chart (this one run with --no-plots) is not this one's.
     written = [Path(v).name for v in files.values()]
     removed = _common.remove_stale(out, (CSV_NAME, NPZ_NAME, JSON_NAME, PLOT_NAME), written)
@@ -363,32 +341,12 @@ def _chart(
         _common.note(f"gyrocompass stability: {earlier}")
     summary = chart.summary()
     if "plot" in files:
-        summary["predicted_boundaries"] = [c.label for c in curves]
+        summary["predicted_boundaries"] = [c.label for c in result.curves]
     summary["files"] = {k: str(v) for k, v in files.items()}
     if args.json:
         _common.print_json(summary)
     else:
-        counts = summary["cells"]
-        print(
-            f"{scenario.name}: {args.axis} chart {n}x{m}: {counts['stable']} stable, "
-            f"{counts['unstable']} unstable, {counts['no periodic motion']} without periodic "
-            f"motion, {counts['not computed']} not computed ({chart.wall_time:.3g} s wall, "
-            f"{chart.resumed} resumed)"
-        )
-        for r in summary["regions"]:
-            lam = r["largest_exponent_1_s"]
-            print(
-                f"  region {r['index']}: {r['cells']} cells, tip at nu = "
-                f"{r['tip_frequency_rad_s']:.12g} rad/s, amplitude {r['tip_amplitude']:.6g}; "
-                f"resonance {r['resonance']}; largest exponent "
-                f"{'n/a' if lam is None or not math.isfinite(lam) else f'{lam:.3e} 1/s'}"
-            )
-        for b in chart.boundaries:
-            print(
-                f"  boundary at amplitude {b.amplitude:.6g}: nu = {b.frequency:.12g} rad/s "
-                f"(+- {0.5 * abs(b.unstable_frequency - b.stable_frequency):.2g})"
-            )
-        print("  wrote " + ", ".join(str(v) for v in files.values()))
+        _print_chart(scenario.name, args.axis, chart, summary, n, m)
     if not chart.complete:
         _common.note(
             f"gyrocompass stability: interrupted after {chart.computed} of {n * m} points; "
@@ -398,3 +356,74 @@ def _chart(
         return 130
     checkpoint.unlink(missing_ok=True)
     return 0 if deferred.signum is None else 130
+
+
+@dataclass(frozen=True)
+class _Written:
+    """The files a chart was written to (by kind), and the predicted boundaries drawn."""
+
+    files: dict[str, Any]
+    curves: list[Any]
+
+
+def _write_chart(
+    scenario: Any, args: argparse.Namespace, chart: Any, freqs: Any, amps: Any, out: Path
+) -> _Written | None:
+    """Write the chart's tables and, if complete, its figure into ``out``; ``None``
+    (after saying so in one line) if a file could not be written."""
+    from gyrocompass.io.stability import write_chart_csv, write_chart_json, write_chart_npz
+
+    checkpoint = out / CHECKPOINT_NAME
+    files = {"csv": out / CSV_NAME, "npz": out / NPZ_NAME, "json": out / JSON_NAME}
+    curves: list[Any] = []
+    # An interrupted chart is not drawn: the figure takes seconds, and the rerun that
+    # completes it draws it.
+    try:
+        write_chart_csv(chart, files["csv"])
+        write_chart_npz(chart, files["npz"])
+        write_chart_json(chart, files["json"])
+        if not args.no_plots and chart.complete:
+            from gyrocompass import plots
+
+            curves = _predicted(scenario, args.axis, freqs, amps)
+            files["plot"] = plots.plot_stability_chart(
+                chart, out / PLOT_NAME, title=scenario.name, predicted=curves
+            )
+    except OSError as exc:  # the checkpoint, written last by the chart, keeps the points
+        kept = (
+            f"the {chart.computed} points computed are in {checkpoint}, from which a rerun "
+            "writes the chart"
+            if checkpoint.is_file()
+            else "the points computed could not be kept"
+        )
+        _common.note(
+            f"gyrocompass stability: error: {exc.filename or out} could not be written "
+            f"({exc.strerror}); {kept}"
+        )
+        return None
+    return _Written(files, curves)
+
+
+def _print_chart(name: str, axis: str, chart: Any, summary: dict[str, Any], n: int, m: int) -> None:
+    """Print the chart's summary (cells, regions, boundaries, files) for a reader."""
+    counts = summary["cells"]
+    print(
+        f"{name}: {axis} chart {n}x{m}: {counts['stable']} stable, "
+        f"{counts['unstable']} unstable, {counts['no periodic motion']} without periodic "
+        f"motion, {counts['not computed']} not computed ({chart.wall_time:.3g} s wall, "
+        f"{chart.resumed} resumed)"
+    )
+    for r in summary["regions"]:
+        lam = r["largest_exponent_1_s"]
+        print(
+            f"  region {r['index']}: {r['cells']} cells, tip at nu = "
+            f"{r['tip_frequency_rad_s']:.12g} rad/s, amplitude {r['tip_amplitude']:.6g}; "
+            f"resonance {r['resonance']}; largest exponent "
+            f"{'n/a' if lam is None or not math.isfinite(lam) else f'{lam:.3e} 1/s'}"
+        )
+    for b in chart.boundaries:
+        print(
+            f"  boundary at amplitude {b.amplitude:.6g}: nu = {b.frequency:.12g} rad/s "
+            f"(+- {0.5 * abs(b.unstable_frequency - b.stable_frequency):.2g})"
+        )
+    print("  wrote " + ", ".join(str(v) for v in summary["files"].values()))

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import math
 import threading
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -318,9 +318,18 @@ def _write_outputs(
     return summary, files, lost, removed
 
 
-def run(args: argparse.Namespace) -> int:
-    """Load, estimate, integrate while streaming the CSV, write the files, report; the
-    exit code follows the run's status (see the command's epilog)."""
+@dataclass(frozen=True)
+class _Plan:
+    """A run checked before any work: the scenario, the command line's overrides of its
+    ``[simulation]`` and the run's estimated cost."""
+
+    scenario: Any
+    overrides: dict[str, Any]
+    estimate: Any
+
+
+def _plan(args: argparse.Namespace) -> _Plan:
+    """Load the scenario and check the options against it, before any work."""
     import gyrocompass
     from gyrocompass.solvers import MODELS, choose_model
 
@@ -340,6 +349,16 @@ def run(args: argparse.Namespace) -> int:
         )
     model = choose_model(replace(scenario, simulation=settings), args.model)
     estimate = _check_cost(args, scenario, overrides, exact=model.model == "exact")
+    return _Plan(scenario, overrides, estimate)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Load, estimate, integrate while streaming the CSV, write the files, report; the
+    exit code follows the run's status (see the command's epilog)."""
+    import gyrocompass
+
+    plan = _plan(args)
+    scenario, overrides, estimate = plan.scenario, plan.overrides, plan.estimate
     out, what = _common.out_option(args.out, "--out", _common.output_dir(scenario.name))
     lock = _common.prepare_output(out, OUTPUTS, what)
     try:
@@ -368,6 +387,21 @@ def run(args: argparse.Namespace) -> int:
     finally:
         lock.release()
 
+    return _report(args, out, trajectory, sink, summary, files, lost, removed, deferred.signum)
+
+
+def _report(
+    args: argparse.Namespace,
+    out: Path,
+    trajectory: Any,
+    sink: _CsvSink,
+    summary: dict[str, Any],
+    files: dict[str, str],
+    lost: list[str],
+    removed: list[str],
+    signum: int | None,
+) -> int:
+    """Print the run's summary and its one-line notes; the exit code of its status."""
     if args.json:
         _common.print_json(summary)
     else:
@@ -384,6 +418,6 @@ def run(args: argparse.Namespace) -> int:
             f"of {trajectory.scenario.simulation.duration:g} s; "
             f"the samples computed so far are in {out}"
         )
-    if deferred.signum is not None or (trajectory.status == "interrupted" and not lost):
+    if signum is not None or (trajectory.status == "interrupted" and not lost):
         return _EXIT["interrupted"]
     return EXIT_LOST if lost else _EXIT[trajectory.status]

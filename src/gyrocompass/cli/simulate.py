@@ -177,7 +177,7 @@ def _check_cost(
     a long one.  The calibration compiles the integrator, which the run then reuses.  The
     run time is estimated for the ``exact`` model only (the averaged model does not
     resolve the nutation); the number of samples always."""
-    from gyrocompass.solvers.estimate import STEP_SECONDS, estimate_run
+    from gyrocompass.solvers.estimate import estimate_run
 
     if args.max_samples < 1:
         raise _common.InputError(
@@ -185,29 +185,53 @@ def _check_cost(
         )
     max_time = _common.max_run_time(args.max_run_time)
     limits = not args.no_limits
-    source = args.scenario
-    sim = scenario.simulation
     est = estimate_run(scenario, calibrate=False, **overrides)
-    if limits and est.n_samples > args.max_samples:
-        key = "--output-step" if overrides["output_step"] is not None else "simulation.output_step"
-        duration = overrides["duration"] or sim.duration
-        step = overrides["output_step"] or sim.step()
-        where = key if key.startswith("--") else f"{source}: {key}"
-        raise _common.InputError(
-            f"{where}: {step:g} s over {duration:g} s gives {est.n_samples:,} samples "
-            f"(~{_size(est.n_samples * CSV_ROW_BYTES)} of CSV), more than --max-samples "
-            f"{args.max_samples:,}; choose a longer output step, or raise --max-samples"
-        )
+    if limits:
+        _check_samples(args, scenario, overrides, est)
     if not exact:
         return est
     if limits and est.compile_seconds > MAX_COMPILE:
         n = len(scenario.base.harmonics)
         raise _common.InputError(
-            f"{source}: base.harmonics: {n} harmonics would take about "
+            f"{args.scenario}: base.harmonics: {n} harmonics would take about "
             f"{_common.wall_time(est.compile_seconds)} to compile for the taylor solver (limit "
             f"{_common.wall_time(MAX_COMPILE)}); use fewer, --solver dop853, or --no-limits"
         )
     est = estimate_run(scenario, **overrides)
+    _check_run_time(args, scenario, overrides, est, max_time, limits=limits)
+    return est
+
+
+def _check_samples(
+    args: argparse.Namespace, scenario: Any, overrides: dict[str, Any], est: Any
+) -> None:
+    """Refuse a run of more samples than --max-samples, naming the output step's key."""
+    if est.n_samples > args.max_samples:
+        sim = scenario.simulation
+        key = "--output-step" if overrides["output_step"] is not None else "simulation.output_step"
+        duration = overrides["duration"] or sim.duration
+        step = overrides["output_step"] or sim.step()
+        where = key if key.startswith("--") else f"{args.scenario}: {key}"
+        raise _common.InputError(
+            f"{where}: {step:g} s over {duration:g} s gives {est.n_samples:,} samples "
+            f"(~{_size(est.n_samples * CSV_ROW_BYTES)} of CSV), more than --max-samples "
+            f"{args.max_samples:,}; choose a longer output step, or raise --max-samples"
+        )
+
+
+def _check_run_time(
+    args: argparse.Namespace,
+    scenario: Any,
+    overrides: dict[str, Any],
+    est: Any,
+    max_time: float,
+    *,
+    limits: bool,
+) -> None:
+    """Refuse (if ``limits``) a run estimated to take longer than ``max_time``, naming
+    the key at fault; warn of a long one."""
+    from gyrocompass.solvers.estimate import STEP_SECONDS
+
     # The limit is checked on the steps at the reference speed per step, which the
     # scenario alone sets; what this machine would take is shown beside it.
     total = est.compile_seconds + est.integration_seconds
@@ -220,12 +244,12 @@ def _check_cost(
     if limits and not reference <= max_time:
         # A sane scenario run for too long is the duration's fault; a motion so fast
         # that a simulated second takes a quarter of an hour is the key's that sets it.
-        duration = overrides["duration"] or sim.duration
+        duration = overrides["duration"] or scenario.simulation.duration
         if (reference - est.compile_seconds) / duration < SLOW_PER_SECOND:
             key = "--duration" if overrides["duration"] is not None else "simulation.duration"
         else:
             key = fastest.key
-        where = key if key.startswith("--") else f"{source}: {key}"
+        where = key if key.startswith("--") else f"{args.scenario}: {key}"
         raise _common.InputError(
             f"{where}: the run is estimated to take {_common.wall_time(reference)} at the "
             f"reference {STEP_SECONDS[est.solver] * 1e6:g} µs a step ({detail}"
@@ -239,7 +263,6 @@ def _check_cost(
             f"gyrocompass simulate: this run will take about {_common.wall_time(total)} ({detail}) "
             f"and write {est.n_samples:,} samples (~{_size(est.n_samples * CSV_ROW_BYTES)})"
         )
-    return est
 
 
 class _CsvSink:

@@ -87,8 +87,9 @@ def _summary(run: Any, name: str, plots: list[str]) -> dict[str, Any]:
     }
 
 
-def run(args: argparse.Namespace) -> int:
-    """Check the sweep file and options, run the sweep, report; exit code by status."""
+def _worker_timeout(args: argparse.Namespace) -> float:
+    """Check the cluster options and --chunk, before any work; the Dask workers' timeout
+    in s."""
     import gyrocompass
     from gyrocompass import sweep
 
@@ -113,6 +114,14 @@ def run(args: argparse.Namespace) -> int:
             "--workers sets the size of the local cluster; it cannot go with "
             + ("--serial" if args.serial else "--scheduler")
         )
+    return worker_timeout
+
+
+def run(args: argparse.Namespace) -> int:
+    """Check the sweep file and options, run the sweep, report; exit code by status."""
+    from gyrocompass import sweep
+
+    worker_timeout = _worker_timeout(args)
     if args.out is not None:
         _common.named(args.out, "--out", "directory")
     spec = sweep.load_sweep(_common.named(args.sweep, "SWEEP.toml"), chunk=args.chunk)
@@ -131,15 +140,23 @@ def run(args: argparse.Namespace) -> int:
     except sweep.ClusterError as exc:
         _common.note(f"gyrocompass sweep: {exc}")
         return 1
+    return _report(args, result, spec.name, out)
+
+
+def _report(args: argparse.Namespace, result: Any, name: str, out: Path) -> int:
+    """Draw the figures if asked, print the sweep's summary and notes; the exit code of
+    its status."""
+    from gyrocompass import sweep
+
     plots: list[str] = []
     if args.plot and result.status != "interrupted":  # a stop does not wait for figures
         table = sweep.read_sweep(out)
         plots = [str(p) for p in sweep.plot_sweep(table, out / PLOTS)]
     if args.json:
-        _common.print_json(_summary(result, spec.name, plots))
+        _common.print_json(_summary(result, name, plots))
     else:
         print(
-            f"sweep {spec.name}: {result.message} ({result.computed} computed at "
+            f"sweep {name}: {result.message} ({result.computed} computed at "
             f"{result.rate:.3g} scenarios/s, {result.resumed} already there, "
             f"{result.failed} with an error)"
         )

@@ -288,13 +288,24 @@ class _CsvSink:
             self.stop.set()
 
 
+@dataclass(frozen=True)
+class _Written:
+    """What :func:`_write_outputs` did: the summary, the files written by kind, what was
+    lost (each with its reason) and the earlier run's files it removed."""
+
+    summary: dict[str, Any]
+    files: dict[str, str]
+    lost: list[str]
+    removed: list[str]
+
+
 def _write_outputs(
     args: argparse.Namespace, trajectory: Any, estimate: Any, sink: _CsvSink, out: Path
-) -> tuple[dict[str, Any], dict[str, str], list[str], list[str]]:
+) -> _Written:
     """Write the CSV, the plot and the summary; each failure is recorded in the list of
     what was lost (the summary says it too) instead of losing the others.  When all
     were written, the outputs of an earlier run that this one did not replace (a plot,
-    after a run with --no-plots) are removed; returns summary, files, lost, removed."""
+    after a run with --no-plots) are removed."""
     from gyrocompass import io, plots
 
     files: dict[str, str] = {}
@@ -338,7 +349,7 @@ def _write_outputs(
         lost.append(f"{SUMMARY_NAME} ({exc.strerror}; the summary is printed only)")
     written = [Path(f).name for f in files.values()]
     removed = _common.remove_stale(out, OUTPUTS, written) if not lost else []
-    return summary, files, lost, removed
+    return _Written(summary, files, lost, removed)
 
 
 @dataclass(frozen=True)
@@ -402,15 +413,13 @@ def run(args: argparse.Namespace) -> int:
                     **overrides,
                 )
             with _common.signals_deferred(_common.STOP_SIGNALS, "writing the results") as deferred:
-                summary, files, lost, removed = _write_outputs(
-                    args, trajectory, estimate, sink, out
-                )
+                written = _write_outputs(args, trajectory, estimate, sink, out)
         finally:
             sink.stream.discard()  # a no-op once committed
     finally:
         lock.release()
 
-    return _report(args, out, trajectory, sink, summary, files, lost, removed, deferred.signum)
+    return _report(args, out, trajectory, sink, written, deferred.signum)
 
 
 def _report(
@@ -418,13 +427,11 @@ def _report(
     out: Path,
     trajectory: Any,
     sink: _CsvSink,
-    summary: dict[str, Any],
-    files: dict[str, str],
-    lost: list[str],
-    removed: list[str],
+    written: _Written,
     signum: int | None,
 ) -> int:
     """Print the run's summary and its one-line notes; the exit code of its status."""
+    summary, files, lost, removed = written.summary, written.files, written.lost, written.removed
     if args.json:
         _common.print_json(summary)
     else:

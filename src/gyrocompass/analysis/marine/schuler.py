@@ -106,6 +106,106 @@ def _with(instrument: Gyrocompass, keep: Keep, x: float) -> Gyrocompass:
     return replace(instrument, rotor=replace(instrument.rotor, spin_rate=x))
 
 
+@dataclass(frozen=True)
+class _ClassicalDesign:
+    """The classical design a tuning starts from: its pendulosity, kg·m, its spin, rad/s,
+    and ``x0``, the value of the quantity chosen (pendulosity or spin)."""
+
+    pendulosity: float
+    spin_rate: float
+    x0: float
+
+
+def _check_design_input(earth: Earth, latitude: float, keep: Keep) -> None:
+    """Refuse a ``keep``, a latitude or an Earth for which no Schuler design is defined."""
+    if keep not in ("spin", "pendulosity"):
+        raise InputError(f"keep must be 'spin' or 'pendulosity'; got {keep!r}")
+    if not abs(latitude) < MAX_LATITUDE:
+        raise InputError(
+            "--schuler-latitude must satisfy |latitude| < 89 deg; got "
+            f"{math.degrees(latitude):g} deg"
+        )
+    # Undefined, not failed, where there is no period to tune: no gravity (Schuler's
+    # period is infinite), no Earth rate (no north-seeking motion), a top-heavy pendulum
+    # (its slow pair is real at any spin).
+    if not earth.gravity > 0.0:
+        raise InputError(
+            "Schuler tuning needs earth.gravity > 0 (the Schuler period 2 pi sqrt(R/g) is "
+            f"infinite without gravity); got {earth.gravity:g} m/s^2"
+        )
+    if earth.rate == 0.0:
+        raise InputError(
+            "Schuler tuning needs earth.rate other than 0 (on a laboratory base the "
+            "instrument has no north-seeking period to tune); got 0 rad/s"
+        )
+
+
+def _check_reachable(earth: Earth, t_s: float, horizontal: float) -> None:
+    """Refuse an Earth whose horizontal rate alone is above Schuler's frequency."""
+    # omega_s^2 ~ omega_h (m l g/H + omega_h) >= omega_h^2 whatever m l/H: no design
+    # reaches Schuler's frequency sqrt(g/R) if the Earth's horizontal rate exceeds it.
+    w_h, w_schuler = horizontal / earth.radius, 2.0 * math.pi / t_s
+    if not w_h < w_schuler:
+        raise InputError(
+            f"Schuler tuning needs the Earth's horizontal rate |earth.rate| cos(latitude) = "
+            f"{w_h:.3g} rad/s below Schuler's frequency sqrt(g/R) = {w_schuler:.3g} rad/s (its "
+            "gyroscopic stiffness alone makes the north-seeking period shorter than "
+            f"{t_s / 60.0:.3g} min); got earth.rate {earth.rate:g} rad/s, earth.gravity "
+            f"{earth.gravity:g} m/s^2"
+        )
+
+
+def _classical_design(instrument: Gyrocompass, keep: Keep, horizontal: float) -> _ClassicalDesign:
+    """The classical condition :math:`m l/H = 1/(R\\omega\\cos\\varphi)` solved for the
+    quantity not kept (``horizontal`` is :math:`R|\\omega|\\cos\\varphi`)."""
+    h = instrument.angular_momentum
+    if keep == "spin":
+        classical_ml = abs(h) / horizontal
+        classical_spin = instrument.rotor.spin_rate
+        x0 = classical_ml
+    else:
+        if instrument.pendulosity == 0.0:
+            raise InputError("keep='pendulosity' needs pendulum.offset > 0; got 0")
+        if instrument.pendulosity < 0.0:
+            raise InputError(
+                "keep='pendulosity' needs pendulum.offset > 0: a top-heavy pendulum has no "
+                "north-seeking period at any spin (its slow pair is real); got "
+                f"{instrument.offset:g} m (keep the spin to choose the offset)"
+            )
+        classical_ml = instrument.pendulosity
+        classical_spin = math.copysign(
+            classical_ml * horizontal / instrument.rotor.axial_inertia, instrument.rotor.spin_rate
+        )
+        x0 = classical_spin
+    return _ClassicalDesign(pendulosity=classical_ml, spin_rate=classical_spin, x0=x0)
+
+
+def _tuned_value(
+    instrument: Gyrocompass, earth: Earth, latitude: float, keep: Keep, x0: float, t_s: float
+) -> float:
+    """The pendulosity or spin (``keep``) near ``x0`` whose exact undamped period is ``t_s``."""
+
+    def mismatch(log_x: float) -> float:
+        x = math.copysign(math.exp(log_x), x0)
+        return math.log(undamped_period(_with(instrument, keep, x), earth, latitude) / t_s)
+
+    # The period goes as (H/ml)^(1/2): a bracket of a factor 1.5 each side holds it,
+    # widened where the Earth rate's stiffness is near Schuler's (the period then
+    # moves slowly with m l/H).
+    lo, hi = math.log(abs(x0)) - 0.4, math.log(abs(x0)) + 0.4
+    for _ in range(_WIDENINGS):
+        if mismatch(lo) * mismatch(hi) < 0.0:
+            break
+        lo, hi = lo - 2.0, hi + 2.0
+    else:
+        raise InputError(
+            f"no {'pendulosity' if keep == 'spin' else 'spin'} found within a factor "
+            f"{math.exp(hi - math.log(abs(x0))):.3g} of the classical design that gives "
+            f"Schuler's period at latitude {math.degrees(latitude):g} deg"
+        )
+    return math.copysign(math.exp(brentq(mismatch, lo, hi, xtol=1e-13, rtol=1e-13)), x0)
+
+
 def schuler_design(
     instrument: Gyrocompass, earth: Earth, latitude: float, *, keep: Keep = "spin"
 ) -> SchulerDesign:
@@ -130,81 +230,15 @@ def schuler_design(
     :math:`R\\omega_h^2/g \\approx 3.5\\cdot10^{-3}\\cos^2\\varphi`; the design solves
     the exact period for :math:`T_S` (Brent's method about the classical value).
     """
-    if keep not in ("spin", "pendulosity"):
-        raise InputError(f"keep must be 'spin' or 'pendulosity'; got {keep!r}")
-    if not abs(latitude) < MAX_LATITUDE:
-        raise InputError(
-            "--schuler-latitude must satisfy |latitude| < 89 deg; got "
-            f"{math.degrees(latitude):g} deg"
-        )
-    # Undefined, not failed, where there is no period to tune: no gravity (Schuler's
-    # period is infinite), no Earth rate (no north-seeking motion), a top-heavy pendulum
-    # (its slow pair is real at any spin).
-    if not earth.gravity > 0.0:
-        raise InputError(
-            "Schuler tuning needs earth.gravity > 0 (the Schuler period 2 pi sqrt(R/g) is "
-            f"infinite without gravity); got {earth.gravity:g} m/s^2"
-        )
-    if earth.rate == 0.0:
-        raise InputError(
-            "Schuler tuning needs earth.rate other than 0 (on a laboratory base the "
-            "instrument has no north-seeking period to tune); got 0 rad/s"
-        )
+    _check_design_input(earth, latitude, keep)
     t_s = schuler_period(earth)
     # The period does not depend on the sense of the Earth's rotation.
     horizontal = abs(earth.rate) * earth.radius * math.cos(latitude)
-    # omega_s^2 ~ omega_h (m l g/H + omega_h) >= omega_h^2 whatever m l/H: no design
-    # reaches Schuler's frequency sqrt(g/R) if the Earth's horizontal rate exceeds it.
-    w_h, w_schuler = horizontal / earth.radius, 2.0 * math.pi / t_s
-    if not w_h < w_schuler:
-        raise InputError(
-            f"Schuler tuning needs the Earth's horizontal rate |earth.rate| cos(latitude) = "
-            f"{w_h:.3g} rad/s below Schuler's frequency sqrt(g/R) = {w_schuler:.3g} rad/s (its "
-            "gyroscopic stiffness alone makes the north-seeking period shorter than "
-            f"{t_s / 60.0:.3g} min); got earth.rate {earth.rate:g} rad/s, earth.gravity "
-            f"{earth.gravity:g} m/s^2"
-        )
-    h = instrument.angular_momentum
-    if keep == "spin":
-        classical_ml = abs(h) / horizontal
-        classical_spin = instrument.rotor.spin_rate
-        x0 = classical_ml
-    else:
-        if instrument.pendulosity == 0.0:
-            raise InputError("keep='pendulosity' needs pendulum.offset > 0; got 0")
-        if instrument.pendulosity < 0.0:
-            raise InputError(
-                "keep='pendulosity' needs pendulum.offset > 0: a top-heavy pendulum has no "
-                "north-seeking period at any spin (its slow pair is real); got "
-                f"{instrument.offset:g} m (keep the spin to choose the offset)"
-            )
-        classical_ml = instrument.pendulosity
-        classical_spin = math.copysign(
-            classical_ml * horizontal / instrument.rotor.axial_inertia, instrument.rotor.spin_rate
-        )
-        x0 = classical_spin
-    classical = _with(instrument, keep, x0)
+    _check_reachable(earth, t_s, horizontal)
+    start = _classical_design(instrument, keep, horizontal)
+    classical = _with(instrument, keep, start.x0)
     classical_period = undamped_period(classical, earth, latitude)
-
-    def mismatch(log_x: float) -> float:
-        x = math.copysign(math.exp(log_x), x0)
-        return math.log(undamped_period(_with(instrument, keep, x), earth, latitude) / t_s)
-
-    # The period goes as (H/ml)^(1/2): a bracket of a factor 1.5 each side holds it,
-    # widened where the Earth rate's stiffness is near Schuler's (the period then
-    # moves slowly with m l/H).
-    lo, hi = math.log(abs(x0)) - 0.4, math.log(abs(x0)) + 0.4
-    for _ in range(_WIDENINGS):
-        if mismatch(lo) * mismatch(hi) < 0.0:
-            break
-        lo, hi = lo - 2.0, hi + 2.0
-    else:
-        raise InputError(
-            f"no {'pendulosity' if keep == 'spin' else 'spin'} found within a factor "
-            f"{math.exp(hi - math.log(abs(x0))):.3g} of the classical design that gives "
-            f"Schuler's period at latitude {math.degrees(latitude):g} deg"
-        )
-    x = math.copysign(math.exp(brentq(mismatch, lo, hi, xtol=1e-13, rtol=1e-13)), x0)
+    x = _tuned_value(instrument, earth, latitude, keep, start.x0, t_s)
     tuned = _with(instrument, keep, x)
     return SchulerDesign(
         latitude=latitude,
@@ -214,8 +248,8 @@ def schuler_design(
         angular_momentum=tuned.angular_momentum,
         pendulosity=tuned.pendulosity,
         offset=tuned.offset,
-        classical_spin_rate=classical_spin,
-        classical_pendulosity=classical_ml,
+        classical_spin_rate=start.spin_rate,
+        classical_pendulosity=start.pendulosity,
         classical_period=classical_period,
         instrument=tuned,
     )

@@ -10,6 +10,7 @@ import numpy as np
 
 from gyrocompass.equations import System
 from gyrocompass.model import Scenario, SimulationSettings
+from gyrocompass.solvers.reference import ScipyStepper
 from gyrocompass.solvers.simulate import _stepper, count_samples
 from gyrocompass.solvers.taylor import TaylorStepper
 
@@ -166,6 +167,83 @@ def compile_seconds(scenario: Scenario, solver: str) -> float:
     return COMPILE_BASE_S + COMPILE_PER_HARMONIC2_S * n * n
 
 
+@dataclass(frozen=True)
+class _Calibration:
+    """What the calibration's first steps did: ``err`` the integrator's message (None if
+    none), ``wall`` their time, s, ``reached`` the simulated time reached, s, ``steps``
+    their number."""
+
+    err: str | None
+    wall: float
+    reached: float
+    steps: int
+
+
+def _settings(
+    scenario: Scenario,
+    duration: float | None,
+    output_step: float | None,
+    solver: str | None,
+    tolerance: float | None,
+) -> SimulationSettings:
+    """The scenario's simulation settings with the given overrides."""
+    s = scenario.simulation
+    return SimulationSettings(
+        duration=s.duration if duration is None else duration,
+        output_step=s.output_step if output_step is None else output_step,
+        solver=s.solver if solver is None else solver,
+        tolerance=s.tolerance if tolerance is None else tolerance,
+    )
+
+
+def _analytic(scenario: Scenario, settings: SimulationSettings) -> RunEstimate:
+    """The estimate from the fastest rate alone, nothing run."""
+    n = count_samples(settings.duration, settings.step())
+    fastest = max(rates(scenario), key=lambda r: r.rate)
+    compile_s = compile_seconds(scenario, settings.solver)
+    periods = settings.duration * fastest.rate / (2.0 * math.pi)
+    analytic_steps = periods * STEPS_PER_PERIOD[settings.solver]
+    step_s = STEP_SECONDS[settings.solver]
+    return RunEstimate(
+        n,
+        fastest,
+        analytic_steps,
+        compile_s,
+        analytic_steps * step_s,
+        False,
+        compile_s + analytic_steps * step_s,
+        settings.solver,
+    )
+
+
+def _calibrate(
+    scenario: Scenario, system: System, stepper: TaylorStepper | ScipyStepper, duration: float
+) -> _Calibration:
+    """Run ``stepper`` from the initial state for the calibration's first steps, then
+    close it."""
+    try:
+        stepper.reset(0.0, system.initial_state(scenario), system.parameters(scenario))
+        seg = scenario.base.segments(duration)[0]
+        stepper.set_pars(system.parameters(scenario, seg.speed_rate, seg.course_rate), seg.end)
+        start, steps = perf_counter(), 0
+
+        def keep_going(t: float) -> bool:
+            nonlocal steps
+            steps += 1
+            return steps < CALIBRATION_STEPS and perf_counter() - start < CALIBRATION_SECONDS
+
+        try:
+            with np.errstate(over="raise", invalid="raise", divide="raise"):
+                err = stepper.advance(min(seg.end, duration), keep_going)
+        except (ArithmeticError, ValueError):
+            err = "non-finite values"
+        wall, reached = perf_counter() - start, stepper.time
+    finally:
+        if isinstance(stepper, TaylorStepper):
+            stepper.close()
+    return _Calibration(err=err, wall=wall, reached=reached, steps=steps)
+
+
 def estimate_run(
     scenario: Scenario,
     *,
@@ -184,31 +262,12 @@ def estimate_run(
     ``calibrate=False`` nothing is run (nothing compiled): the estimate is the
     analytic one.
     """
-    s = scenario.simulation
-    settings = SimulationSettings(
-        duration=s.duration if duration is None else duration,
-        output_step=s.output_step if output_step is None else output_step,
-        solver=s.solver if solver is None else solver,
-        tolerance=s.tolerance if tolerance is None else tolerance,
-    )
-    n = count_samples(settings.duration, settings.step())
-    fastest = max(rates(scenario), key=lambda r: r.rate)
-    compile_s = compile_seconds(scenario, settings.solver)
-    periods = settings.duration * fastest.rate / (2.0 * math.pi)
-    analytic_steps = periods * STEPS_PER_PERIOD[settings.solver]
-    step_s = STEP_SECONDS[settings.solver]
-    analytic = RunEstimate(
-        n,
-        fastest,
-        analytic_steps,
-        compile_s,
-        analytic_steps * step_s,
-        False,
-        compile_s + analytic_steps * step_s,
-        settings.solver,
-    )
+    settings = _settings(scenario, duration, output_step, solver, tolerance)
+    analytic = _analytic(scenario, settings)
     if not calibrate:
         return analytic
+    compile_s, analytic_steps = analytic.compile_seconds, analytic.steps
+    step_s = STEP_SECONDS[settings.solver]
     system = System.of(scenario)
     stepper = _stepper(scenario, system, settings.solver, settings.tolerance)
     if stepper.setup != "compiled":
@@ -219,39 +278,20 @@ def estimate_run(
         setup_time=stepper.setup_time,
         setup=stepper.setup,
     )
-    try:
-        stepper.reset(0.0, system.initial_state(scenario), system.parameters(scenario))
-        seg = scenario.base.segments(settings.duration)[0]
-        stepper.set_pars(system.parameters(scenario, seg.speed_rate, seg.course_rate), seg.end)
-        start, steps = perf_counter(), 0
-
-        def keep_going(t: float) -> bool:
-            nonlocal steps
-            steps += 1
-            return steps < CALIBRATION_STEPS and perf_counter() - start < CALIBRATION_SECONDS
-
-        try:
-            with np.errstate(over="raise", invalid="raise", divide="raise"):
-                err = stepper.advance(min(seg.end, settings.duration), keep_going)
-        except (ArithmeticError, ValueError):
-            err = "non-finite values"
-        wall, reached = perf_counter() - start, stepper.time
-    finally:
-        if isinstance(stepper, TaylorStepper):
-            stepper.close()
-    if err or not (reached > 0.0 and math.isfinite(reached)) or steps == 0:
+    run = _calibrate(scenario, system, stepper, settings.duration)
+    if run.err or not (run.reached > 0.0 and math.isfinite(run.reached)) or run.steps == 0:
         return replace(
             analytic,
             compile_seconds=compile_s,
             reference_seconds=compile_s + analytic_steps * step_s,
         )
-    per_second = settings.duration / reached
-    total_steps = max(steps * per_second, analytic_steps)
+    per_second = settings.duration / run.reached
+    total_steps = max(run.steps * per_second, analytic_steps)
     return replace(
         analytic,
         steps=total_steps,
         compile_seconds=compile_s,
-        integration_seconds=wall / steps * total_steps,
+        integration_seconds=run.wall / run.steps * total_steps,
         measured=True,
         reference_seconds=compile_s + total_steps * step_s,
     )

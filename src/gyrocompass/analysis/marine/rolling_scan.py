@@ -129,6 +129,75 @@ def rolling_scan(scenario: Scenario, latitude: float) -> RollingScan:
     return RollingScan(tuple(periods), tuple(error.tolist()), tuple(swing.tolist()), worst)
 
 
+@dataclass(frozen=True)
+class _Scanned:
+    """The scan of roll periods (None if no periodic motion was found) and what the
+    clause's conditions say of it."""
+
+    scan: RollingScan | None
+    note: str
+
+
+def _scanned(scenario: Scenario, phi: float) -> _Scanned:
+    """:func:`rolling_scan` at ``phi``, or the reason it found nothing, with its note."""
+    try:
+        scan: RollingScan | None = rolling_scan(scenario, phi)
+    except (InputError, ComputationError) as exc:
+        scan, scan_note = None, f"the scan of periods found no periodic motion ({exc}); "
+    if scan is not None:
+        worst = int(np.argmax(np.abs(scan.heading_error) + np.asarray(scan.swing)))
+        scan_note = (
+            f"periods 6-15 s scanned in {ROLL_SCAN_STEP:g}-s steps by the periodic motion: "
+            f"predicted settled heading error {min(scan.heading_error):.3g} to "
+            f"{max(scan.heading_error):.3g} deg, swing {min(scan.swing):.3g} to "
+            f"{max(scan.swing):.3g} deg, worst at {scan.worst_period:g} s "
+            f"({scan.heading_error[worst]:.3g} +- {scan.swing[worst]:.3g} deg); "
+        )
+    return _Scanned(scan, scan_note)
+
+
+def _rolling_runs(
+    scenario: Scenario,
+    std: Standard,
+    options: Options,
+    progress: Progress | None,
+    phi: float,
+    periods: list[float],
+) -> list[tuple[_RunUp, float]]:
+    """The run-up on the rolling base at each of ``periods``, with its period."""
+    runs = []
+    for period in periods:
+        rolling = rolling_base(scenario, phi, period)
+        runs.append(
+            (
+                _run_up(rolling, std.rolling.value, options.run_up_error, progress, options.model),
+                period,
+            )
+        )
+    return runs
+
+
+def _rolling_conditions(
+    options: Options,
+    phi: float,
+    scan_note: str,
+    periods: list[float],
+    band: float,
+    times: str,
+    period: float,
+) -> str:
+    """The rolling clause's conditions, as reported."""
+    return (
+        f"run-up from a heading error of {math.degrees(options.run_up_error):g} deg at latitude "
+        f"{math.degrees(phi):g} deg on heading 45 deg, roll and pitch in phase, "
+        f"{math.degrees(ROLL_AMPLITUDE):g} deg, compass above the roll centre for "
+        f"{ROLL_ACCELERATION:g} m/s^2 maximum horizontal acceleration; {scan_note}"
+        f"simulated at {', '.join(f'{T:g}' for T in periods)} s; settled, and the ten 20-min "
+        f"readings after it within the settle point limit {band:.3g} deg; settling times "
+        f"{times}; plotted: {period:g} s"
+    )
+
+
 def rolling_clause(
     scenario: Scenario, std: Standard, options: Options, progress: Progress | None
 ) -> ClauseResult:
@@ -139,29 +208,10 @@ def rolling_clause(
     included."""
     phi = _run_up_latitude(scenario, std)
     start = time.perf_counter()
-    try:
-        scan: RollingScan | None = rolling_scan(scenario, phi)
-    except (InputError, ComputationError) as exc:
-        scan, scan_note = None, f"the scan of periods found no periodic motion ({exc}); "
+    scanned = _scanned(scenario, phi)
+    scan = scanned.scan
     periods = sorted({*ROLL_PERIODS, scan.worst_period} if scan else {*ROLL_PERIODS, 10.5})
-    if scan is not None:
-        worst = int(np.argmax(np.abs(scan.heading_error) + np.asarray(scan.swing)))
-        scan_note = (
-            f"periods 6-15 s scanned in {ROLL_SCAN_STEP:g}-s steps by the periodic motion: "
-            f"predicted settled heading error {min(scan.heading_error):.3g} to "
-            f"{max(scan.heading_error):.3g} deg, swing {min(scan.swing):.3g} to "
-            f"{max(scan.swing):.3g} deg, worst at {scan.worst_period:g} s "
-            f"({scan.heading_error[worst]:.3g} +- {scan.swing[worst]:.3g} deg); "
-        )
-    runs = []
-    for period in periods:
-        rolling = rolling_base(scenario, phi, period)
-        runs.append(
-            (
-                _run_up(rolling, std.rolling.value, options.run_up_error, progress, options.model),
-                period,
-            )
-        )
+    runs = _rolling_runs(scenario, std, options, progress, phi, periods)
     band = std.settle_point.at(phi)
 
     def held(run: _RunUp) -> bool:
@@ -170,15 +220,7 @@ def rolling_clause(
     # A run that settles but then leaves the settle-point band did not settle.
     worst_run, period = max(runs, key=lambda r: (not held(r[0]), r[0].settled_at))
     times = ", ".join(f"{T:g} s: {r.settled_at / HOUR:.3g} h" for r, T in runs)
-    cond = (
-        f"run-up from a heading error of {math.degrees(options.run_up_error):g} deg at latitude "
-        f"{math.degrees(phi):g} deg on heading 45 deg, roll and pitch in phase, "
-        f"{math.degrees(ROLL_AMPLITUDE):g} deg, compass above the roll centre for "
-        f"{ROLL_ACCELERATION:g} m/s^2 maximum horizontal acceleration; {scan_note}"
-        f"simulated at {', '.join(f'{T:g}' for T in periods)} s; settled, and the ten 20-min "
-        f"readings after it within the settle point limit {band:.3g} deg; settling times "
-        f"{times}; plotted: {period:g} s"
-    )
+    cond = _rolling_conditions(options, phi, scanned.note, periods, band, times, period)
     extra: dict[str, Any] = {"details": {"scan": scan.to_dict() if scan else None}}
     extra["details"]["simulated_periods_s"] = periods
     if math.isfinite(worst_run.settled_at) and not held(worst_run):

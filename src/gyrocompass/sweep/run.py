@@ -27,7 +27,7 @@ import re
 import time
 import warnings
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
@@ -425,6 +425,45 @@ def sweep(
         lock.release()
 
 
+@dataclass
+class _Tally:
+    """What the chunks received so far came to, kept as they come in (an interruption
+    keeps it)."""
+
+    computed: int = 0
+    failed: int = 0
+    lost: list[tuple[int, str]] = field(default_factory=list)
+    write_error: str | None = None
+
+
+def _collect(
+    results: Chunks,
+    path: Path,
+    table_schema: pa.Schema,
+    tally: _Tally,
+    advance: Callable[[int], object],
+    reached: Callable[[int], None],
+) -> None:
+    """Write each chunk of ``results`` to its part as it comes in, counting it in
+    ``tally``; ``advance`` is told the rows written, ``reached`` the rows in ``path``."""
+    for chunk, columns, reason in results:
+        if columns is None:
+            tally.lost.append((chunk, reason or "unknown failure"))
+            continue
+        table = pa.Table.from_pydict(columns, schema=table_schema)
+        sink = pa.BufferOutputStream()
+        pq.write_table(table, sink)
+        try:
+            atomic_write_bytes(path / part_name(chunk), sink.getvalue().to_pybytes())
+        except OSError as exc:  # what follows could not be kept either
+            tally.write_error = f"{part_name(chunk)} could not be written ({exc.strerror})"
+            break
+        tally.computed += table.num_rows
+        tally.failed += sum(e is not None for e in columns[ERROR])
+        advance(table.num_rows)
+        reached(tally.computed)
+
+
 def _compute(
     sw: Sweep,
     path: Path,
@@ -443,9 +482,7 @@ def _compute(
     """The chunks not in ``done``, each written to its part as it comes in."""
     todo = [c for c in range(sw.n_chunks) if c not in done]
     resumed = sum(len(sw.chunk_range(c)) for c in done)
-    computed = failed = 0
-    lost: list[tuple[int, str]] = []
-    write_error = None
+    tally = _Tally()
     status: Status = "completed"
     start = time.perf_counter()
     bar = tqdm(
@@ -463,43 +500,32 @@ def _compute(
         if local
         else dask_chunks(sw, todo, lanes, scheduler, workers, worker_timeout)
     )
+
+    def reached(computed: int) -> None:
+        if on_chunk is not None:
+            on_chunk(resumed + computed, sw.n_points)
+
     try:
         with bar, contextlib.closing(results):
-            for chunk, columns, reason in results:
-                if columns is None:
-                    lost.append((chunk, reason or "unknown failure"))
-                    continue
-                table = pa.Table.from_pydict(columns, schema=table_schema)
-                sink = pa.BufferOutputStream()
-                pq.write_table(table, sink)
-                try:
-                    atomic_write_bytes(path / part_name(chunk), sink.getvalue().to_pybytes())
-                except OSError as exc:  # what follows could not be kept either
-                    write_error = f"{part_name(chunk)} could not be written ({exc.strerror})"
-                    break
-                computed += table.num_rows
-                failed += sum(e is not None for e in columns[ERROR])
-                bar.update(table.num_rows)
-                if on_chunk is not None:
-                    on_chunk(resumed + computed, sw.n_points)
+            _collect(results, path, table_schema, tally, bar.update, reached)
     except KeyboardInterrupt:
         status = "interrupted"
     except ClusterError as exc:
         raise ClusterError(
-            f"{exc}; {resumed + computed} of {sw.n_points} scenarios are in {path}: run "
+            f"{exc}; {resumed + tally.computed} of {sw.n_points} scenarios are in {path}: run "
             "the same sweep again to resume"
         ) from None
-    if status == "completed" and (lost or write_error is not None):
+    if status == "completed" and (tally.lost or tally.write_error is not None):
         status = "incomplete"
     return SweepRun(
         path=path,
         total=sw.n_points,
         resumed=resumed,
-        computed=computed,
-        failed=failed,
+        computed=tally.computed,
+        failed=tally.failed,
         status=status,
-        lost=tuple(lost),
+        lost=tuple(tally.lost),
         wall_time=time.perf_counter() - start,
-        write_error=write_error,
+        write_error=tally.write_error,
         recomputed=tuple(damaged),
     )

@@ -18,13 +18,13 @@ run, far inside the integrator's tolerance (see :func:`simulate_batch`).
 from __future__ import annotations
 
 import time
-from collections.abc import Hashable, Sequence
+from collections.abc import Callable, Hashable, Sequence
 from typing import Any
 
 import numpy as np
 
 from gyrocompass.equations import System
-from gyrocompass.model import InputError, Scenario
+from gyrocompass.model import InputError, Scenario, Segment
 from gyrocompass.solvers._grid import RegularTimes
 from gyrocompass.solvers._run import keep_stride, trajectory
 from gyrocompass.solvers.simulate import CHUNK, _Recorder, output_columns, simulate
@@ -178,6 +178,53 @@ class _Lanes:
         return states if self._check(float(pts[-1]), states) else None
 
 
+def _start(
+    ta: Any, system: System, filled: list[Scenario], t_end: float, n_segments: int
+) -> list[np.ndarray]:
+    """Set every lane of ``ta`` to its initial state at 0; each segment's parameters, one
+    column a lane (its own speed and course rates)."""
+    ta.set_time(0.0)
+    ta.state[:] = np.array([system.initial_state(sc) for sc in filled]).T
+    plans = [
+        [system.parameters(sc, g.speed_rate, g.course_rate) for g in sc.base.segments(t_end)]
+        for sc in filled
+    ]
+    return [np.array([plan[k] for plan in plans]).T for k in range(n_segments)]
+
+
+def _march(
+    run: _Lanes,
+    pars: list[np.ndarray],
+    segments: Sequence[Segment],
+    grid: RegularTimes,
+    columns: list[Callable[[np.ndarray], np.ndarray]],
+    recorders: list[_Recorder],
+) -> float | None:
+    """Propagate all lanes segment by segment, the output grid a chunk at a time, into
+    ``recorders``; the time reached, or None as soon as a lane goes wrong."""
+    now = 0.0
+    for k, seg in enumerate(segments):
+        last = k == len(segments) - 1
+        run.ta.pars[:] = pars[k]
+        lo = grid.first(now, inclusive=True)
+        hi = grid.n if last else grid.first(seg.end, inclusive=True)
+        for i in range(lo, hi, CHUNK):
+            pts = grid.times(i, min(i + CHUNK, hi))
+            if pts[0] > now and not run.until(float(pts[0])):
+                return None
+            states = run.grid(pts)
+            if states is None:
+                return None
+            now = float(pts[-1])
+            for j, recorder in enumerate(recorders):
+                recorder.add(pts, columns[j](states[:, :, j]))
+        if not last:
+            if not run.until(seg.end):
+                return None
+            now = seg.end
+    return now
+
+
 def _integrate(
     group: list[Scenario], lanes: int, keep: int | None
 ) -> tuple[list[Trajectory] | None, set[int]]:
@@ -205,37 +252,13 @@ def _integrate(
         return {int(j) if j < len(group) else 0 for j in np.flatnonzero(run.failed)}
 
     try:
-        ta.set_time(0.0)
-        ta.state[:] = np.array([system.initial_state(sc) for sc in filled]).T
-        # Each lane's parameters per segment (its own speed and course rates).
-        plans = [
-            [system.parameters(sc, g.speed_rate, g.course_rate) for g in sc.base.segments(t_end)]
-            for sc in filled
-        ]
-        pars = [np.array([plan[k] for plan in plans]).T for k in range(len(segments))]
+        pars = _start(ta, system, filled, t_end, len(segments))
         columns = [output_columns(sc, system) for sc in group]
         recorders = [_Recorder(7 + system.liquid, stride, None) for _ in group]
         start = time.perf_counter()
-        now = 0.0
-        for k, seg in enumerate(segments):
-            last = k == len(segments) - 1
-            ta.pars[:] = pars[k]
-            lo = grid.first(now, inclusive=True)
-            hi = grid.n if last else grid.first(seg.end, inclusive=True)
-            for i in range(lo, hi, CHUNK):
-                pts = grid.times(i, min(i + CHUNK, hi))
-                if pts[0] > now and not run.until(float(pts[0])):
-                    return None, culprits()
-                states = run.grid(pts)
-                if states is None:
-                    return None, culprits()
-                now = float(pts[-1])
-                for j, recorder in enumerate(recorders):
-                    recorder.add(pts, columns[j](states[:, :, j]))
-            if not last:
-                if not run.until(seg.end):
-                    return None, culprits()
-                now = seg.end
+        now = _march(run, pars, segments, grid, columns, recorders)
+        if now is None:
+            return None, culprits()
         wall = (time.perf_counter() - start) / len(group)
     finally:
         checkin(key, ta)

@@ -15,7 +15,7 @@ from gyrocompass.analysis import approximation as ap
 from gyrocompass.analysis.approximation import printed_numbers as pf
 from gyrocompass.analysis.marine.signal import fit_sine
 from gyrocompass.equations import base_kinematics
-from gyrocompass.model import Scenario
+from gyrocompass.model import Rotor, Scenario
 from gyrocompass.paper import example as ex
 from gyrocompass.paper._generated import EQUATION_DIFFERENCES
 from gyrocompass.paper.approximation_rows import characteristic_rows, constants_rows, drift_rows
@@ -46,14 +46,11 @@ class Reproduction:
         raise KeyError(quantity)
 
 
-def _instrument_rows(sc: Scenario) -> list[Row]:
-    rotor = sc.instrument.rotor
+def _mass_rows(sc: Scenario) -> list[Row]:
+    """The rotor's mass and weight."""
     g = sc.earth.gravity
     m = sc.instrument.mass
     m_steel = ex.STEEL_DENSITY * math.pi * ex.RADIUS**2 * ex.HEIGHT
-    rim = rotor.rim_speed
-    rim_acc = rotor.rim_acceleration
-    assert rim is not None and rim_acc is not None  # a cylinder knows its radius
     return [
         Row(
             "m, rotor mass",
@@ -67,6 +64,12 @@ def _instrument_rows(sc: Scenario) -> list[Row]:
             "used everywhere else",
         ),
         Row("mg, weight", "example", "4.5", m * g, None, "N", "m·g with g = 9.81 m/s²"),
+    ]
+
+
+def _rotor_rows(rotor: Rotor) -> list[Row]:
+    """The rotor's moments of inertia, spin and kinetic moment."""
+    return [
         Row(
             "J0, axial moment of inertia",
             "example",
@@ -95,6 +98,17 @@ def _instrument_rows(sc: Scenario) -> list[Row]:
             "N·m·s",
             "H = J0 ωy; the printed value is 2.07e-4 × 2094 = 0.43346 cut to three digits",
         ),
+    ]
+
+
+def _rim_rows(sc: Scenario) -> list[Row]:
+    """The rim's speed and overload."""
+    rotor = sc.instrument.rotor
+    g = sc.earth.gravity
+    rim = rotor.rim_speed
+    rim_acc = rotor.rim_acceleration
+    assert rim is not None and rim_acc is not None  # a cylinder knows its radius
+    return [
         Row(
             "rim speed",
             "text after (21)",
@@ -115,6 +129,11 @@ def _instrument_rows(sc: Scenario) -> list[Row]:
             "ωy² r / g (consistent with the radius, unlike the printed rim speed)",
         ),
     ]
+
+
+def _instrument_rows(sc: Scenario) -> list[Row]:
+    """The example's instrument: mass, rotor, rim."""
+    return _mass_rows(sc) + _rotor_rows(sc.instrument.rotor) + _rim_rows(sc)
 
 
 def _shorthand_rows(sc: Scenario) -> list[Row]:

@@ -464,6 +464,37 @@ def _collect(
         reached(tally.computed)
 
 
+def _bar(sw: Sweep, resumed: int, progress: bool | None) -> Any:
+    """The sweep's progress bar, the ``resumed`` scenarios already counted."""
+    return tqdm(
+        total=sw.n_points,
+        initial=resumed,
+        unit="scenario",
+        desc=f"sweep {sw.name}",
+        disable=None if progress is None else not progress,
+        smoothing=0.1,
+    )
+
+
+def _chunks(
+    sw: Sweep,
+    todo: list[int],
+    lanes: int,
+    scheduler: str | None,
+    workers: int | None,
+    worker_timeout: float,
+    serial: bool,
+) -> Chunks:
+    """The chunks ``todo``, computed in this process or on the cluster."""
+    # Nothing left (a finished sweep run again): no cluster is started.
+    local = serial or not todo
+    return (
+        _serial(sw, todo, lanes)
+        if local
+        else dask_chunks(sw, todo, lanes, scheduler, workers, worker_timeout)
+    )
+
+
 def _compute(
     sw: Sweep,
     path: Path,
@@ -485,21 +516,8 @@ def _compute(
     tally = _Tally()
     status: Status = "completed"
     start = time.perf_counter()
-    bar = tqdm(
-        total=sw.n_points,
-        initial=resumed,
-        unit="scenario",
-        desc=f"sweep {sw.name}",
-        disable=None if progress is None else not progress,
-        smoothing=0.1,
-    )
-    # Nothing left (a finished sweep run again): no cluster is started.
-    local = serial or not todo
-    results = (
-        _serial(sw, todo, lanes)
-        if local
-        else dask_chunks(sw, todo, lanes, scheduler, workers, worker_timeout)
-    )
+    bar = _bar(sw, resumed, progress)
+    results = _chunks(sw, todo, lanes, scheduler, workers, worker_timeout, serial)
 
     def reached(computed: int) -> None:
         if on_chunk is not None:

@@ -201,6 +201,98 @@ def _angles(m: Any, t: Any, p: Sequence[Any], layout: HarmonicLayout) -> dict[st
     return out
 
 
+@dataclass(frozen=True)
+class _Attitude:
+    """The deck's roll, pitch and yaw (``None`` for an axis without any) and the course
+    :math:`K` (its sine and cosine)."""
+
+    roll: _Angle | None
+    pitch: _Angle | None
+    yaw: _Angle | None
+    sin_k: Any
+    cos_k: Any
+
+    def to_deck(self, v: Sequence[Any]) -> Vector:
+        """``v`` (geographic axes) in deck axes."""
+        roll, pitch, yaw, sin_k, cos_k = self.roll, self.pitch, self.yaw, self.sin_k, self.cos_k
+        w = turn_z(cos_k, -sin_k, v)
+        if yaw is not None:
+            w = turn_z(yaw.cos, -yaw.sin, w)
+        if pitch is not None:
+            w = turn_x(pitch.cos, pitch.sin, w)
+        if roll is not None:
+            w = turn_y(roll.cos, roll.sin, w)
+        return turn_z(cos_k, sin_k, w)
+
+
+@dataclass(frozen=True)
+class _Turns:
+    """The heading axis in deck axes, and each turn's axis, rate and angular acceleration
+    (deck axes)."""
+
+    up: Vector
+    turns: list[tuple[Vector, Any, Any]]
+
+
+@dataclass(frozen=True)
+class _RelativeRate:
+    """The deck's rate relative to the geographic frame and its derivative, deck axes."""
+
+    w_r: Vector
+    dw_r: Vector
+
+
+def _turns(att: _Attitude, k_dot: Any) -> _Turns:
+    """The turns of :math:`D`, heading, pitch, roll, course, in deck components."""
+    roll, pitch, yaw, sin_k, cos_k = att.roll, att.pitch, att.yaw, att.sin_k, att.cos_k
+    e_z: Vector = [0.0, 0.0, 1.0]
+    turns: list[tuple[Vector, Any, Any]] = []
+    up = [0.0, 0.0, 1.0]  # heading axis, carried through the pitch and roll turns
+    if pitch is not None:
+        up = turn_x(pitch.cos, pitch.sin, up)
+    if roll is not None:
+        up = turn_y(roll.cos, roll.sin, up)
+    up = turn_z(cos_k, sin_k, up)
+    heading_rate: Any = 0.0 if k_dot is None else -k_dot
+    heading_acc: Any = 0.0
+    if yaw is not None:
+        heading_rate, heading_acc = heading_rate - yaw.rate, -yaw.acceleration
+    if yaw is not None or k_dot is not None:
+        turns.append((up, heading_rate, heading_acc))
+    if pitch is not None:
+        ex = [1.0, 0.0, 0.0] if roll is None else [roll.cos, 0.0, roll.sin]
+        turns.append((turn_z(cos_k, sin_k, ex), pitch.rate, pitch.acceleration))
+    if roll is not None:
+        turns.append(([sin_k, cos_k, 0.0], roll.rate, roll.acceleration))
+    if k_dot is not None:
+        turns.append((e_z, k_dot, 0.0))
+    return _Turns(up, turns)
+
+
+def _relative_rate(turns: list[tuple[Vector, Any, Any]]) -> _RelativeRate:
+    """:math:`\\boldsymbol\\omega_r` and :math:`\\dot{\\boldsymbol\\omega}_r` of the ``turns``."""
+    w_r: Vector = [0.0, 0.0, 0.0]
+    dw_r: Vector = [0.0, 0.0, 0.0]
+    for k, (u, rate, acc) in enumerate(turns):
+        w_r = [w_r[i] + rate * u[i] for i in range(3)]
+        dw_r = [dw_r[i] + acc * u[i] for i in range(3)]
+        for u_j, rate_j, _ in turns[k + 1 :]:
+            c = _cross(u, u_j)
+            dw_r = [dw_r[i] + (rate * rate_j) * c[i] for i in range(3)]
+    return _RelativeRate(w_r, dw_r)
+
+
+def _with_lever(acc: Vector, w_r: Vector, dw_r: Vector, k_dot: Any, lever: Sequence[Any]) -> Vector:
+    """``acc`` plus the tangential and centripetal accelerations of the ``lever`` arm."""
+    w_s, eps = list(w_r), list(dw_r)
+    if k_dot is not None:
+        w_s[2] = w_s[2] - k_dot
+        eps = [eps[0] - k_dot * w_r[1], eps[1] + k_dot * w_r[0], eps[2]]
+    tangential = _cross(eps, lever)
+    centripetal = _cross(w_s, _cross(w_s, lever))
+    return [acc[i] + tangential[i] + centripetal[i] for i in range(3)]
+
+
 def deck_motion(
     m: Any,
     t: Any,
@@ -264,64 +356,21 @@ def deck_motion(
     constant base rates); ``lever`` is ``None`` when the arm is zero.
     """
     ang = _angles(m, t, p, layout)
-    roll, pitch, yaw = ang["roll"], ang["pitch"], ang["yaw"]
-    e_z: Vector = [0.0, 0.0, 1.0]
-
-    def to_deck(v: Sequence[Any]) -> Vector:
-        w = turn_z(cos_k, -sin_k, v)
-        if yaw is not None:
-            w = turn_z(yaw.cos, -yaw.sin, w)
-        if pitch is not None:
-            w = turn_x(pitch.cos, pitch.sin, w)
-        if roll is not None:
-            w = turn_y(roll.cos, roll.sin, w)
-        return turn_z(cos_k, sin_k, w)
-
+    att = _Attitude(ang["roll"], ang["pitch"], ang["yaw"], sin_k, cos_k)
     # Turn axes in deck components, with their rates and angular accelerations.
-    turns: list[tuple[Vector, Any, Any]] = []
-    up = [0.0, 0.0, 1.0]  # heading axis, carried through the pitch and roll turns
-    if pitch is not None:
-        up = turn_x(pitch.cos, pitch.sin, up)
-    if roll is not None:
-        up = turn_y(roll.cos, roll.sin, up)
-    up = turn_z(cos_k, sin_k, up)
-    heading_rate: Any = 0.0 if k_dot is None else -k_dot
-    heading_acc: Any = 0.0
-    if yaw is not None:
-        heading_rate, heading_acc = heading_rate - yaw.rate, -yaw.acceleration
-    if yaw is not None or k_dot is not None:
-        turns.append((up, heading_rate, heading_acc))
-    if pitch is not None:
-        ex = [1.0, 0.0, 0.0] if roll is None else [roll.cos, 0.0, roll.sin]
-        turns.append((turn_z(cos_k, sin_k, ex), pitch.rate, pitch.acceleration))
-    if roll is not None:
-        turns.append(([sin_k, cos_k, 0.0], roll.rate, roll.acceleration))
-    if k_dot is not None:
-        turns.append((e_z, k_dot, 0.0))
+    axes = _turns(att, k_dot)
+    up = axes.up
+    relative = _relative_rate(axes.turns)
+    w_r, dw_r = relative.w_r, relative.dw_r
 
-    w_r: Vector = [0.0, 0.0, 0.0]
-    dw_r: Vector = [0.0, 0.0, 0.0]
-    for k, (u, rate, acc) in enumerate(turns):
-        w_r = [w_r[i] + rate * u[i] for i in range(3)]
-        dw_r = [dw_r[i] + acc * u[i] for i in range(3)]
-        for u_j, rate_j, _ in turns[k + 1 :]:
-            c = _cross(u, u_j)
-            dw_r = [dw_r[i] + (rate * rate_j) * c[i] for i in range(3)]
-
-    w0 = to_deck(rates)
+    w0 = att.to_deck(rates)
     cross = _cross(w_r, w0)
     dw0 = [dw_r[i] - cross[i] for i in range(3)]
     if rate_derivatives is not None:
-        d = to_deck(rate_derivatives)
+        d = att.to_deck(rate_derivatives)
         dw0 = [dw0[i] + d[i] for i in range(3)]
-    acc = to_deck(acceleration)
+    acc = att.to_deck(acceleration)
     acc = [acc[0] + g * up[0], acc[1] + g * up[1], acc[2] + g * up[2] - g]
     if lever is not None:
-        w_s, eps = list(w_r), list(dw_r)
-        if k_dot is not None:
-            w_s[2] = w_s[2] - k_dot
-            eps = [eps[0] - k_dot * w_r[1], eps[1] + k_dot * w_r[0], eps[2]]
-        tangential = _cross(eps, lever)
-        centripetal = _cross(w_s, _cross(w_s, lever))
-        acc = [acc[i] + tangential[i] + centripetal[i] for i in range(3)]
+        acc = _with_lever(acc, w_r, dw_r, k_dot, lever)
     return [w0[i] + w_r[i] for i in range(3)], dw0, acc

@@ -28,6 +28,7 @@ from gyrocompass.cli._signals import signals_deferred as signals_deferred
 from gyrocompass.cli._signals import signals_interrupt as signals_interrupt
 from gyrocompass.io.errors import ScenarioError
 from gyrocompass.model import InputError, Scenario
+from gyrocompass.model.scenario import MAX_RUN_TIME as MAX_RUN_TIME
 
 if TYPE_CHECKING:
     from gyrocompass.io.units import Kind
@@ -91,8 +92,9 @@ def options_named(keys: Mapping[str, str]) -> Iterator[None]:
         raise
 
 
-#: The default --max-run-time of the commands that estimate their cost first, s.
-MAX_RUN_TIME, MAX_RUN_TIME_TEXT = 86_400.0, "24 h"
+#: The default --max-run-time (MAX_RUN_TIME, s) of the commands that estimate their
+#: cost first, as their help and messages print it.
+MAX_RUN_TIME_TEXT = "24 h"
 
 
 def max_run_time(text: str | None) -> float:

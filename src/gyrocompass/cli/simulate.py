@@ -12,16 +12,15 @@ from typing import Any
 from gyrocompass.cli import _common, _signals
 from gyrocompass.io.export import CSV_ROW_BYTES
 
+# The default limits, checked against the estimate before the run (``--no-limits``
+# lifts them), are those of every run.
+from gyrocompass.model.scenario import MAX_COMPILE, MAX_SAMPLES, SLOW_PER_SECOND
+
 CSV_NAME, SUMMARY_NAME, PLOT_NAME = "trajectory.csv", "summary.json", "trajectory.png"
 OUTPUTS = (CSV_NAME, SUMMARY_NAME, PLOT_NAME)
 _EXIT = {"completed": 0, "failed": 1, "interrupted": 130}
 EXIT_LOST = 1  # an output could not be written
 
-#: Default limits, checked against the estimate before the run (``--no-limits`` lifts them).
-MAX_SAMPLES = 10_000_000
-MAX_COMPILE = 300.0
-#: Wall-clock seconds per simulated second above which a motion is too fast to follow.
-SLOW_PER_SECOND = 1000.0
 #: A run estimated longer than this, s, is announced with its estimate.
 LONG_RUN = 60.0
 #: Samples kept in memory for the plot (every k-th): the CSV gets them all.

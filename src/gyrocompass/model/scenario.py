@@ -11,6 +11,14 @@ from gyrocompass.model.earth import Earth
 from gyrocompass.model.rotor import Gyrocompass
 
 SOLVERS = ("taylor", "dop853", "radau")
+#: What a run may cost by default, checked before any work (``simulate``'s limits and
+#: each sweep point's): output samples, estimated seconds of integration at the
+#: reference speed per step, estimated seconds of compilation; and the estimated seconds
+#: per simulated second above which the motion's rate, not the duration, is at fault.
+MAX_SAMPLES = 10_000_000
+MAX_RUN_TIME = 86_400.0
+MAX_COMPILE = 300.0
+SLOW_PER_SECOND = 1000.0
 MAX_TILT = math.radians(80.0)
 
 

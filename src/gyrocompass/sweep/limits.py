@@ -19,6 +19,10 @@ from dataclasses import dataclass, replace
 
 from gyrocompass.io import ScenarioError
 from gyrocompass.model import InputError, Scenario
+from gyrocompass.model.scenario import MAX_COMPILE as MAX_COMPILE
+from gyrocompass.model.scenario import MAX_RUN_TIME as MAX_RUN_TIME
+from gyrocompass.model.scenario import MAX_SAMPLES as MAX_SAMPLES
+from gyrocompass.model.scenario import SLOW_PER_SECOND
 
 #: Most points of one sweep.
 MAX_POINTS = 10_000_000
@@ -27,13 +31,7 @@ MAX_POINTS = 10_000_000
 MAX_AXIS_VALUES = 1_000_000
 #: Most chunks of one sweep: ``part-000000.parquet`` to ``part-999999.parquet``.
 MAX_CHUNKS = 1_000_000
-#: A point's run: the limits of a single ``gyrocompass simulate`` run by default.
-MAX_SAMPLES = 10_000_000
-MAX_RUN_TIME = 86_400.0
-MAX_COMPILE = 300.0
-# Above this many seconds of estimate per simulated second, the motion's rate is at
-# fault rather than the duration (as ``gyrocompass simulate`` blames it).
-_SLOW_PER_SECOND = 1000.0
+# A point's run: the limits of a single ``gyrocompass simulate`` run by default.
 
 
 @dataclass(frozen=True)
@@ -142,7 +140,7 @@ def check_run(
     seconds = est.reference_seconds - est.compile_seconds
     if not seconds <= limits.max_run_time:
         fast = est.fastest
-        slow_motion = seconds / sim.duration >= _SLOW_PER_SECOND or not math.isfinite(seconds)
+        slow_motion = seconds / sim.duration >= SLOW_PER_SECOND or not math.isfinite(seconds)
         key = fast.key if slow_motion else "simulation.duration"
         raise ScenarioError(
             f"the run is estimated at {est.steps:.3g} integrator steps ({fast.what} at "

@@ -29,6 +29,7 @@ from gyrocompass.sweep import (
     Column,
     Output,
     Selection,
+    Sweep,
     parse_sweep,
     read_sweep,
     sweep,
@@ -310,12 +311,17 @@ def _sleepy(scenario: gyrocompass.Scenario) -> dict[str, float]:
     return {"point": float(scenario.name.rsplit("[", 1)[1].rstrip("]"))}
 
 
+def _sleepy_sweep() -> Sweep:
+    """The 12-point grid, one point a chunk, each point half a second in a worker."""
+    sleepy = Output("sleepy", "test", (Column("point", "", "the point"),), _sleepy)
+    return replace(parse_sweep(GRID), outputs=Selection(((sleepy, ("point",)),)), chunk=1)
+
+
 @pytest.mark.slow  # a scheduler and a worker process start
 def test_a_scheduler_that_dies_is_one_line_without_dask_tracebacks(
     tmp_path: Path, capfd: pytest.CaptureFixture[str]
 ) -> None:
-    sleepy = Output("sleepy", "test", (Column("point", "", "the point"),), _sleepy)
-    spec = replace(parse_sweep(GRID), outputs=Selection(((sleepy, ("point",)),)), chunk=1)
+    spec = _sleepy_sweep()
     out = tmp_path / "out"
     with processes() as started:
         address = start_scheduler(started, tmp_path)
@@ -343,8 +349,7 @@ def test_a_scheduler_that_dies_is_one_line_without_dask_tracebacks(
 def test_a_sweep_whose_every_worker_left_gives_up_after_the_worker_timeout(
     tmp_path: Path, capfd: pytest.CaptureFixture[str]
 ) -> None:
-    sleepy = Output("sleepy", "test", (Column("point", "", "the point"),), _sleepy)
-    spec = replace(parse_sweep(GRID), outputs=Selection(((sleepy, ("point",)),)), chunk=1)
+    spec = _sleepy_sweep()
     out = tmp_path / "out"
     with processes() as started:
         address = start_scheduler(started, tmp_path)

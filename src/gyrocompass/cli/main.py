@@ -94,6 +94,9 @@ COMMANDS: dict[str, dict[str, str]] = {
     "gyrocompass.cli.errors": {
         "errors": "speed error table (exact vs classical) and manoeuvre deflections",
     },
+    "gyrocompass.cli.stream": {
+        "stream": "send the compass's heading as NMEA 0183 (HDT, THS, ROT) as it is simulated",
+    },
 }
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130

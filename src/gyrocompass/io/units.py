@@ -45,6 +45,8 @@ class QuantityKind:
     angular: bool = False  # must carry an angle unit (pint treats radians as dimensionless)
 
 
+#: The kinds of quantity a scenario key or an option holds, by name: what each must
+#: be, its SI unit and an example.
 KINDS: dict[str, QuantityKind] = {
     "angle": QuantityKind("an angle (deg or rad)", "rad", "30 deg", angular=True),
     "angular_rate": QuantityKind(

@@ -80,7 +80,7 @@ class Row:
 
     @property
     def relative_difference(self) -> float | None:
-        """(recomputed − printed)/|printed|, or ``None`` where either is missing."""
+        """``(recomputed − printed) / |printed|``, or ``None`` where either is missing."""
         return _relative(self.recomputed, self.paper)
 
     @property

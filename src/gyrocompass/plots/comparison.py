@@ -92,7 +92,7 @@ def plot_approximations(
 
 
 def plot_drifts(cases: Sequence[DriftCase], path: str | Path, *, title: str = "") -> Path:
-    """|drift| of each case on a logarithmic axis: the measured value with its error bar
+    """The ``|drift|`` of each case on a logarithmic axis: the measured value with its error bar
     and each prediction; hollow markers are negative values."""
     height = 0.6 * len(cases) + 2.2
     fig = Figure(figsize=(10, height))

@@ -48,7 +48,7 @@ class AngleScale:
 
 
 def angle_scale(*arrays: NDArray[np.float64]) -> AngleScale:
-    """The coarsest of deg, arcmin, arcsec in which the largest |angle| is at least 2."""
+    """The coarsest of deg, arcmin, arcsec in which the largest ``|angle|`` is at least 2."""
     values = [np.abs(a[np.isfinite(a)]) for a in arrays if len(a)]
     peak = max((float(v.max()) for v in values if len(v)), default=0.0)
     for unit, per_unit, threshold in _ANGLE_UNITS:

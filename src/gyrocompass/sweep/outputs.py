@@ -80,6 +80,7 @@ class Output:
         raise KeyError(name)
 
 
+#: The registry of outputs a sweep can compute, by name (:func:`register_output` adds one).
 OUTPUTS: dict[str, Output] = {}
 
 

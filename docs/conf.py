@@ -45,11 +45,12 @@ myst_enable_extensions = ["colon_fence", "deflist"]
 napoleon_google_docstring = False
 napoleon_numpy_docstring = True
 napoleon_use_rtype = False
-napoleon_use_ivar = True
+napoleon_use_ivar = False  # Attributes as attribute entries, each its own target
 autodoc_typehints = "signature"
 autodoc_member_order = "bysource"
 autodoc_default_options = {"members": True, "undoc-members": False, "show-inheritance": False}
 python_use_unqualified_type_names = True
+add_module_names = False  # "ModelChoice", under the page of its package
 
 intersphinx_mapping = {
     name: (url, str(HERE / "_intersphinx" / f"{name}.inv"))

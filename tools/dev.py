@@ -4,6 +4,7 @@ Usage::
 
     python3 tools/dev.py run      # set up, then reproduce the paper's example (out/report)
     python3 tools/dev.py test     # set up, then run linters, type checks and the test suite
+    python3 tools/dev.py docs     # set up, then build the documentation site (docs/_build/html)
     python3 tools/dev.py setup    # set up only
 
 Only ``python3`` (3.11 or newer) is needed: the script makes ``.tools/`` (a virtual
@@ -52,8 +53,8 @@ def setup() -> Path:
 
 def main(argv: list[str]) -> None:
     command = argv[0] if argv else "run"
-    if command not in {"run", "test", "setup"}:
-        sys.exit(f"tools/dev.py: unknown command {command!r}; use one of: run, test, setup")
+    if command not in {"run", "test", "docs", "setup"}:
+        sys.exit(f"tools/dev.py: unknown command {command!r}; use one of: run, test, docs, setup")
     uv = setup()
     if command == "run":
         # out/report, not out/paper: `simulate examples/paper.toml` writes into out/paper.
@@ -64,6 +65,23 @@ def main(argv: list[str]) -> None:
         _run(uv, "run", "--frozen", "mypy")
         _run(uv, "run", "--frozen", "lint-imports")
         _run(uv, "run", "--frozen", "pytest", *argv[1:])
+    elif command == "docs":
+        # Warnings are errors; the gallery's scripts run, their figures made afresh.
+        _run(
+            uv,
+            "run",
+            "--frozen",
+            "sphinx-build",
+            "-b",
+            "html",
+            "-W",
+            "--keep-going",
+            "-q",
+            "docs",
+            "docs/_build/html",
+            *argv[1:],
+        )
+        print(f"the site is in {ROOT / 'docs' / '_build' / 'html' / 'index.html'}")
 
 
 if __name__ == "__main__":

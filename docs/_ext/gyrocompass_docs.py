@@ -59,11 +59,20 @@ def _defining_module(package: ModuleType, name: str, obj: Any) -> str:
     if lazy is not None and lazy != package.__name__:
         return _defining_module(importlib.import_module(lazy), name, obj)
     holders = [
-        m
+        m.__name__
         for m_name, m in list(sys.modules.items())
         if m_name.startswith("gyrocompass") and vars(m).get(name) is obj
     ]
-    return max((m.__name__ for m in holders), key=len, default=package.__name__)
+    assigned = re.compile(rf"^{re.escape(name)}\s*[:=]", re.M)  # where it is bound, not imported
+    defining = [h for h in holders if assigned.search(_source(h))]
+    return min(defining or holders or [package.__name__], key=len)
+
+
+def _source(module: str) -> str:
+    try:
+        return inspect.getsource(sys.modules[module])
+    except (OSError, TypeError):
+        return ""
 
 
 class PublicObject:
@@ -91,6 +100,18 @@ class PublicObject:
         return {"autoclass": "class", "autoexception": "exc", "autofunction": "func"}.get(
             self.directive, "data"
         )
+
+
+def _skip_data_member(
+    app: Sphinx, what: str, name: str, obj: Any, skip: bool, options: Any
+) -> bool | None:
+    """A class's data (a dataclass's fields, a class constant) is documented by its
+    docstring's Attributes section, once; autodoc adds its methods and properties."""
+    if what == "class" and not (
+        inspect.isroutine(obj) or isinstance(obj, property | type) or inspect.isdatadescriptor(obj)
+    ):
+        return True
+    return None
 
 
 def _is_described(obj: Any) -> bool:
@@ -135,7 +156,9 @@ class ApiPackage(SphinxDirective):
         if not hasattr(importlib.import_module(package), "__all__"):
             lines = [f".. automodule:: {package}", "   :no-members:", ""]
             for name in _submodules(package):
-                lines += [f".. automodule:: {name}", "   :members:", ""]
+                # Each module's own definitions: a name it re-exports is documented once,
+                # where it is defined.
+                lines += [f".. automodule:: {name}", "   :members:", "   :ignore-module-all:", ""]
             return self.parse_text_to_nodes("\n".join(lines))
         objects = _objects()
         owned = [o for o in objects.values() if o.owner == package]
@@ -252,4 +275,5 @@ def setup(app: Sphinx) -> dict[str, Any]:
     app.add_directive("cli-help", CliHelp)
     app.connect("autodoc-process-docstring", _process_docstring)
     app.connect("missing-reference", _resolve_alias)
+    app.connect("autodoc-skip-member", _skip_data_member)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -57,9 +57,10 @@ def claims_markdown(claims: Sequence[Claim]) -> str:
 
 
 def markdown_evidence(evidence: Sequence[Evidence]) -> str:
-    head = "| evidence | approximate | exact | unit |\n|---|---|---|---|\n"
+    head = "| evidence | approximate | exact | unit | conditions |\n|---|---|---|---|---|\n"
     return head + "".join(
-        f"| {e.quantity} | {format_value(e.approximate)} | {format_value(e.exact)} | {e.unit} |\n"
+        f"| {e.quantity} | {format_value(e.approximate)} | {format_value(e.exact)} | {e.unit} | "
+        f"{e.conditions or '—'} |\n"
         for e in evidence
     )
 

@@ -47,7 +47,7 @@ def test_every_claim_has_evidence_and_a_verdict(claims: dict[str, Claim]) -> Non
     section = text.split("## What the paper's claims turn out to be")[1]
     rows = [line.split("|") for line in section.splitlines() if line.startswith("| ")][1:]
     assert [c.place for c in claims.values()] == [cells[1].strip() for cells in rows]
-    assert len(claims) == len(rows) == 11
+    assert len(claims) == len(rows) == 13
     for c in claims.values():
         assert c.verdict in {"holds", "holds in part", "does not hold"}
         # Every number behind a verdict is a finite number.

@@ -14,9 +14,9 @@ from scipy.optimize import root
 
 from gyrocompass.analysis.approximation.drift import exact_drift
 from gyrocompass.analysis.steady.equilibrium import equilibrium
-from gyrocompass.model import InitialState, Scenario
+from gyrocompass.model import Damping, InitialState, Scenario
 from gyrocompass.paper import conclusions, reproduce_paper
-from gyrocompass.paper.claims import NOTICEABLE, SPINS, TILT, Claim, fixed
+from gyrocompass.paper.claims import AZIMUTH_DAMPING, NOTICEABLE, SPINS, TILT, Claim, fixed
 from gyrocompass.paper.example import paper_scenario
 from gyrocompass.solvers import simulate
 
@@ -137,7 +137,7 @@ def test_fixed_base_swings_about_north_and_settles_only_with_damping(
     # The slow frequency to leading order in J_e ω/H (docs of modes):
     # ω_s² = (ω_h/H)(m l g + H ω_h + H ω_0z tan β*); J_e's terms are ~1e-7 of it.
     w_s = math.sqrt(w_h / h * (mlg + h * w_h + h * w_z * math.tan(tilt)))
-    period = evidence(c, "period of the slow mode")
+    period = evidence(c, "period of the slow mode, small swings")
     assert period == pytest.approx(2.0 * math.pi / w_s, rel=1e-5)
     assert period / 3600.0 == pytest.approx(8.786, abs=1e-3)  # not 9.37 h: the moving base's
     swing = evidence(c, "swing of α about north (half the range)")
@@ -167,6 +167,27 @@ def test_averaged_swing_does_not_decay() -> None:
     half = len(run.t) // 2
     first, second = np.ptp(run.alpha[:half]), np.ptp(run.alpha[half:])
     assert second == pytest.approx(first, rel=1e-4)
+
+
+def test_damped_swing_decays_as_the_slow_mode_says(claims: dict[str, Claim]) -> None:
+    # The nutation-averaged model with the claim's damping in azimuth, run over three
+    # periods from α0 = β0 = 0: the swing shrinks by exp(-σ 2T) from the first period to
+    # the third, σ the exact linearisation's decay rate (measured: 0.2616 against 0.2615).
+    c = claim(claims, "on a base fixed to the Earth")
+    sc = fixed(paper_scenario())
+    damped = replace(
+        sc, instrument=replace(sc.instrument, damping=Damping(azimuth=AZIMUTH_DAMPING))
+    )
+    sigma = evidence(c, "decay rate of the slow mode, damped")
+    period = 31810.0  # the damped slow period, s (settle_point: 31810.03)
+    run = simulate(damped, duration=3.0 * period, output_step=60.0, model="averaged")
+    first, third = np.ptp(run.alpha[run.t < period]), np.ptp(run.alpha[run.t >= 2 * period])
+    # 1e-2: the sampling (60 s) and the wide swing's nonlinearity; measured 4e-4.
+    assert third / first == pytest.approx(math.exp(-2.0 * sigma * period), rel=1e-2)
+    # From the undamped swing to within 0.35 deg: ln(A/b)/σ.
+    swing = evidence(c, "swing of α about north (half the range)")
+    settle = evidence(c, "time to settle from the swing to within 0.35°")
+    assert settle == pytest.approx(math.log(swing / math.radians(0.35)) / sigma, rel=1e-9)
 
 
 def dop853_drift(sc: Scenario, beta0: float) -> float:

@@ -30,7 +30,7 @@ TILT = 0.3
 SPINS = (0.25, 0.5, 1.0, 2.0)
 
 #: Damping in azimuth of the damped instrument of the settling claim, N·m·s/rad: with
-#: the paper's rotor and pendulum, a damping ratio of the north-seeking mode of 0.1.
+#: the paper's rotor and pendulum, a damping ratio of the north-seeking mode of 0.11.
 AZIMUTH_DAMPING = 0.5
 
 #: Length of the run that shows the undamped swing, in slow (north-seeking) periods.

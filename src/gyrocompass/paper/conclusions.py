@@ -104,7 +104,8 @@ def _north(sc: Scenario) -> Claim:
         (
             Evidence("steady azimuth α*", None, undamped.alpha, "rad", where),
             Evidence("decay rate of the slow mode", None, decay, "1/s", where),
-            Evidence("period of the slow mode", run_period, period, "s", where),
+            Evidence("period of the slow mode, small swings", None, period, "s", where),
+            Evidence("period of the swing", run_period, None, "s", start),
             Evidence(
                 "swing of α about north (half the range)",
                 0.5 * (high - low),

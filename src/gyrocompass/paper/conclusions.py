@@ -127,14 +127,17 @@ def _north(sc: Scenario) -> Claim:
             ),
         ),
         verdict,
-        f"the paper's instrument is undamped: started at α0 = β0 = 0 on a base at rest it "
-        f"does not settle but swings ±{deg(swing)} about north (mean "
-        f"{deg(0.5 * (high + low))}) with the slow period {period / 3600:.3g} h for ever "
+        f"{'the instrument is undamped' if decay == 0.0 else 'the instrument'}: started at "
+        f"α0 = {deg(at_rest.initial.alpha)}, β0 = {deg(at_rest.initial.beta)} on a base at "
+        f"rest it {'does not settle but ' if decay == 0.0 else ''}swings ±{deg(swing)} about "
+        f"north (mean {deg(0.5 * (high + low))}) with the slow period {period / 3600:.3g} h"
+        f"{' for ever' if decay == 0.0 else ''} "
         f"(exact linearisation: decay rate {decay:.2g} 1/s; the nutation-averaged model "
         f"over two periods gives the swing ±{deg(0.5 * (high - low))} and, the swing "
         f"being wide, a period {run_period / period - 1.0:.1%} longer); it points north on "
-        "average, and settles there only "
-        f"with damping: with damping in azimuth of {AZIMUTH_DAMPING:g} N·m·s/rad (damping "
+        "average"
+        + (", and settles there only with damping" if decay == 0.0 else "")
+        + f": with damping in azimuth of {AZIMUTH_DAMPING:g} N·m·s/rad (damping "
         f"ratio {settled.damping_ratio:.2g}) it settles at {deg(settled.alpha)} within "
         f"{deg(SETTLE_BAND / 2)} in {settle_time / 3600:.3g} h",
     )
@@ -292,6 +295,7 @@ def _fast_spin(sc: Scenario) -> Claim:
         else "does not hold"
     )
     spins = ", ".join(f"{r:.5g}" for r in rpms)
+    constancy = nutation[0] * rpms[0] / (nutation[-1] * rpms[-1])
     return Claim(
         "after (21)",
         "to reduce the deviation, spin the rotor as fast as possible",
@@ -299,8 +303,7 @@ def _fast_spin(sc: Scenario) -> Claim:
         verdict,
         f"at {spins} rpm the exact nutation amplitude per unit initial rate is "
         + ", ".join(f"{x:.4g}" for x in nutation)
-        + f" s ({nutation[0] * rpms[0] / (nutation[-1] * rpms[-1]):.4f} × 1/spin): the "
-        "nutation falls as the spin rises; the steady azimuth does not: with the example's "
+        + f" s (amplitude × spin the same to {constancy:.4f}): the nutation falls as the spin rises; the steady azimuth does not: with the example's "
         "constant acceleration it is "
         + ", ".join(deg(x) for x in steady)
         + ", and on a steady voyage the speed error, "

@@ -303,8 +303,9 @@ def _fast_spin(sc: Scenario) -> Claim:
         verdict,
         f"at {spins} rpm the exact nutation amplitude per unit initial rate is "
         + ", ".join(f"{x:.4g}" for x in nutation)
-        + f" s (amplitude × spin the same to {constancy:.4f}): the nutation falls as the spin rises; the steady azimuth does not: with the example's "
-        "constant acceleration it is "
+        + f" s (amplitude × spin the same to {constancy:.4f}): the nutation falls as the "
+        "spin rises; the steady azimuth does not: with the example's constant acceleration "
+        "it is "
         + ", ".join(deg(x) for x in steady)
         + ", and on a steady voyage the speed error, "
         + ", ".join(deg(x) for x in speed)

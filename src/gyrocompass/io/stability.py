@@ -34,10 +34,13 @@ def write_chart_csv(chart: StabilityChart, path: str | Path) -> Path:
             lines = []
             for j, nu in enumerate(chart.frequencies):
                 region = int(chart.regions[i, j])
+                # repr of a Python float: the shortest text that reads back to the same
+                # number (a NumPy scalar's repr is "np.float64(...)").
                 lines.append(
-                    f"{nu!r},{amp!r},{VERDICTS[int(chart.verdicts[i, j])]},"
-                    f"{chart.spectral_radius[i, j]!r},{chart.largest_exponent[i, j]!r},"
-                    f"{chart.margin[i, j]!r},{region},{names.get(region, '')}\n"
+                    f"{float(nu)!r},{float(amp)!r},{VERDICTS[int(chart.verdicts[i, j])]},"
+                    f"{float(chart.spectral_radius[i, j])!r},"
+                    f"{float(chart.largest_exponent[i, j])!r},"
+                    f"{float(chart.margin[i, j])!r},{region},{names.get(region, '')}\n"
                 )
             out.file.write("".join(lines))
     return Path(path)

@@ -24,8 +24,8 @@ def test_chart_figure_with_predicted_boundaries(tmp_path: Path) -> None:
     predicted = [BoundaryCurve("predicted edge", nu - 5.3e-5 * amps, amps)]
     fig = stability_figure(chart, predicted)
     labels = [t.get_text() for t in fig.axes[0].texts]
-    assert "2ωn/1" in labels
-    legend = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert "2ωn" in labels
+    legend = [t.get_text() for t in fig.legends[0].get_texts()]
     assert "predicted edge" in legend and "Floquet boundary (bisection)" in legend
     path = plot_stability_chart(chart, tmp_path / "chart.png", predicted)
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

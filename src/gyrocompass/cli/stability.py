@@ -70,6 +70,13 @@ def register(subparsers: Any) -> None:
     parser.add_argument("--out", metavar="DIR", help="output directory (default: out/<name>)")
     parser.add_argument("--json", action="store_true", help="print the JSON summary (only it)")
     parser.add_argument("--no-plots", action="store_true", help="do not draw stability.png")
+    parser.add_argument(
+        "--colour",
+        choices=("exponent", "e-folding"),
+        default="exponent",
+        help="colour the unstable cells of stability.png by the largest exponent (1/s) or "
+        "by the e-folding time of the growth (s)",
+    )
     parser.set_defaults(handler=run)
 
 
@@ -224,10 +231,22 @@ def _point(scenario: Any, args: argparse.Namespace, nu: float, amp: float) -> in
     return 0
 
 
-def _predicted(scenario: Any, axis: str, freqs: Any, amps: Any) -> list[Any]:
-    """The first-order averaging boundaries (Krylov-Bogolyubov) inside the chart, to draw
-    over it; none, with a note, where the averaging is undefined (a damped instrument,
-    a base without a steady position)."""
+@dataclass(frozen=True)
+class _Prediction:
+    """The averaging's boundaries to draw over a chart, and what the figure says about
+    those it lacks."""
+
+    bounds: list[Any]
+    curves: list[Any]
+    notes: list[str]
+
+
+def _predicted(scenario: Any, axis: str, freqs: Any, amps: Any) -> _Prediction:
+    """The averaging boundaries (Krylov-Bogolyubov, first and second order) inside the
+    chart, to draw over it; none, with a note on the figure and on stderr, where the
+    averaging is undefined (a damped instrument) or predicts no tongue here."""
+    import numpy as np
+
     from gyrocompass import ComputationError, InputError
     from gyrocompass.analysis.stability.vibration import predicted_boundaries, vibration_analysis
     from gyrocompass.plots import BoundaryCurve
@@ -236,10 +255,40 @@ def _predicted(scenario: Any, axis: str, freqs: Any, amps: Any) -> list[Any]:
         analysis = vibration_analysis(scenario, axis)
     except (InputError, ComputationError) as exc:
         _common.note(f"gyrocompass stability: no averaging boundaries drawn: {exc}")
-        return []
-    positive = [a for a in amps if a > 0.0]
-    bounds = predicted_boundaries(analysis, positive, frequency_range=(freqs[0], freqs[-1]))
-    return [BoundaryCurve(b.label, *b.outline()) for b in bounds]
+        return _Prediction([], [], [f"no averaging prediction: {exc}"])
+    window = (freqs[0], freqs[-1])
+    bounds = list(predicted_boundaries(analysis, amps, frequency_range=window))
+    notes = []
+    if not bounds:
+        notes.append(
+            "no averaging prediction: no tongue of the first harmonic opens between "
+            f"{freqs[0]:.10g} and {freqs[-1]:.10g} rad/s"
+        )
+    else:
+        try:
+            second = predicted_boundaries(analysis, amps, frequency_range=window, order=2)
+        except ComputationError as exc:
+            second = ()
+            notes.append(f"no second-order prediction: {exc}")
+        if not second and not notes:
+            notes.append(
+                "no second-order prediction: its coefficients are derived for an "
+                "acceleration of the base (surge, sway, heave), not for a deck oscillation"
+            )
+        moved = [
+            max(abs(np.subtract(b.lower, a.lower)).max(), abs(np.subtract(b.upper, a.upper)).max())
+            for a, b in zip(bounds, second, strict=False)
+            if a.label == b.label
+        ]
+        if moved:
+            notes.append(
+                f"the second order moves the first order's edges by at most {max(moved):.2g} "
+                "rad/s on this chart"
+            )
+        bounds += second
+    styles = {1: "-", 2: "--"}
+    curves = [BoundaryCurve(b.legend, *b.outline(), styles[b.order]) for b in bounds]
+    return _Prediction(bounds, curves, notes)
 
 
 #: The model's keys that --frequency and --amplitude set: their errors name the option.
@@ -340,8 +389,11 @@ def _chart(
     if removed and chart.complete:  # else said in the one line of the interruption
         _common.note(f"gyrocompass stability: {earlier}")
     summary = chart.summary()
-    if "plot" in files:
-        summary["predicted_boundaries"] = [c.label for c in result.curves]
+    if "plot" in files and result.prediction is not None:
+        drawn = result.prediction.bounds
+        summary["predicted_boundaries"] = [b.label for b in drawn if b.order == 1]
+        summary["predicted_boundaries_second_order"] = [b.label for b in drawn if b.order == 2]
+        summary["prediction_notes"] = result.prediction.notes
     summary["files"] = {k: str(v) for k, v in files.items()}
     if args.json:
         _common.print_json(summary)
@@ -360,10 +412,10 @@ def _chart(
 
 @dataclass(frozen=True)
 class _Written:
-    """The files a chart was written to (by kind), and the predicted boundaries drawn."""
+    """The files a chart was written to (by kind), and the predictions drawn."""
 
     files: dict[str, Any]
-    curves: list[Any]
+    prediction: _Prediction | None
 
 
 def _write_chart(
@@ -375,7 +427,7 @@ def _write_chart(
 
     checkpoint = out / CHECKPOINT_NAME
     files = {"csv": out / CSV_NAME, "npz": out / NPZ_NAME, "json": out / JSON_NAME}
-    curves: list[Any] = []
+    prediction = None
     # An interrupted chart is not drawn: the figure takes seconds, and the rerun that
     # completes it draws it.
     try:
@@ -384,10 +436,17 @@ def _write_chart(
         write_chart_json(chart, files["json"])
         if not args.no_plots and chart.complete:
             from gyrocompass import plots
+            from gyrocompass.analysis.stability.regions import chart_resonance
 
-            curves = _predicted(scenario, args.axis, freqs, amps)
+            prediction = _predicted(scenario, args.axis, freqs, amps)
             files["plot"] = plots.plot_stability_chart(
-                chart, out / PLOT_NAME, title=scenario.name, predicted=curves
+                chart,
+                out / PLOT_NAME,
+                title=scenario.name,
+                predicted=prediction.curves,
+                reference=chart_resonance(freqs, chart.resonances),
+                notes=prediction.notes,
+                colour=args.colour,
             )
     except OSError as exc:  # the checkpoint, written last by the chart, keeps the points
         kept = (
@@ -401,7 +460,7 @@ def _write_chart(
             f"({exc.strerror}); {kept}"
         )
         return None
-    return _Written(files, curves)
+    return _Written(files, prediction)
 
 
 def _print_chart(name: str, axis: str, chart: Any, summary: dict[str, Any], n: int, m: int) -> None:

@@ -223,9 +223,15 @@ def test_predicted_boundaries_for_a_chart(heave) -> None:  # type: ignore[no-unt
     curves = predicted_boundaries(heave, [0.5, 1.0, 2.0], frequency_range=(7000.0, 8000.0))
     assert [c.label for c in curves] == [PRINCIPAL]
     (c,) = curves
-    widths = np.array(c.upper) - np.array(c.lower)
+    # The curve starts at the tongue's tip: zero width at zero amplitude, at the
+    # resonance frequency (the chart drew it from its first non-zero amplitude).
+    assert (
+        c.amplitudes[0] == 0.0 and c.lower[0] == c.upper[0] == heave.resonance(PRINCIPAL).frequency
+    )
+    assert c.legend == "averaging, first order: 2ωn"
+    widths = np.array(c.upper[1:]) - np.array(c.lower[1:])
     # First order: the width is proportional to the amplitude.
-    assert widths / np.array(c.amplitudes) == pytest.approx(widths[0] / 0.5, rel=1e-6)
+    assert widths / np.array(c.amplitudes[1:]) == pytest.approx(widths[0] / 0.5, rel=1e-6)
 
 
 def test_bad_inputs(heave) -> None:  # type: ignore[no-untyped-def]
@@ -239,9 +245,14 @@ def test_bad_inputs(heave) -> None:  # type: ignore[no-untyped-def]
         )
 
 
-def test_the_second_approximation_is_refused_where_incomplete(heave) -> None:  # type: ignore[no-untyped-def]
+def test_the_second_approximation_is_refused_where_incomplete() -> None:
+    # A deck's attitude enters the base quantities nonlinearly: their second-order part
+    # is not derived, so the second approximation is refused for roll, pitch and yaw
+    # (and left out of the chart's curves).
+    roll = vibration_analysis(paper_scenario(), "roll")
     with pytest.raises(InputError, match="order 2 needs the coefficients to order ε"):
-        heave.resonance(PRINCIPAL).tongue(1.0, order=2)
+        roll.resonance(PRINCIPAL).tongue(1e-3, order=2)
+    assert predicted_boundaries(roll, [1e-3], frequency_range=(7000.0, 8000.0), order=2) == ()
 
 
 @pytest.mark.parametrize("axis", ["roll", "pitch"])
@@ -304,7 +315,8 @@ def test_predicted_curves_on_the_chart(heave, tmp_path) -> None:  # type: ignore
 
     (c,) = predicted_boundaries(heave, [5.0, 10.0], frequency_range=(7000.0, 8000.0))
     freq, amp = c.outline()
-    assert list(amp) == [5.0, 10.0, 10.0, 5.0]
+    assert list(amp) == [0.0, 5.0, 10.0, 10.0, 5.0, 0.0]
+    freq = freq[1:-1]  # the tip at zero amplitude
     assert freq[1] < freq[0] < freq[3] < freq[2]  # the tongue widens with the amplitude
     # A 7 x 2 chart across the predicted tongue at 10 m/s²: the cells inside the
     # predicted edges are unstable, those outside stable, and the curve is drawn.

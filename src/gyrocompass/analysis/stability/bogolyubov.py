@@ -55,6 +55,18 @@ centre.  Where :math:`P_{jl}P_{lj} < 0` (a difference resonance of modes of the 
 sign of energy) there is no tongue.  The product is independent of how the
 eigenvectors are scaled.
 
+The coefficients may carry a part of order :math:`\\varepsilon^2` too,
+:math:`\\dot x = (A_0 + \\varepsilon A_1(t) + \\varepsilon^2 A_2(t))x` (the variational
+equations about a forced periodic motion, whose second-order response modulates them):
+its resonant Fourier components add :math:`\\varepsilon^2 B_2^{(0)}` to :math:`D` and
+:math:`\\varepsilon^2 B_2^{(\\pm m)}` to :math:`P` in the second approximation.
+
+:math:`A_0` may also have a block of modes that take no part in the resonances, e.g. the
+double zero eigenvalue of the neutral azimuth on a laboratory base (a Jordan block, which
+has no eigenvector basis).  Only the resonant modes are then diagonalised; the others
+keep their block :math:`A_C` in a basis of their invariant subspace, and their terms of
+the second approximation are :math:`B_{aC}(im_2\\nu + \\lambda_b - A_C)^{-1}B_{Cb}`.
+
 When the periodic part depends on the frequency (a base vibration whose forced response
 enters the coefficients), :math:`A_1^{(m)}` is a function of :math:`\\nu` and the
 boundaries are the roots of :math:`4P_{jl}P_{lj} - (\\sigma + \\delta)^2` in
@@ -86,33 +98,46 @@ _IMAGINARY_AXIS = 1e-7
 
 @dataclass(frozen=True, eq=False)
 class ModalBasis:
-    """Eigen-decomposition :math:`A_0 = V\\Lambda V^{-1}`.
+    """Eigen-decomposition :math:`A_0 = V\\operatorname{diag}(\\Lambda, A_C)V^{-1}`.
 
     Attributes
     ----------
     eigenvalues
-        :math:`\\lambda_j = i\\Omega_j`, 1/s.
+        :math:`\\lambda_j = i\\Omega_j` of the modes, 1/s.
     vectors, inverse
-        :math:`V` (eigenvectors as columns) and :math:`V^{-1}`.
+        :math:`V` (the modes' eigenvectors as its first columns, then a basis of the
+        neutral block's invariant subspace) and :math:`V^{-1}`.
     labels
         A name for each eigenvalue (``"nutation+"``, ``"slow-"``, …).
+    block
+        :math:`A_C`, the neutral block in that basis (empty without one).
     """
 
     eigenvalues: NDArray[np.complex128]
     vectors: NDArray[np.complex128]
     inverse: NDArray[np.complex128]
     labels: tuple[str, ...]
+    block: NDArray[np.complex128]
 
     @classmethod
-    def of(cls, a0: ArrayLike, mode_names: Sequence[str] | None = None) -> ModalBasis:
+    def of(
+        cls, a0: ArrayLike, mode_names: Sequence[str] | None = None, *, neutral: int = 0
+    ) -> ModalBasis:
         """Diagonalise ``a0``; modes (conjugate pairs) are named by ``mode_names`` in
-        decreasing order of frequency (default ``mode0``, ``mode1``, …)."""
+        decreasing order of frequency (default ``mode0``, ``mode1``, …).  The ``neutral``
+        eigenvalues smallest in size (an even number) are kept as a block, not
+        diagonalised."""
         a = np.asarray(a0, dtype=float)
         if a.ndim != 2 or a.shape[0] != a.shape[1] or a.shape[0] % 2:
             raise InputError(f"a0 must be a square matrix of even size; got shape {a.shape}")
+        if not (isinstance(neutral, int) and 0 <= neutral < len(a) and neutral % 2 == 0):
+            raise InputError(
+                f"neutral must be an even number of eigenvalues below {len(a)}; got {neutral!r}"
+            )
         lam, vec = np.linalg.eig(a)
-        order = np.lexsort((-lam.imag, -np.abs(lam.imag)))
-        lam, vec = lam[order], vec[:, order]
+        order = np.lexsort((-lam.imag, -np.abs(lam)))
+        kept = len(a) - neutral
+        lam, vec = lam[order][:kept], vec[:, order][:, :kept]
         scale = float(np.max(np.abs(lam)))
         if np.any(np.abs(lam.real) > _IMAGINARY_AXIS * max(scale, 1e-300)) or np.any(
             np.abs(lam.imag) <= 0.0
@@ -126,7 +151,17 @@ class ModalBasis:
         if len(names) != n_modes:
             raise InputError(f"mode_names must name {n_modes} modes; got {len(names)}")
         labels = tuple(f"{names[i // 2]}{'+' if i % 2 == 0 else '-'}" for i in range(len(lam)))
-        return cls(lam.astype(complex), vec.astype(complex), np.linalg.inv(vec), labels)
+        if neutral:
+            # The other eigenvalues' invariant subspace is the range of the product of
+            # (A0 - lambda I) over the modes' eigenvalues, which annihilates the modes.
+            prod = np.eye(len(a), dtype=complex)
+            for z in lam:
+                prod = prod @ (a - z * np.eye(len(a))) / scale
+            u = np.linalg.svd(prod.real)[0][:, :neutral]
+            vec = np.hstack([vec, u])
+        inverse = np.linalg.inv(vec)
+        block = (inverse @ a @ vec)[kept:, kept:]
+        return cls(lam.astype(complex), vec.astype(complex), inverse, labels, block.astype(complex))
 
     def frequency(self, index: int) -> float:
         """:math:`\\Omega_j = \\operatorname{Im}\\lambda_j`."""
@@ -243,9 +278,12 @@ class Resonance:
     harmonics
         :math:`A_1^{(m)}(\\nu)` per unit :math:`\\varepsilon`.
     max_order
-        The highest order of averaging the harmonics support: 2 when :math:`A_1` is the
-        whole periodic part, 1 when terms of order :math:`\\varepsilon^2` in the
-        coefficients are not included in it.
+        The highest order of averaging the harmonics support: 2 when :math:`A_1` (with
+        ``second``) is the whole periodic part to order :math:`\\varepsilon^2`, 1 when
+        terms of order :math:`\\varepsilon^2` in the coefficients are missing.
+    second
+        :math:`A_2^{(m)}(\\nu)` per unit :math:`\\varepsilon^2` (``m >= 0``), the
+        coefficients' part of second order; ``None`` where there is none.
     """
 
     kind: ResonanceKind
@@ -257,6 +295,7 @@ class Resonance:
     basis: ModalBasis
     harmonics: Harmonics
     max_order: int = 2
+    second: Harmonics | None = None
 
     @property
     def label(self) -> str:
@@ -281,12 +320,17 @@ class Resonance:
         b = _modal_harmonics(self.basis, self.harmonics(nu))
         j, l, m = self.j, self.l, self.harmonic
         eps = amplitude
-        zero = np.zeros((len(lam), len(lam)), dtype=complex)
+        n = len(self.basis.vectors)
+        zero = np.zeros((n, n), dtype=complex)
         d = {a: eps * b.get(0, zero)[a, a] for a in (j, l)}
         p_jl = eps * b.get(m, zero)[j, l]
         p_lj = eps * b.get(-m, zero)[l, j]
         if order == 2:
-            s = _second_order(lam, b, nu, j, l, m)
+            s = _second_order(self.basis, b, nu, j, l, m)
+            if self.second is not None:
+                b2 = _modal_harmonics(self.basis, self.second(nu))
+                for a, c, mm in ((j, j, 0), (l, l, 0), (j, l, m), (l, j, -m)):
+                    s[(a, c)] += b2.get(mm, zero)[a, c]
             d = {a: d[a] + eps**2 * s[(a, a)] for a in (j, l)}
             p_jl += eps**2 * s[(j, l)]
             p_lj += eps**2 * s[(l, j)]
@@ -344,7 +388,7 @@ class Resonance:
 
 
 def _second_order(
-    lam: NDArray[np.complex128],
+    basis: ModalBasis,
     b: Mapping[int, NDArray[np.complex128]],
     nu: float,
     j: int,
@@ -352,18 +396,25 @@ def _second_order(
     m: int,
 ) -> dict[tuple[int, int], complex]:
     """:math:`S_{ab}` for :math:`a, b \\in \\{j, l\\}` (see the module notes)."""
+    lam = basis.eigenvalues
     resonant = {(j, j, 0), (l, l, 0), (j, l, m), (l, j, -m)}
     target = {(j, j): 0, (l, l): 0, (j, l): m, (l, j): -m}
     n = len(lam)
+    eye = np.eye(len(basis.block))
     out: dict[tuple[int, int], complex] = {}
     for (a, c), m_ab in target.items():
         total = 0j
-        for r in range(n):
-            for m2, b2 in b.items():
-                if (r, c, m2) in resonant or (m_ab - m2) not in b:
+        for m2, b2 in b.items():
+            if (m_ab - m2) not in b:
+                continue
+            for r in range(n):
+                if (r, c, m2) in resonant:
                     continue
                 den = 1j * m2 * nu + lam[c] - lam[r]
                 total += b[m_ab - m2][a, r] * b2[r, c] / den
+            if len(eye):
+                w = np.linalg.solve((1j * m2 * nu + lam[c]) * eye - basis.block, b2[n:, c])
+                total += b[m_ab - m2][a, n:] @ w
         out[(a, c)] = complex(total)
     return out
 
@@ -375,6 +426,8 @@ def resonances(
     mode_names: Sequence[str] | None = None,
     max_harmonic: int = 2,
     max_order: int = 2,
+    second: Harmonics | None = None,
+    neutral: int = 0,
 ) -> tuple[Resonance, ...]:
     """Every resonance of :math:`\\dot x = (A_0 + \\varepsilon A_1(t))x` up to the
     harmonic ``max_harmonic``, one per pair of modal coordinates up to complex
@@ -390,8 +443,11 @@ def resonances(
         Names of the modes, highest frequency first.
     max_harmonic
         Largest :math:`m` (the paper's :math:`n`) listed.
-    max_order
-        See :attr:`Resonance.max_order`.
+    max_order, second
+        See :class:`Resonance`.
+    neutral
+        How many eigenvalues of :math:`A_0`, the smallest, form a block that takes no
+        part in the resonances (see :meth:`ModalBasis.of`).
 
     Returns
     -------
@@ -399,7 +455,7 @@ def resonances(
     """
     if not (isinstance(max_harmonic, int) and max_harmonic >= 1):
         raise InputError(f"max_harmonic must be an integer >= 1; got {max_harmonic!r}")
-    basis = ModalBasis.of(a0, mode_names)
+    basis = ModalBasis.of(a0, mode_names, neutral=neutral)
     lam = basis.eigenvalues
     # Conjugation maps the pair (j, l) to (conj l, conj j): index k and k^1 are a pair.
     seen: set[tuple[int, int]] = set()
@@ -420,7 +476,7 @@ def resonances(
                 out.append(
                     Resonance(
                         kind, (basis.labels[j], basis.labels[l]), j, l, mh,
-                        float(split / mh), basis, harmonics, max_order,
+                        float(split / mh), basis, harmonics, max_order, second,
                     )
                 )  # fmt: skip
     out.sort(key=lambda r: -r.frequency)

@@ -38,6 +38,17 @@ class Resonance:
     angular_frequency: float
     order: int
 
+    @property
+    def symbol(self) -> str:
+        """The label in the chart's notation: ``"2ωn"``, ``"(ωn+ωs)/2"``, ``"ωs/3"`` (the
+        averaging's predictions use the same,
+        :func:`gyrocompass.analysis.stability.vibration.resonance_symbol`)."""
+        core, n = self.label.rsplit("/", 1)
+        core = core.replace("wn", "ωn").replace("ws", "ωs").replace("-", "−")
+        if n == "1":
+            return core.strip("()")
+        return f"{core}/{n}"
+
 
 def resonances(nutation: float, slow: float, max_order: int = MAX_ORDER) -> tuple[Resonance, ...]:
     """The candidate resonances of modes at ``nutation`` and ``slow`` (rad/s)."""
@@ -51,6 +62,15 @@ def resonances(nutation: float, slow: float, max_order: int = MAX_ORDER) -> tupl
             out.append(Resonance("combination", f"(wn+ws)/{n}", (nutation + slow) / n, n))
             out.append(Resonance("combination", f"(wn-ws)/{n}", (nutation - slow) / n, n))
     return tuple(out)
+
+
+def chart_resonance(
+    frequencies: Sequence[float], candidates: Sequence[Resonance]
+) -> Resonance | None:
+    """The resonance a chart over ``frequencies`` is centred on: the candidate nearest to
+    its middle frequency, from which its detuning is measured (None without one)."""
+    mid = 0.5 * (float(frequencies[0]) + float(frequencies[-1]))
+    return nearest_resonance(mid, candidates)
 
 
 def nearest_resonance(nu: float, candidates: Sequence[Resonance]) -> Resonance | None:

@@ -65,13 +65,15 @@ from gyrocompass.analysis.stability.vibration_linearisation import (
     oscillation_excitation,
 )
 from gyrocompass.equations import system
-from gyrocompass.model import InputError, Scenario
+from gyrocompass.model import ComputationError, InputError, Scenario
 
 __all__ = [
     "BASE_QUANTITIES",
     "MODE_NAMES",
     "BoundaryComparison",
     "DirectResonance",
+    "EdgeErrors",
+    "ExactEdges",
     "ExactExponent",
     "Excitation",
     "Linearisation",
@@ -79,11 +81,14 @@ __all__ = [
     "RectifiedError",
     "VibrationAnalysis",
     "compare_with_exact",
+    "edge_errors",
+    "floquet_edges",
     "floquet_exponent",
     "harmonic_excitation",
     "oscillation_excitation",
     "predicted_boundaries",
     "rectified_error",
+    "resonance_symbol",
     "vibration_analysis",
 ]
 
@@ -206,10 +211,26 @@ def vibration_analysis(
     def harmonics(nu: float) -> Mapping[int, NDArray[np.complex128]]:
         return {1: 0.5 * lin.modulation(nu, p_hat(nu), response=response)}
 
-    # The coefficients are kept to first order in the amplitude: the first approximation.
-    res = bg.resonances(lin.a0, harmonics, mode_names=MODE_NAMES, max_order=1)
+    def second(nu: float) -> Mapping[int, NDArray[np.complex128]]:
+        return lin.second_modulation(nu, p_hat(nu))
+
+    # The coefficients to second order in the amplitude where the base quantities are
+    # linear in it (an acceleration); a deck's attitude enters them nonlinearly, and
+    # its second-order part is not derived: the first approximation only.
+    complete = response and axis in ("surge", "sway", "heave")
+    # On a laboratory base the azimuth is neutral: a double zero eigenvalue (a Jordan
+    # block with the steady precession) that takes no part in the nutation's resonances.
+    res = bg.resonances(
+        lin.a0,
+        harmonics,
+        mode_names=MODE_NAMES[:1] if lin.laboratory else MODE_NAMES,
+        max_order=2 if complete else 1,
+        second=second if complete else None,
+        neutral=2 if lin.laboratory else 0,
+    )
     basis = res[0].basis
-    w_n, w_s = basis.frequency(0), basis.frequency(2)
+    w_n = basis.frequency(0)
+    w_s = 0.0 if lin.laboratory else basis.frequency(2)
     forcing = basis.inverse[0] @ (lin.f_p @ p_hat(w_n))
     coeff = np.abs(basis.vectors[:2, 0] * forcing)
     return VibrationAnalysis(
@@ -225,6 +246,27 @@ def vibration_analysis(
     )
 
 
+#: The short name of each mode in a resonance's symbol.
+_MODE_SYMBOLS = {"nutation": "n", "slow": "s"}
+
+
+def resonance_symbol(resonance: bg.Resonance) -> str:
+    """The resonance in the chart's notation: ``"2ωn"``, ``"2ωs"``, ``"ωn+ωs"``,
+    ``"(ωn−ωs)/2"`` (as :attr:`gyrocompass.analysis.stability.regions.Resonance.symbol`)."""
+    a, b = (_MODE_SYMBOLS.get(s.rstrip("+-"), s.rstrip("+-")) for s in resonance.modes)
+    if resonance.kind == "principal":
+        core = f"2ω{a}"
+    else:
+        core = f"ω{a}{'+' if resonance.kind == 'combination (sum)' else '−'}ω{b}"
+    if resonance.harmonic == 1:
+        return core
+    return (
+        f"({core})/{resonance.harmonic}"
+        if "+" in core or "−" in core
+        else (f"{core}/{resonance.harmonic}")
+    )
+
+
 @dataclass(frozen=True)
 class PredictedBoundary:
     """One tongue's boundary curves :math:`\\nu_\\pm(\\varepsilon)` for a chart.
@@ -234,15 +276,28 @@ class PredictedBoundary:
     label
         The resonance, e.g. ``"principal 2ω[nutation]"``.
     amplitudes
-        :math:`\\varepsilon` where the tongue is open.
+        :math:`\\varepsilon`: zero (the tongue's tip, at the resonance frequency), then
+        those where the tongue is open.
     lower, upper
         :math:`\\nu_-` and :math:`\\nu_+`, rad/s.
+    order
+        The order of the averaging (1 or 2).
+    symbol
+        The resonance in the chart's notation (:func:`resonance_symbol`), e.g. ``"2ωn"``.
     """
 
     label: str
     amplitudes: tuple[float, ...]
     lower: tuple[float, ...]
     upper: tuple[float, ...]
+    order: int = 1
+    symbol: str = ""
+
+    @property
+    def legend(self) -> str:
+        """E.g. ``"averaging, first order: 2ωn"``."""
+        which = {1: "first", 2: "second"}[self.order]
+        return f"averaging, {which} order: {self.symbol or self.label}"
 
     def outline(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """(frequencies, amplitudes) along the lower edge up and the upper edge down: the
@@ -257,28 +312,172 @@ def predicted_boundaries(
     amplitudes: Sequence[float],
     *,
     frequency_range: tuple[float, float] | None = None,
+    order: int = 1,
 ) -> tuple[PredictedBoundary, ...]:
-    """The first-order averaging boundaries of every resonance at each amplitude, for
+    """The averaging boundaries (``order`` 1 or 2) of every resonance of the first
+    harmonic at each positive amplitude, from the tongue's tip at zero amplitude, for
     overlaying on a stability chart; resonances whose frequency lies outside
-    ``frequency_range`` (rad/s) or whose tongue stays closed are left out."""
+    ``frequency_range`` (rad/s) or whose tongue stays closed are left out, and so, for
+    ``order=2``, are those whose second approximation is not derived (see
+    :attr:`bogolyubov.Resonance.max_order`)."""
+    if order not in (1, 2):
+        raise InputError(f"order must be 1 or 2; got {order!r}")
     out = []
     for r in analysis.resonances:
         if frequency_range is not None and not (
             frequency_range[0] <= r.frequency <= frequency_range[1]
         ):
             continue
-        if r.harmonic != 1:
+        if r.harmonic != 1 or order > r.max_order:
             continue
-        rows = [(e, t) for e in amplitudes if (t := r.tongue(e)) is not None]
+        rows = [(e, t) for e in amplitudes if e > 0.0 and (t := r.tongue(e, order)) is not None]
         if rows:
             out.append(
                 PredictedBoundary(
                     r.label,
-                    tuple(e for e, _ in rows),
-                    tuple(t.lower for _, t in rows),
-                    tuple(t.upper for _, t in rows),
+                    (0.0, *(e for e, _ in rows)),
+                    (r.frequency, *(t.lower for _, t in rows)),
+                    (r.frequency, *(t.upper for _, t in rows)),
+                    order,
+                    resonance_symbol(r),
                 )
             )
+    return tuple(out)
+
+
+@dataclass(frozen=True)
+class EdgeErrors:
+    """A principal tongue's edges at one amplitude: exact (Floquet) and by averaging to
+    first and second order.
+
+    Attributes
+    ----------
+    amplitude
+        :math:`\\varepsilon`.
+    exact_lower, exact_upper
+        The exact edges, rad/s (:func:`floquet_edges`).
+    first, second
+        The averaging's tongues, first and second order.
+    """
+
+    amplitude: float
+    exact_lower: float
+    exact_upper: float
+    first: bg.Tongue
+    second: bg.Tongue
+
+    @property
+    def first_error(self) -> float:
+        """The larger of the first order's two edge errors, rad/s."""
+        return max(
+            abs(self.first.lower - self.exact_lower), abs(self.first.upper - self.exact_upper)
+        )
+
+    @property
+    def second_error(self) -> float:
+        """The larger of the second order's two edge errors, rad/s."""
+        return max(
+            abs(self.second.lower - self.exact_lower), abs(self.second.upper - self.exact_upper)
+        )
+
+    @property
+    def shift(self) -> tuple[float, float]:
+        """How far the second order moves the lower and the upper edge, rad/s."""
+        return self.second.lower - self.first.lower, self.second.upper - self.first.upper
+
+
+@dataclass(frozen=True)
+class ExactEdges:
+    """The exact edges of a principal tongue at one amplitude.
+
+    Attributes
+    ----------
+    amplitude
+        :math:`\\varepsilon`.
+    lower, upper
+        The frequencies where the two multipliers near :math:`-1` meet there, rad/s.
+    evaluations
+        Floquet analyses spent.
+    """
+
+    amplitude: float
+    lower: float
+    upper: float
+    evaluations: int
+
+
+def floquet_edges(
+    scenario: Scenario, analysis: VibrationAnalysis, label: str, amplitude: float
+) -> ExactEdges:
+    """The exact edges of a principal tongue of the first harmonic (:math:`\\nu \\approx
+    2\\omega`) by the Floquet engine.
+
+    At such an edge the two multipliers that leave the unit circle meet at :math:`-1`:
+    :math:`g(\\nu) = \\det(M(\\nu) + I)` changes sign there linearly (positive outside,
+    where they are :math:`e^{\\pm i\\theta}`, negative inside, a real pair
+    :math:`-r, -1/r`), so a root finder locates it to the rounding of :math:`\\nu`
+    (:math:`M` taken in the modal basis of :math:`A_0`, where its entries are of one
+    size).  Each edge is bracketed within a tenth of the first-order width of the
+    first-order edge.
+
+    Raises
+    ------
+    InputError
+        If ``label`` is not a principal resonance of the first harmonic, or its tongue is
+        closed at ``amplitude``.
+    ComputationError
+        If :math:`g` does not change sign within the bracket (the exact edge is
+        elsewhere), or a Floquet analysis fails.
+    """
+    from scipy.optimize import brentq
+
+    from gyrocompass.analysis.stability.floquet import floquet
+    from gyrocompass.analysis.stability.periodic import Excitation
+
+    r = analysis.resonance(label)
+    if r.kind != "principal" or r.harmonic != 1:
+        raise InputError(f"floquet_edges needs a principal tongue ν ≈ 2ω; got {label!r}")
+    tongue = r.tongue(amplitude)
+    if tongue is None:
+        raise InputError(f"the tongue of {label} is closed at amplitude {amplitude:g}")
+    v, v_inv = r.basis.vectors, r.basis.inverse
+    count = 0
+
+    def g(nu: float) -> float:
+        nonlocal count
+        count += 1
+        res = floquet(scenario, Excitation(analysis.axis, amplitude, nu))  # type: ignore[arg-type]
+        return float(np.linalg.det(v_inv @ (res.monodromy + np.eye(len(v))) @ v).real)
+
+    edges = []
+    for edge in (tongue.lower, tongue.upper):
+        lo, hi = edge - 0.1 * tongue.width, edge + 0.1 * tongue.width
+        g_lo, g_hi = g(lo), g(hi)
+        if g_lo * g_hi >= 0.0:
+            raise ComputationError(
+                f"the exact edge of {label} near {edge:.12g} rad/s is not within 10% of "
+                f"the predicted width ({tongue.width:.3g} rad/s) at amplitude {amplitude:g}"
+            )
+        edges.append(brentq(g, lo, hi, xtol=1e-13, rtol=4.0 * np.finfo(float).eps))
+    return ExactEdges(amplitude, float(edges[0]), float(edges[1]), count)
+
+
+def edge_errors(
+    scenario: Scenario, analysis: VibrationAnalysis, label: str, amplitudes: Sequence[float]
+) -> tuple[EdgeErrors, ...]:
+    """The first- and second-order averaging's edges of a principal tongue against the
+    exact ones (:func:`floquet_edges`) at each amplitude."""
+    r = analysis.resonance(label)
+    out = []
+    for eps in amplitudes:
+        exact = floquet_edges(scenario, analysis, label, eps)
+        first, second = r.tongue(eps, 1), r.tongue(eps, 2)
+        assert first is not None  # floquet_edges found it open
+        if second is None:
+            raise ComputationError(
+                f"the second-order tongue of {label} is closed at amplitude {eps:g}"
+            )
+        out.append(EdgeErrors(eps, exact.lower, exact.upper, first, second))
     return tuple(out)
 
 

@@ -78,9 +78,9 @@ def test_a_neutral_block_gives_what_the_full_diagonalisation_gives() -> None:
 def test_second_order_error_is_third_order_on_the_paper_example() -> None:
     # Heave at 2 omega_n.  The exact edges by det(M + I) = 0 are found to brentq's 7e-12
     # rad/s (rounding of nu ~ 7296 is 9e-13).  Measured edge errors (rad/s), first
-    # order: 1.99e-8, 4.64e-9, 1.12e-9 at 400, 200, 100 m/s²; second order: 2.83e-9,
-    # 3.62e-10, 5.28e-11 — the first falls as eps² (fitted slope 2.05), the second as
-    # eps³ (2.88); the derivation predicts 2 and 3.  The tolerances allow the eps⁴ term
+    # order: 1.99e-8, 4.63e-9, 1.12e-9 at 400, 200, 100 m/s²; second order: 2.81e-9,
+    # 3.53e-10, 4.91e-11 — the first falls as eps² (fitted slope 2.08), the second as
+    # eps³ (2.92); the derivation predicts 2 and 3.  The tolerances allow the eps⁴ term
     # and the edges' rounding (the second-order error at 100 m/s² is ~60 ulp of nu).
     sc = paper_scenario()
     amps = [400.0, 200.0, 100.0]
@@ -124,8 +124,8 @@ def test_the_laboratory_base_is_averaged_and_its_second_order_is_exact_to_roundi
     # azimuth; the averaging refused it ("the steady position is undefined").  Now the
     # first order's edges err as eps² (6.17e-8, 1.54e-8, 3.86e-9 rad/s at 800, 400,
     # 200 m/s²) and the second order's stay at the rounding of the exact edges (measured
-    # at most 1.9e-11 rad/s, ~20 ulp of nu): the eps³ term vanishes at the level rest
-    # point.
+    # at most 1.8e-12 rad/s, 2 ulp of nu; brentq stops within 7e-12): the eps³ term
+    # vanishes at the level rest point.
     sc = load_scenario(TABLE)
     assert sc.earth.rate == 0.0
     va = vibration_analysis(sc, "heave")
@@ -133,8 +133,8 @@ def test_the_laboratory_base_is_averaged_and_its_second_order_is_exact_to_roundi
     amps = [800.0, 400.0, 200.0]
     rows = edge_errors(sc, va, PRINCIPAL, amps)
     assert _slope(amps, [r.first_error for r in rows]) == pytest.approx(2.0, abs=0.05)
-    assert max(r.second_error for r in rows) < 5e-11
-    assert rows[-1].first_error > 50 * 5e-11
+    assert max(r.second_error for r in rows) < 2e-11
+    assert rows[-1].first_error > 100 * 2e-11
 
 
 def test_exact_edges_only_for_a_principal_tongue() -> None:

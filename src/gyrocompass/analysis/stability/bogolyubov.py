@@ -414,7 +414,7 @@ def _second_order(
                 total += b[m_ab - m2][a, r] * b2[r, c] / den
             if len(eye):
                 w = np.linalg.solve((1j * m2 * nu + lam[c]) * eye - basis.block, b2[n:, c])
-                total += b[m_ab - m2][a, n:] @ w
+                total += complex(b[m_ab - m2][a, n:] @ w)
         out[(a, c)] = complex(total)
     return out
 

@@ -84,6 +84,22 @@ def test_the_figure_reads_as_the_analysis_says(chart: Any) -> None:
     assert fig.axes[1].get_ylabel() == "log10 largest exponent λ [1/s]"
 
 
+def test_the_chart_is_centred_on_its_largest_region(chart: Any) -> None:
+    # The middle of a chart may lie nearer a closed tongue (omega_n - omega_s beside
+    # omega_n + omega_s): the detuning is measured from the resonance of the largest
+    # unstable region, and a combination is bracketed in the axis label.
+    (region,) = chart.region_info
+    assert chart_resonance(chart.frequencies, chart.resonances, chart.region_info) is (
+        region.resonance
+    )
+    comb = next(r for r in chart.resonances if r.label == "(wn+ws)/1")
+    far = chart.frequencies - chart.frequencies.mean() + comb.angular_frequency
+    far = far - 2.0 * chart.slow_frequency + 1e-5  # nearest omega_n - omega_s
+    assert chart_resonance(far, chart.resonances).label == "(wn-ws)/1"  # type: ignore[union-attr]
+    fig = stability_figure(chart, reference=comb)
+    assert fig.axes[0].get_xlabel() == "detuning ν − (ωn+ωs) [rad/s]"
+
+
 def test_the_colour_bar_as_e_folding_time_and_notes_on_the_figure(chart: Any) -> None:
     fig = stability_figure(
         chart, colour="e-folding", notes=["no averaging prediction: the instrument is damped"]

@@ -270,10 +270,16 @@ def _predicted(scenario: Any, axis: str, freqs: Any, amps: Any) -> _Prediction:
         except ComputationError as exc:
             second = ()
             notes.append(f"no second-order prediction: {exc}")
-        if not second and not notes:
+        if not second and not notes and axis not in ("surge", "sway", "heave"):
             notes.append(
                 "no second-order prediction: its coefficients are derived for an "
                 "acceleration of the base (surge, sway, heave), not for a deck oscillation"
+            )
+        missing = sorted({b.symbol for b in bounds} - {b.symbol for b in second})
+        if missing and axis in ("surge", "sway", "heave"):
+            notes.append(
+                f"no second-order tongue of {', '.join(missing)} found about the first "
+                "order's centre"
             )
         moved = [
             max(abs(np.subtract(b.lower, a.lower)).max(), abs(np.subtract(b.upper, a.upper)).max())
@@ -444,7 +450,7 @@ def _write_chart(
                 out / PLOT_NAME,
                 title=scenario.name,
                 predicted=prediction.curves,
-                reference=chart_resonance(freqs, chart.resonances),
+                reference=chart_resonance(freqs, chart.resonances, chart.region_info),
                 notes=prediction.notes,
                 colour=args.colour,
             )

@@ -164,7 +164,11 @@ def stability_figure(
     if reference is None:
         ax.set_xlabel(f"excitation frequency ν [{unit}]")
     else:
-        ax.set_xlabel(f"detuning ν − {reference.symbol} [{unit}]")
+        symbol = reference.symbol
+        # ν − (ωn+ωs), not ν − ωn+ωs.
+        if ("+" in symbol or "−" in symbol) and not symbol.startswith("("):
+            symbol = f"({symbol})"
+        ax.set_xlabel(f"detuning ν − {symbol} [{unit}]")
     ax.set_ylabel(f"{chart.axis} amplitude [{_amplitude_unit(chart.axis)}]")
     ax.set_xlim(f[0], f[-1]) if len(f) > 1 else None
     ax.set_ylim(a[0], a[-1]) if len(a) > 1 else None

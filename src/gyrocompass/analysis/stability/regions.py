@@ -65,10 +65,16 @@ def resonances(nutation: float, slow: float, max_order: int = MAX_ORDER) -> tupl
 
 
 def chart_resonance(
-    frequencies: Sequence[float], candidates: Sequence[Resonance]
+    frequencies: Sequence[float],
+    candidates: Sequence[Resonance],
+    regions: Sequence[Region] = (),
 ) -> Resonance | None:
-    """The resonance a chart over ``frequencies`` is centred on: the candidate nearest to
-    its middle frequency, from which its detuning is measured (None without one)."""
+    """The resonance a chart over ``frequencies`` is centred on, from which its detuning
+    is measured: that of its largest unstable region, or without one the candidate
+    nearest to its middle frequency (None without candidates)."""
+    labelled = [r for r in regions if r.resonance is not None]
+    if labelled:
+        return max(labelled, key=lambda r: r.cells).resonance
     mid = 0.5 * (float(frequencies[0]) + float(frequencies[-1]))
     return nearest_resonance(mid, candidates)
 

@@ -328,7 +328,8 @@ def test_predicted_curves_on_the_chart(heave, tmp_path) -> None:  # type: ignore
         centre, 10.0
     )
     assert list(unstable) == [False, False, True, True, True, False, False]
-    out = plot_stability_chart(chart, tmp_path / "chart.png", [BoundaryCurve(c.label, freq, amp)])
+    curve = BoundaryCurve(c.legend, *c.outline())
+    out = plot_stability_chart(chart, tmp_path / "chart.png", [curve])
     assert out.stat().st_size > 0
 
 

@@ -1942,6 +1942,84 @@ def _design_cases() -> list[Case]:
     return cases
 
 
+def _stream_cases() -> list[Case]:
+    out = ["--nmea", "file:o.nmea"]
+    fast = ["--duration", "2 s", "--speedup", "0"]
+    stream = ["stream", PAPER]
+    cases = [
+        _case("stream baseline", [*stream, *out, *fast], "ok", keep=("o.nmea",)),
+        _case("stream no scenario", ["stream", *out], "bad", names=("SCENARIO",)),
+        _case("stream no --nmea", [*stream, *fast], "bad", names=("--nmea",)),
+        _case(
+            "stream --mode bogus",
+            [*stream, *out, *fast, "--mode", "bogus"],
+            "bad",
+            names=("--mode", "bogus"),
+        ),
+        _case(
+            "stream file in a missing directory",
+            [*stream, "--nmea", "file:no/o.nmea", *fast],
+            "bad",
+            names=("--nmea", "no/o.nmea"),
+        ),
+        _case(
+            "stream file in a read-only directory",
+            [*stream, "--nmea", "file:ro/o.nmea", *fast],
+            "bad",
+            names=("--nmea",),
+            setup=(("readonly", "ro"),),
+        ),
+        _case(
+            "stream file full disk",
+            [
+                *stream,
+                "--nmea",
+                "file:full/o.nmea",
+                "--duration",
+                "60 s",
+                "--rate",
+                "10",
+                "--speedup",
+                "0",
+            ],
+            "fail",
+            setup=(("tmpfs", "full", 8),),
+            keep=("full/o.nmea",),
+        ),
+    ]
+    for option, values in {
+        "--rate": ["0", "-1", "nan", "inf", "abc", "1e9", ""],
+        "--speedup": ["-1", "nan", "inf", "abc", ""],
+        "--duration": ["0 s", "-1 s", "nan s", "10 kg", "1e9 s", "0.01 s", ""],
+        "--nmea": [
+            "",
+            "ftp://x:1",
+            "udp://",
+            "udp://h",
+            "udp://127.0.0.1:0",
+            "udp://127.0.0.1:99999",
+            "udp://no-such-host.invalid:10110",
+            "file:",
+        ],
+    }.items():
+        after = {"--duration": ["--speedup", "0"], "--speedup": ["--duration", "2 s"]}.get(
+            option, fast
+        )
+        before = [*stream, *(out if option != "--nmea" else [])]
+        cases += _bad_values("stream", option, values, before, after)
+    for sig, label in ((INT, "SIGINT"), (TERM, "SIGTERM"), (HUP, "SIGHUP")):
+        cases.append(
+            _case(
+                f"stream {label} mid-stream",
+                [*stream, *out, "--rate", "10"],
+                "interrupt",
+                signals=((4.0, sig),),
+                keep=("o.nmea",),
+            )
+        )
+    return cases
+
+
 def _errors_cases() -> list[Case]:
     errors = ["errors", SMALL]
     cases = [
@@ -2127,6 +2205,7 @@ def all_cases() -> list[Case]:
         *_design_cases(),
         *_errors_cases(),
         *_certify_cases(),
+        *_stream_cases(),
     ]
 
 

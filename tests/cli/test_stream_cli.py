@@ -138,12 +138,6 @@ def test_a_stop_signal_ends_the_stream_cleanly_and_the_file_keeps_it(tmp_path: P
     err = ""
     try:
         end = time.monotonic() + START
-        while True:  # until the stream has begun
-            line = proc.stderr.readline() if proc.stderr else ""
-            err += line
-            if "HDT, THS, ROT at 10 Hz" in line or proc.poll() is not None:
-                break
-            assert time.monotonic() < end
         while not any(p.stat().st_size > 100 for p in tmp_path.iterdir()):  # readings sent
             assert proc.poll() is None and time.monotonic() < end
             time.sleep(0.05)

@@ -110,11 +110,6 @@ def run(args: argparse.Namespace) -> int:
         replace(scenario.simulation, duration=duration, output_step=1.0 / args.rate)
     scenario.base.check_track(duration, scenario.earth.radius)  # not past a pole
     target = open_target(args.nmea)
-    pace = "as fast as it runs" if args.speedup == 0.0 else f"{args.speedup:g}x real time"
-    _common.note(
-        f"gyrocompass stream: {scenario.name}: HDT, THS, ROT at {args.rate:g} Hz to "
-        f"{args.nmea}, {pace}"
-    )
     try:
         end = stream_nmea(
             scenario,

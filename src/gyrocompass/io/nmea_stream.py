@@ -140,25 +140,24 @@ def stream_nmea(
     )
     producer = _Producer(run, stop)
     sent = _Sent()
+    # What ended the sending, if not the simulation's end: a stop, or the target.
+    ended: tuple[str, str] | None = None
     producer.start()
     try:
         _send_all(run, target, producer, sent, speedup, mode, stop, clock)
     except KeyboardInterrupt:
-        stop.set()
-        producer.status, producer.message = "interrupted", "interrupted"
+        ended = ("interrupted", "interrupted")
     except OSError as exc:
-        stop.set()
-        producer.status = "failed"
-        producer.message = f"{target.address} could not take a reading ({exc.strerror or exc})"
+        ended = ("failed", f"{target.address} could not take a reading ({exc.strerror or exc})")
     finally:
         stop.set()  # the simulation stops if it has not finished
         producer.join()
     if producer.error is not None:
         raise producer.error
-    status = producer.status
-    if status == "completed" and sent.readings < round(duration * rate) + 1 and stop.is_set():
-        status = "interrupted"
-    return StreamEnd(status, sent.readings, sent.t, producer.message, sent.max_lag)  # type: ignore[arg-type]
+    status, message = ended or (producer.status, producer.message)
+    if status == "completed" and sent.readings < round(duration * rate) + 1:
+        status, message = "interrupted", "stopped before the end"
+    return StreamEnd(status, sent.readings, sent.t, message, sent.max_lag)  # type: ignore[arg-type]
 
 
 class _Sent:

@@ -50,6 +50,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         default="auto",
         help="auto (default: the averaged model where its rule holds), exact or averaged",
     )
+    parser.add_argument(
+        "--corrector",
+        default="exact",
+        help=(
+            "the speed corrector the heading error is read with: exact (default; tan d = "
+            "v cos K/(R W cos phi + v sin K) at the true course), manufacturer (sin d = "
+            "v cos K/(R W cos phi) at the compass heading, the form of manufacturers' "
+            "tables), manufacturer-course (the same sine at the true course) or none"
+        ),
+    )
     parser.add_argument("--json", action="store_true", help="print a JSON object on stdout")
     parser.set_defaults(handler=run)
 
@@ -79,7 +89,8 @@ def run(args: argparse.Namespace) -> int:
     run_up = _common.quantity(args.run_up_error, "angle", "--run-up-error")
     latitude = _common.quantity(args.latitude, "angle", "--latitude")
     assert run_up is not None
-    options = Options(run_up, latitude, args.model)  # validated before any work
+    # validated before any work
+    options = Options(run_up, latitude, args.model, args.corrector)
     scenario = _common.load(args.scenario)
     lock = None
     if args.report:
@@ -137,6 +148,53 @@ def _write_report(cert: Any, directory: Path) -> int:
     return 0
 
 
+def _commit() -> str:
+    """The git commit of the source the package runs from, "" if it is not a checkout
+    (an installed wheel) or git is missing; "+modified" when its files differ."""
+    import subprocess
+
+    import gyrocompass
+
+    where = Path(gyrocompass.__file__).resolve().parent
+    try:
+        head = subprocess.run(
+            ["git", "-C", str(where), "rev-parse", "HEAD"],
+            capture_output=True,
+            text=True,
+            timeout=10,
+            check=True,
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "-C", str(where), "status", "--porcelain", "--untracked-files=no", "."],
+            capture_output=True,
+            text=True,
+            timeout=10,
+            check=True,
+        ).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return ""
+    return head + ("+modified" if dirty else "")
+
+
+def _with_provenance(cert: Any, scenario_file: Path) -> Any:
+    """``cert`` with the tool's version, the commit and the scenario file's SHA-256 in
+    its provenance."""
+    import hashlib
+    from dataclasses import replace
+
+    import gyrocompass
+
+    digest = hashlib.sha256(scenario_file.read_bytes()).hexdigest()
+    prov = replace(
+        cert.provenance,
+        version=gyrocompass.__version__,
+        commit=_commit(),
+        scenario_file=str(scenario_file),
+        scenario_sha256=digest,
+    )
+    return replace(cert, provenance=prov)
+
+
 def _certify(args: argparse.Namespace, scenario: Any, std: Any, options: Any) -> int:
     from gyrocompass.analysis.marine.certification import certify
 
@@ -149,6 +207,7 @@ def _certify(args: argparse.Namespace, scenario: Any, std: Any, options: Any) ->
         return bars[-1]
 
     cert = certify(scenario, std.key, options=options, progress=progress)
+    cert = _with_provenance(cert, Path(args.scenario))
     for bar in bars:
         bar.close()
     interrupted = bool(cert.stopped) and "interrupted" in cert.stopped

@@ -125,16 +125,16 @@ def test_suite_passes_a_tuned_damped_design_and_fails_an_untuned_undamped_one(
     # undamped one never settles and swings by most of the speed error's change.
     good = certify(at_rest(damped()), "a821")
     verdicts = {c.key: c.verdict for c in good.clauses}
-    assert all(v == "pass" for k, v in verdicts.items() if k != "rolling"), verdicts
+    assert all(v == "pass" for v in verdicts.values()), verdicts
     # Rolling at 6-15 s is 0.04-0.1 of this rotor's 10 rad/s nutation: outside the
-    # averaged model's rule, so auto runs the exact model there and says so.  The
-    # single pendulous rotor on an intercardinal heading is thrown out of its
-    # settle-point band by the north-seeking swing still decaying from the run-up: the
-    # clause fails although three readings fell within 0.7 deg at 1.35 h.
+    # averaged model's rule, so auto runs the exact model there and says so.  Judged on
+    # the whole record between the three readings (not a 30-min sampling of the 84-min
+    # swing, which settled it at 1.35 h), it settles once the swing has decayed and its
+    # ten readings stay in the band.
     rolling = next(c for c in good.clauses if c.key == "rolling")
-    assert rolling.verdict == "fail" and rolling.model == "exact"
-    assert "left the" in rolling.note and math.isfinite(rolling.measured)
-    assert not good.passed
+    assert rolling.verdict == "pass" and rolling.model == "exact"
+    assert 4.0 < rolling.measured < 6.0
+    assert good.passed
     # At rest the fastest rate is the precession's (well inside the rule); a 20 deg/s
     # turn is 0.035 of the nutation (outside it).
     models = {c.key: c.model for c in good.clauses}

@@ -27,12 +27,14 @@ from gyrocompass.analysis.marine.clauses import (
     ClauseResult,
     Options,
     Progress,
+    Provenance,
     SimulationStoppedError,
     _at_rest,
     _check,
     _heading_error,
     _manoeuvre_latitude,
     _result,
+    provenance,
 )
 from gyrocompass.analysis.marine.rolling_scan import (
     RollingScan,
@@ -42,8 +44,11 @@ from gyrocompass.analysis.marine.rolling_scan import (
 )
 from gyrocompass.analysis.marine.schuler import manoeuvre_start, undamped_period
 from gyrocompass.analysis.marine.settling import (
+    CORRECTOR_FORMULAS,
     READING_STEP,
+    Corrector,
     classical_latitude_error,
+    speed_correction,
 )
 from gyrocompass.analysis.marine.stability_check import StabilityCheck, stability
 from gyrocompass.analysis.marine.standards import (
@@ -55,7 +60,7 @@ from gyrocompass.analysis.marine.standards import (
     standard,
 )
 from gyrocompass.analysis.marine.static_clauses import static_clauses
-from gyrocompass.analysis.steady.equilibrium import classical_speed_error, equilibrium
+from gyrocompass.analysis.steady.equilibrium import equilibrium
 from gyrocompass.model import (
     InputError,
     Leg,
@@ -74,6 +79,7 @@ class Certification:
     wall_time: float
     stopped: str = ""
     stability: tuple[StabilityCheck, ...] = ()
+    provenance: Provenance | None = None
 
     @property
     def unstable(self) -> tuple[StabilityCheck, ...]:
@@ -97,6 +103,7 @@ class Certification:
             "stable": not self.unstable,
             "stability": [c.to_dict() for c in self.stability],
             "clauses": [c.to_dict() for c in self.clauses],
+            "provenance": None if self.provenance is None else self.provenance.to_dict(),
         }
 
 
@@ -109,6 +116,7 @@ def _manoeuvre(
     start_course: float,
     progress: Progress | None,
     model: str,
+    corrector: Corrector = "exact",
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], str]:
     """Heading error over the manoeuvre and one undamped period after it."""
     base = replace(_at_rest(scenario, latitude).base, speed=start_speed, course=start_course)
@@ -119,13 +127,16 @@ def _manoeuvre(
     step = max(1.0, min(READING_STEP, t1 / 20.0))
     run = simulate(begin, duration=window, output_step=step, progress=progress, model=model)
     _check(run, "manoeuvre")
-    return run.t, _heading_error(begin, run), run.model
+    return run.t, _heading_error(begin, run, corrector), run.model
 
 
-def residual_clause(scenario: Scenario, std: Standard, latitude: float) -> ClauseResult:
+def residual_clause(
+    scenario: Scenario, std: Standard, latitude: float, corrector: Corrector = "exact"
+) -> ClauseResult:
     """The residual steady-state error after speed and course correction at the
-    standard's speed: the exact settle point less the classical speed and latitude
-    corrections, worst over courses 0-315 deg in 45 deg steps."""
+    standard's speed: the exact settle point less the speed correction of ``corrector``
+    (:func:`~gyrocompass.analysis.marine.settling.speed_correction`) and the classical
+    latitude correction, worst over courses 0-315 deg in 45 deg steps."""
     phi = latitude
     lat, kn = f"{math.degrees(phi):g} deg", std.speed / KNOT
     start = time.perf_counter()
@@ -136,7 +147,8 @@ def residual_clause(scenario: Scenario, std: Standard, latitude: float) -> Claus
             scenario, base=replace(_at_rest(scenario, phi).base, speed=std.speed, course=float(k))
         )
         eq = equilibrium(moving)
-        corr = classical_speed_error(eq.rates) + (
+        speed = speed_correction(std.speed, k, phi, scenario.earth, corrector, eq.alpha)
+        corr = float(speed) + (
             classical_latitude_error(moving) if scenario.instrument.pendulosity > 0 else 0.0
         )
         residual.append(math.degrees(eq.alpha - corr))
@@ -147,8 +159,9 @@ def residual_clause(scenario: Scenario, std: Standard, latitude: float) -> Claus
         std,
         std.residual,
         phi,
-        f"exact settle point less the classical speed and latitude corrections at "
-        f"{kn:g} kn, courses 0-315 deg in 45 deg steps, latitude {lat}",
+        f"exact settle point less the speed correction ({CORRECTOR_FORMULAS[corrector]}) "
+        f"and the classical latitude correction at {kn:g} kn, courses 0-315 deg in 45 deg "
+        f"steps, latitude {lat}",
         float(np.max(np.abs(res))),
         t=np.degrees(courses),
         error=res,
@@ -173,7 +186,15 @@ def _dynamic_clauses(
     start = time.perf_counter()
     leg = Leg.speed_change(0.0, std.acceleration)
     t, err, used = _manoeuvre(
-        scenario, std, phi, leg, std.speed, 0.0, progress("speed_change"), options.model
+        scenario,
+        std,
+        phi,
+        leg,
+        std.speed,
+        0.0,
+        progress("speed_change"),
+        options.model,
+        options.corrector,
     )
     cond = (
         f"stop from {kn:g} kn on course north at {std.acceleration:g} m/s^2 at latitude {lat}, "
@@ -199,7 +220,15 @@ def _dynamic_clauses(
     start = time.perf_counter()
     leg = Leg.turn(math.pi, std.turn_rate)
     t, err, used = _manoeuvre(
-        scenario, std, phi, leg, std.speed, 1e-9, progress("course_change"), options.model
+        scenario,
+        std,
+        phi,
+        leg,
+        std.speed,
+        1e-9,
+        progress("course_change"),
+        options.model,
+        options.corrector,
     )
     cond = (
         f"180 deg turn from north to south at {math.degrees(std.turn_rate):g} deg/s and {kn:g} "
@@ -222,7 +251,7 @@ def _dynamic_clauses(
             model=used,
         )
     )
-    out.append(residual_clause(scenario, std, phi))
+    out.append(residual_clause(scenario, std, phi, options.corrector))
     return out
 
 
@@ -281,6 +310,7 @@ def certify(
         return None
 
     bars: Callable[[str], Any] = progress or quiet
+    prov = provenance(scenario, opts)
     start = time.perf_counter()
     clauses: list[ClauseResult] = []
     try:
@@ -297,8 +327,9 @@ def certify(
         done = ", ".join(c.key for c in clauses) or "none"
         stopped = f"{why}; clauses completed before it: {done}"
         wall = time.perf_counter() - start
-        return Certification(scenario, std, tuple(clauses), wall, stopped, checks)
-    return Certification(scenario, std, tuple(clauses), time.perf_counter() - start, "", checks)
+        return Certification(scenario, std, tuple(clauses), wall, stopped, checks, prov)
+    wall = time.perf_counter() - start
+    return Certification(scenario, std, tuple(clauses), wall, "", checks, prov)
 
 
 __all__ = [

@@ -12,14 +12,17 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
 
 from gyrocompass.analysis.marine.settling import (
+    CORRECTOR_FORMULAS,
     READING_STEP,
+    Corrector,
+    check_corrector,
     heading_corrections,
     settling_time,
 )
@@ -137,11 +140,18 @@ class Options:
         ``"auto"`` (the averaged model where its validity rule holds, see
         :func:`gyrocompass.solvers.averaged.choose_model`), ``"exact"`` or
         ``"averaged"``, for every simulation of the suite.
+    corrector
+        The speed corrector the heading error is read with
+        (:func:`~gyrocompass.analysis.marine.settling.speed_correction`): ``"exact"``
+        (the tangent form at the true course), ``"manufacturer"`` (the sine form of
+        manufacturers' tables at the compass heading), ``"manufacturer-course"`` (the
+        sine at the true course) or ``"none"``.
     """
 
     run_up_error: float = math.radians(5.0)
     latitude: float | None = None
     model: str = "auto"
+    corrector: Corrector = "exact"
 
     def __post_init__(self) -> None:
         if not 0.0 < abs(self.run_up_error) < MAX_TILT:
@@ -156,10 +166,13 @@ class Options:
             )
         if self.model not in MODELS:
             raise InputError(f"--model must be one of {', '.join(MODELS)}; got {self.model!r}")
+        check_corrector(self.corrector)
 
 
-def _heading_error(scenario: Scenario, trajectory: Trajectory) -> NDArray[np.float64]:
-    return np.degrees(trajectory.alpha - heading_corrections(scenario, trajectory))
+def _heading_error(
+    scenario: Scenario, trajectory: Trajectory, corrector: Corrector = "exact"
+) -> NDArray[np.float64]:
+    return np.degrees(trajectory.alpha - heading_corrections(scenario, trajectory, corrector))
 
 
 def _result(
@@ -214,11 +227,38 @@ def _check(run: Trajectory, what: str) -> None:
 
 @dataclass(frozen=True)
 class _RunUp:
+    """A run-up's heading-error record (s, deg), when it settled (s, inf if never), the
+    three readings that settled it and the ten settle-point readings after it (times s,
+    values deg; empty if never settled) and the model it ran."""
+
     t: NDArray[np.float64]
     error: NDArray[np.float64]
     settled_at: float
     readings: NDArray[np.float64]
     model: str
+    reading_times: NDArray[np.float64] = field(default_factory=lambda: np.empty(0))
+    triple_times: NDArray[np.float64] = field(default_factory=lambda: np.empty(0))
+    triple: NDArray[np.float64] = field(default_factory=lambda: np.empty(0))
+
+    def readings_dict(self) -> dict[str, Any]:
+        """The settling triple and the readings, with their times, mean and RMS, for a
+        clause's ``details``."""
+        out: dict[str, Any] = {
+            "settled_h": self.settled_at / HOUR if math.isfinite(self.settled_at) else None,
+            "settling_readings": [
+                {"time_h": tt / HOUR, "error_deg": float(e)}
+                for tt, e in zip(self.triple_times, self.triple, strict=True)
+            ],
+            "readings": [
+                {"time_h": tt / HOUR, "error_deg": float(e)}
+                for tt, e in zip(self.reading_times, self.readings, strict=True)
+            ],
+        }
+        if len(self.readings):
+            mean = float(np.mean(self.readings))
+            out["readings_mean_deg"] = mean
+            out["readings_rms_deg"] = float(np.sqrt(np.mean((self.readings - mean) ** 2)))
+        return out
 
 
 def _models(used: set[str]) -> str:
@@ -226,17 +266,24 @@ def _models(used: set[str]) -> str:
 
 
 def _run_up(
-    scenario: Scenario, deadline: float, alpha0: float, progress: Progress | None, model: str
+    scenario: Scenario,
+    deadline: float,
+    alpha0: float,
+    progress: Progress | None,
+    model: str,
+    corrector: Corrector = "exact",
 ) -> _RunUp:
     """Switch on at ``alpha0`` on the scenario's base; integrate an hour at a time until
-    the ten settle-point readings after settling are in, or the deadline passes unsettled."""
+    the ten settle-point readings after settling are in, or the deadline passes unsettled.
+    Settled is judged on the whole record between the three readings
+    (:func:`~gyrocompass.analysis.marine.settling.settling_time`, ``whole_record``)."""
     current = replace(scenario, initial=InitialState(alpha=alpha0))
     used: set[str] = set()
     ts: list[NDArray[np.float64]] = []
     errs: list[NDArray[np.float64]] = []
     t0 = 0.0
     need = (READINGS - 1) * READING_INTERVAL
-    settled_at = math.inf
+    settled = None
     while True:
 
         def chunk_progress(t: float, _end: float, t0: float = t0) -> None:
@@ -250,14 +297,14 @@ def _run_up(
         used.add(run.model)
         first = 0 if not ts else 1
         ts.append(t0 + run.t[first:])
-        errs.append(_heading_error(current, run)[first:])
+        errs.append(_heading_error(current, run, corrector)[first:])
         t0 += HOUR
         t, err = np.concatenate(ts), np.concatenate(errs)
-        if not math.isfinite(settled_at):
-            settled_at = settling_time(t, np.radians(err)).time
-        if math.isfinite(settled_at) and t0 >= settled_at + need:
+        if settled is None or not settled.settled:
+            settled = settling_time(t, np.radians(err), whole_record=True)
+        if settled.settled and t0 >= settled.time + need:
             break
-        if not math.isfinite(settled_at) and t0 >= deadline:
+        if not settled.settled and t0 >= deadline:
             break
         # The base's oscillations go on from where this hour left them.
         base = replace(
@@ -268,11 +315,22 @@ def _run_up(
             ),
         )
         current = replace(current, base=base, initial=InitialState(*run.final_state))
-    readings = np.empty(0)
-    if math.isfinite(settled_at):
-        idx = np.searchsorted(t, settled_at + READING_INTERVAL * np.arange(READINGS) - 1e-6)
-        readings = err[idx]
-    return _RunUp(t, err, settled_at, readings, _models(used))
+    if not settled.settled:
+        return _RunUp(t, err, math.inf, np.empty(0), _models(used))
+    at = settled.time
+    times = at + READING_INTERVAL * np.arange(READINGS)
+    idx = np.searchsorted(t, times - 1e-6)
+    triple_times = at - settled.interval * np.arange(2, -1, -1)
+    return _RunUp(
+        t,
+        err,
+        at,
+        err[idx],
+        _models(used),
+        t[idx],
+        triple_times,
+        np.degrees(np.asarray(settled.readings)),
+    )
 
 
 def _at_rest(scenario: Scenario, latitude: float) -> Scenario:
@@ -293,3 +351,114 @@ def _manoeuvre_latitude(scenario: Scenario, std: Standard, options: Options) -> 
     """The manoeuvres' latitude: the option's or the scenario's, capped at the top."""
     phi = options.latitude if options.latitude is not None else scenario.base.latitude
     return math.copysign(min(abs(phi), std.max_latitude), phi)
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One parameter of the instrument or the run, as a report prints it."""
+
+    name: str
+    value: float | str
+    unit: str
+
+    def text(self) -> str:
+        value = f"{self.value:.6g}" if isinstance(self.value, float) else self.value
+        return f"{self.name} = {value}{' ' + self.unit if self.unit else ''}"
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"name": self.name, "value": self.value, "unit": self.unit}
+
+
+def instrument_parameters(scenario: Scenario) -> tuple[Parameter, ...]:
+    """The instrument of ``scenario`` with units: rotor, pendulum, every damping term
+    that is set and the neglected parts switched on."""
+    inst = scenario.instrument
+    rotor = inst.rotor
+    out = [
+        Parameter("axial inertia C", rotor.axial_inertia, "kg m^2"),
+        Parameter("equatorial inertia A", rotor.equatorial_inertia, "kg m^2"),
+        Parameter("spin rate", rotor.spin_rate, "rad/s"),
+        Parameter("angular momentum H", inst.angular_momentum, "N m s"),
+        Parameter("pendulum offset l", inst.offset, "m"),
+        Parameter("pendulosity m l", inst.pendulosity, "kg m"),
+    ]
+    units = {
+        "tilt": ("damping in tilt c_t", "N m/rad"),
+        "azimuth": ("damping in azimuth c_a", "N m s/rad"),
+        "outer_viscous": ("outer gimbal viscous damping", "N m s/rad"),
+        "inner_viscous": ("inner gimbal viscous damping", "N m s/rad"),
+        "ballistic": ("liquid ballistic k_b", "N m/rad"),
+        "ballistic_offset": ("ballistic link offset", ""),
+        "ballistic_lag": ("ballistic lag", "s"),
+    }
+    for key, (name, unit) in units.items():
+        value = float(getattr(inst.damping, key))
+        if value != 0.0:
+            out.append(Parameter(name, value, unit))
+    if not any(getattr(inst.damping, key) for key in units):
+        out.append(Parameter("damping", "none", ""))
+    out.append(Parameter("neglected parts on", ", ".join(inst.parts.names()) or "none", ""))
+    return tuple(out)
+
+
+@dataclass(frozen=True)
+class Provenance:
+    """What a certification was computed with, for the report and the JSON.
+
+    Attributes
+    ----------
+    corrector, corrector_formula
+        The speed corrector (:attr:`Options.corrector`) and its formula.
+    earth
+        Rate, radius and gravity of the Earth model.
+    solver, tolerance
+        The exact model's integrator and its relative tolerance.
+    instrument
+        :func:`instrument_parameters`.
+    version, commit, scenario_file, scenario_sha256
+        The tool's version, the source's commit, the scenario file and its SHA-256: set
+        by the command line (empty from Python unless given).
+    """
+
+    corrector: str
+    corrector_formula: str
+    earth: tuple[Parameter, ...]
+    solver: str
+    tolerance: float
+    instrument: tuple[Parameter, ...]
+    version: str = ""
+    commit: str = ""
+    scenario_file: str = ""
+    scenario_sha256: str = ""
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "corrector": self.corrector,
+            "corrector_formula": self.corrector_formula,
+            "earth": [p.to_dict() for p in self.earth],
+            "solver": self.solver,
+            "tolerance": self.tolerance,
+            "instrument": [p.to_dict() for p in self.instrument],
+            "version": self.version or None,
+            "commit": self.commit or None,
+            "scenario_file": self.scenario_file or None,
+            "scenario_sha256": self.scenario_sha256 or None,
+        }
+
+
+def provenance(scenario: Scenario, options: Options) -> Provenance:
+    """The :class:`Provenance` of a suite run on ``scenario`` with ``options`` (the
+    version, commit and file left for the caller that knows them)."""
+    earth = scenario.earth
+    return Provenance(
+        corrector=options.corrector,
+        corrector_formula=CORRECTOR_FORMULAS[options.corrector],
+        earth=(
+            Parameter("rate", earth.rate, "rad/s"),
+            Parameter("radius", earth.radius, "m"),
+            Parameter("gravity", earth.gravity, "m/s^2"),
+        ),
+        solver=scenario.simulation.solver,
+        tolerance=scenario.simulation.tolerance,
+        instrument=instrument_parameters(scenario),
+    )

@@ -170,7 +170,14 @@ def _rolling_runs(
         rolling = rolling_base(scenario, phi, period)
         runs.append(
             (
-                _run_up(rolling, std.rolling.value, options.run_up_error, progress, options.model),
+                _run_up(
+                    rolling,
+                    std.rolling.value,
+                    options.run_up_error,
+                    progress,
+                    options.model,
+                    options.corrector,
+                ),
                 period,
             )
         )

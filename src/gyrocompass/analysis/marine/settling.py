@@ -12,13 +12,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from gyrocompass.analysis.steady.modes import Modes, modes
-from gyrocompass.model import InputError, Scenario
+from gyrocompass.model import Earth, InputError, Scenario
 from gyrocompass.solvers import Trajectory, simulate
 
 # ISO 22090-1, 3.10: three readings at 30-min intervals within a band of 0.7 deg.
@@ -203,6 +203,7 @@ def settling_time(
     *,
     band: float = SETTLE_BAND,
     interval: float = SETTLE_INTERVAL,
+    whole_record: bool = False,
 ) -> Settling:
     """Apply the definition of "settled" (ISO 22090-1, 3.10) to a sampled record.
 
@@ -212,6 +213,12 @@ def settling_time(
         Sample times (s, uniform) and the heading error (rad) at them.
     band, interval
         Width of the band and spacing of the three readings.
+    whole_record
+        Also require every sample from the first reading to the third within the band.
+        The three readings alone are the standard's text; a swing whose period is near
+        the reading interval (the 84-min compass read every 30 min) can put three of
+        them in the band while it swings by several degrees, so the certification's
+        run-ups judge the whole record (the project's reading of "settled").
 
     Returns
     -------
@@ -240,7 +247,11 @@ def settling_time(
     if n <= 0:
         return Settling(False, math.inf, (), band, interval)
     a, b, c = xx[:n], xx[lag : lag + n], xx[2 * lag :]
-    spread = np.maximum(np.maximum(a, b), c) - np.minimum(np.minimum(a, b), c)
+    if whole_record:
+        windows = np.lib.stride_tricks.sliding_window_view(xx, 2 * lag + 1)
+        spread = windows.max(axis=1) - windows.min(axis=1)
+    else:
+        spread = np.maximum(np.maximum(a, b), c) - np.minimum(np.minimum(a, b), c)
     ok = np.flatnonzero(spread <= band)
     if len(ok) == 0:
         return Settling(False, math.inf, (), band, interval)
@@ -250,13 +261,90 @@ def settling_time(
     )
 
 
-def heading_corrections(scenario: Scenario, trajectory: Trajectory) -> NDArray[np.float64]:
+#: The speed correctors a heading record can be read with (:func:`speed_correction`).
+CORRECTORS = ("exact", "manufacturer", "manufacturer-course", "none")
+Corrector = Literal["exact", "manufacturer", "manufacturer-course", "none"]
+
+#: What each corrector computes, as the reports and ``errors`` state it.
+CORRECTOR_FORMULAS = {
+    "exact": "tan d = v cos K/(R W cos phi + v sin K), K the ship's course "
+    "(the exact equilibrium of an undamped compass)",
+    "manufacturer": "sin d = v cos Kc/(R W cos phi), Kc the compass heading "
+    "(the form of manufacturers' speed-error tables, read at the heading shown)",
+    "manufacturer-course": "sin d = v cos K/(R W cos phi), K the ship's course "
+    "(the manufacturers' form read at the true course)",
+    "none": "no speed correction",
+}
+
+
+def check_corrector(corrector: str, option: str = "--corrector") -> Corrector:
+    """``corrector`` if it is one of :data:`CORRECTORS`; else an :class:`InputError`
+    naming ``option``."""
+    if corrector not in CORRECTORS:
+        raise InputError(f"{option} must be one of {', '.join(CORRECTORS)}; got {corrector!r}")
+    return cast(Corrector, corrector)
+
+
+def speed_correction(
+    speed: ArrayLike,
+    course: ArrayLike,
+    latitude: ArrayLike,
+    earth: Earth,
+    corrector: Corrector = "exact",
+    alpha: ArrayLike = 0.0,
+) -> NDArray[np.float64]:
+    """The speed error :math:`\\delta` a corrector subtracts from the compass, rad.
+
+    Parameters
+    ----------
+    speed, course, latitude
+        The ship's speed (m/s), true course and latitude (rad).
+    earth
+        Its rate :math:`\\Omega` and radius :math:`R`.
+    corrector
+        ``"exact"``: :math:`\\tan\\delta = v\\cos K/(R\\Omega\\cos\\varphi + v\\sin K)`;
+        ``"manufacturer"``: :math:`\\sin\\delta = v\\cos K_c/(R\\Omega\\cos\\varphi)` at
+        the compass heading :math:`K_c = K + \\alpha`; ``"manufacturer-course"``: the same
+        sine at the true course :math:`K`; ``"none"``: 0.
+    alpha
+        The compass's azimuth (rad, + west), from which ``"manufacturer"`` reads the
+        compass heading.
+
+    Notes
+    -----
+    :math:`R\\Omega\\cos\\varphi\\sin\\delta = v\\cos(K + \\delta)` is the tangent form
+    rearranged, so the sine read at the heading of a compass sitting at
+    :math:`\\alpha = \\delta` is the exact correction: manufacturers' tables are indexed
+    by the compass heading for that reason.  Read at the true course instead, the sine
+    differs from the tangent by up to 3.25 deg at 81 deg, course 30 deg, 50 kn.  Where
+    :math:`|v\\cos K| > R\\Omega\\cos\\varphi` the sine has no solution and the
+    correction is held at 90 deg.
+    """
+    v, k, phi = (np.asarray(x, dtype=float) for x in (speed, course, latitude))
+    r, omega = earth.radius, earth.rate
+    if corrector == "exact":
+        delta = np.arctan2(v * np.cos(k) / r, omega * np.cos(phi) + v * np.sin(k) / r)
+    elif corrector in ("manufacturer", "manufacturer-course"):
+        heading = k + np.asarray(alpha, dtype=float) if corrector == "manufacturer" else k
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = v * np.cos(heading) / (r * omega * np.cos(phi))
+        delta = np.arcsin(np.clip(np.nan_to_num(ratio, nan=0.0), -1.0, 1.0))
+    else:
+        delta = np.zeros(np.broadcast(v, k, phi).shape)
+    return np.asarray(delta, dtype=np.float64)
+
+
+def heading_corrections(
+    scenario: Scenario, trajectory: Trajectory, corrector: Corrector = "exact"
+) -> NDArray[np.float64]:
     """:math:`\\delta(t)` + classical latitude error along ``trajectory``, rad: what a
     navigator (or the compass's correctors) subtracts from :math:`\\alpha` to read the
-    heading error (:func:`classical_latitude_error` for damping in tilt)."""
-    r, omega = scenario.earth.radius, scenario.earth.rate
-    v, k, phi = trajectory.speed, trajectory.course, trajectory.latitude
-    delta = np.arctan2(v * np.cos(k) / r, omega * np.cos(phi) + v * np.sin(k) / r)
+    heading error (:func:`speed_correction` by ``corrector``,
+    :func:`classical_latitude_error` for damping in tilt)."""
+    phi = trajectory.latitude
+    delta = speed_correction(
+        trajectory.speed, trajectory.course, phi, scenario.earth, corrector, trajectory.alpha
+    )
     # classical_latitude_error's coefficient (a ballistic's offset and liquid included).
     dmp = scenario.instrument.damping
     control = scenario.instrument.pendulosity * scenario.earth.gravity - dmp.ballistic

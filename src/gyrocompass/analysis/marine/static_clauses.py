@@ -70,7 +70,9 @@ def _settling_clause(
     """The run-up from switch-on and the settling time it shows, appended to ``out``;
     returns the run-up, whose readings the next clauses judge."""
     start = time.perf_counter()
-    run = _run_up(rest, std.settling.value, options.run_up_error, progress, options.model)
+    run = _run_up(
+        rest, std.settling.value, options.run_up_error, progress, options.model, options.corrector
+    )
     wall = time.perf_counter() - start
     cond = (
         f"run-up from a heading error of {math.degrees(options.run_up_error):g} deg on a level "
@@ -171,7 +173,9 @@ def _repeatability_clause(
     """A second run-up from the opposite heading error and the difference of the two
     settle points (``mean`` the first one's, rad), appended to ``out``."""
     start = time.perf_counter()
-    other = _run_up(rest, std.settling.value, -options.run_up_error, progress, options.model)
+    other = _run_up(
+        rest, std.settling.value, -options.run_up_error, progress, options.model, options.corrector
+    )
     wall = time.perf_counter() - start
     cond = (
         f"second run-up from {-math.degrees(options.run_up_error):g} deg; difference of the "

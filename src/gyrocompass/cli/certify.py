@@ -73,9 +73,11 @@ def _line(c: object) -> str:
         return f"{x:.3g}" if math.isfinite(x) else ("-" if math.isnan(x) else "never")
 
     flag = "" if c.confirmed else " [text not confirmed]"
+    # A run that never settled has no margin.
+    margin = f"{fmt(c.margin)} {c.unit}" if math.isfinite(c.margin) else "none"
     return (
         f"  {c.verdict.upper():<14} {c.title}: measured {fmt(c.measured)} {c.unit}, limit "
-        f"{fmt(c.limit)} {c.unit}, margin {fmt(c.margin)} {c.unit} ({c.source}{flag}; "
+        f"{fmt(c.limit)} {c.unit}, margin {margin} ({c.source}{flag}; "
         f"{c.model} model)" + (f"; {c.note}" if c.note else "")
     )
 
@@ -184,7 +186,12 @@ def _with_provenance(cert: Any, scenario_file: Path) -> Any:
 
     import gyrocompass
 
-    digest = hashlib.sha256(scenario_file.read_bytes()).hexdigest()
+    if getattr(cert, "provenance", None) is None:
+        return cert
+    try:
+        digest = hashlib.sha256(scenario_file.read_bytes()).hexdigest()
+    except OSError:  # read minutes ago; gone now: the report says so
+        digest = ""
     prov = replace(
         cert.provenance,
         version=gyrocompass.__version__,

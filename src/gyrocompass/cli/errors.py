@@ -52,6 +52,17 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.set_defaults(handler=run)
 
 
+#: What each column of the speed error table is, printed above it.
+COLUMNS = (
+    "exact: the settle point alpha* of the full equations (damping, Coriolis included)",
+    "tan: speed error of tan d = v cos K/(R W cos phi + v sin K), K the course",
+    "sin: speed error of sin d = v cos K/(R W cos phi), K read as the compass heading "
+    "(manufacturers' tables)",
+    "latitude: classical latitude error of the damping, -c_t tan phi/(m l g)",
+    "classical = tan + latitude; diff = exact - classical",
+)
+
+
 #: Most rows of the speed error table (an equilibrium each, about a millisecond) and of
 #: the rolling table (a harmonic balance each, about a tenth of a second).
 MAX_TABLE_ROWS, MAX_ROLLING_ROWS = 100_000, 10_000
@@ -225,11 +236,18 @@ def _rolling_output(
 def _print_report(scenario_name: str, table: Any, out: dict[str, Any], *, rolling: bool) -> None:
     """Print the speed error table, the rolling table and the manoeuvres for a reader."""
     print(f"{scenario_name}: steady deviation (deg; + west), exact vs classical")
-    print(f"  {'lat':>5} {'kn':>5} {'course':>6} {'exact':>9} {'classical':>9} {'diff':>10}")
+    for line in COLUMNS:
+        print(f"  {line}")
+    print(
+        f"  {'lat':>5} {'kn':>5} {'course':>6} {'exact':>9} {'tan':>8} {'sin':>8} "
+        f"{'latitude':>8} {'classical':>9} {'diff':>10}"
+    )
     for r in table.rows():
         print(
             f"  {r['latitude_deg']:5.0f} {r['speed_kn']:5.1f} {r['course_deg']:6.0f} "
-            f"{r['exact_deg']:9.4f} {r['classical_deg']:9.4f} {r['difference_deg']:10.2e}"
+            f"{r['exact_deg']:9.4f} {r['speed_error_tangent_deg']:8.4f} "
+            f"{r['speed_error_sine_deg']:8.4f} {r['latitude_error_deg']:8.4f} "
+            f"{r['classical_deg']:9.4f} {r['difference_deg']:10.2e}"
         )
     if rolling:
         _print_rolling(out)

@@ -37,8 +37,13 @@ def speed_error_figure(table: SpeedErrorTable, course_index: int = 0) -> Figure:
         top.plot(kn, np.degrees(table.classical[i, :, course_index]), "--", color=colour)
         bottom.plot(kn, np.degrees(difference[i]) * 60.0, "-o", color=colour, ms=3)
     course = math.degrees(table.courses[course_index])
+    damped = bool(np.any(table.latitude_error[:, :, course_index] != 0.0))
+    what = "speed and latitude error" if damped else "speed error"
     top.set_title(
-        f"speed error at course {course:g} deg (solid exact, dashed classical)", fontsize=10
+        f"steady deviation ({what}) at course {course:g} deg\n"
+        "solid: exact settle point; dashed: classical tan form"
+        + (" + latitude error" if damped else ""),
+        fontsize=10,
     )
     top.set_ylabel("deviation (deg)")
     bottom.set_ylabel("exact - classical (arcmin)")

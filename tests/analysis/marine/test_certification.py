@@ -74,7 +74,7 @@ LIMITS = {
         "settling": (6.0, False, "5.2", False),
         "settle_point": (0.75, True, "5.2", False),
         "settle_rms": (0.25, True, "5.2", False),
-        "repeatability": (0.25, True, "5.2", False),
+        "repeatability": (0.35, True, "6.4", True),
         "speed_change": (3.0, False, "5.3.3", True),
         "course_change": (4.5, False, "5.3.3", True),
         "residual": (0.35, True, "5.3.3", True),

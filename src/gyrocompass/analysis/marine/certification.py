@@ -213,6 +213,7 @@ def _dynamic_clauses(
             t=t,
             error=err,
             band=std.speed_change.value,
+            marker=std.speed / std.acceleration,  # the end of the stop
             wall_time=time.perf_counter() - start,
             model=used,
         )
@@ -247,6 +248,7 @@ def _dynamic_clauses(
             t=t,
             error=err,
             band=std.course_change.value,
+            marker=math.pi / std.turn_rate,  # the end of the turn
             wall_time=time.perf_counter() - start,
             model=used,
         )

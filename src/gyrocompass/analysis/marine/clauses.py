@@ -71,7 +71,8 @@ class ClauseResult:
     band
         The limit drawn on the plot, deg (None for a time limit).
     marker
-        A time to mark on the plot (the settling time), s, or None.
+        A time to mark on the plot, s, or None: the settling time of a run-up, the end
+        of the stop or of the turn of a manoeuvre.
     wall_time
         Seconds spent on the clause.
     model
@@ -320,7 +321,7 @@ def _run_up(
     at = settled.time
     times = at + READING_INTERVAL * np.arange(READINGS)
     idx = np.searchsorted(t, times - 1e-6)
-    triple_times = at - settled.interval * np.arange(2, -1, -1)
+    triple_times = at - settled.interval * np.arange(2.0, -1.0, -1.0)
     return _RunUp(
         t,
         err,
@@ -329,7 +330,7 @@ def _run_up(
         _models(used),
         t[idx],
         triple_times,
-        np.degrees(np.asarray(settled.readings)),
+        np.degrees(np.asarray(settled.readings, dtype=np.float64)),
     )
 
 

@@ -1,11 +1,15 @@
-"""Speed error tables as a gyrocompass manual prints them, from the exact equilibrium.
+"""Speed error tables: the exact steady deviation beside the formulas correctors use.
 
 For each latitude, speed and course, the steady deviation :math:`\\alpha^*` of the
 instrument (:func:`~gyrocompass.analysis.steady.equilibrium`, full nonlinear equations with the
 instrument's damping) beside the classical steady deviation: the speed error
 :math:`\\tan\\delta = v\\cos K/(R\\omega\\cos\\varphi + v\\sin K)` plus, for a damped
 instrument, the classical latitude (damping) error
-(:func:`~gyrocompass.analysis.marine.settling.classical_latitude_error`), and their difference.
+(:func:`~gyrocompass.analysis.marine.settling.classical_latitude_error`), and their difference;
+and the speed error in the form of manufacturers' tables,
+:math:`\\sin\\delta = v\\cos K/(R\\omega\\cos\\varphi)`, with the course read as the
+compass heading the tables are indexed by
+(:func:`~gyrocompass.analysis.marine.settling.speed_correction`).
 """
 
 from __future__ import annotations
@@ -17,7 +21,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from gyrocompass.analysis.marine.settling import classical_latitude_error
+from gyrocompass.analysis.marine.settling import classical_latitude_error, speed_correction
 from gyrocompass.analysis.steady.equilibrium import equilibrium
 from gyrocompass.model import InputError, Scenario
 
@@ -32,8 +36,12 @@ class SpeedErrorTable:
         The grid: rad, m/s, rad.
     exact, classical, difference
         :math:`\\alpha^*`, :math:`\\delta + \\alpha^*_d` and their difference, rad, shaped
-        ``(latitudes, speeds, courses)``; :math:`\\alpha^*_d` is the classical latitude
-        error of the instrument's damping (0 undamped).
+        ``(latitudes, speeds, courses)``; :math:`\\delta` is the tangent form and
+        :math:`\\alpha^*_d` the classical latitude error of the instrument's damping (0
+        undamped).
+    tangent, sine, latitude_error
+        The speed error of the tangent form, that of manufacturers' sine form with the
+        course as the compass heading, and :math:`\\alpha^*_d`, rad, same shape.
     """
 
     latitudes: NDArray[np.float64]
@@ -42,6 +50,9 @@ class SpeedErrorTable:
     exact: NDArray[np.float64]
     classical: NDArray[np.float64]
     difference: NDArray[np.float64]
+    tangent: NDArray[np.float64]
+    sine: NDArray[np.float64]
+    latitude_error: NDArray[np.float64]
 
     def rows(self) -> list[dict[str, float]]:
         """One row per grid point, in degrees and knots."""
@@ -57,6 +68,9 @@ class SpeedErrorTable:
                             "exact_deg": math.degrees(self.exact[i, j, k]),
                             "classical_deg": math.degrees(self.classical[i, j, k]),
                             "difference_deg": math.degrees(self.difference[i, j, k]),
+                            "speed_error_tangent_deg": math.degrees(self.tangent[i, j, k]),
+                            "speed_error_sine_deg": math.degrees(self.sine[i, j, k]),
+                            "latitude_error_deg": math.degrees(self.latitude_error[i, j, k]),
                         }
                     )
         return out
@@ -85,7 +99,7 @@ def speed_error_table(
     if not (lat.size and spd.size and crs.size):
         raise InputError("speed_error_table needs at least one latitude, speed and course")
     shape = (lat.size, spd.size, crs.size)
-    exact, classical = np.empty(shape), np.empty(shape)
+    exact, tangent, latitude = np.empty(shape), np.empty(shape), np.empty(shape)
     quiet = replace(
         scenario.base, legs=(), harmonics=(), acceleration=(0.0, 0.0, 0.0), follow_latitude=False
     )
@@ -99,6 +113,13 @@ def speed_error_table(
                 eq = equilibrium(point)
                 exact[i, j, k] = eq.alpha
                 # To first order the damping's latitude error adds to the speed error.
-                latitude_error = classical_latitude_error(point) if damped else 0.0
-                classical[i, j, k] = eq.classical_speed_error + latitude_error
-    return SpeedErrorTable(lat, spd, crs, exact, classical, exact - classical)
+                latitude[i, j, k] = classical_latitude_error(point) if damped else 0.0
+                tangent[i, j, k] = eq.classical_speed_error
+    classical = tangent + latitude
+    sine = speed_correction(
+        spd[None, :, None], crs[None, None, :], lat[:, None, None], scenario.earth, "manufacturer"
+    )
+    sine = np.broadcast_to(sine, shape).copy()
+    return SpeedErrorTable(
+        lat, spd, crs, exact, classical, exact - classical, tangent, sine, latitude
+    )

@@ -75,9 +75,11 @@ def _settling_clause(
     )
     wall = time.perf_counter() - start
     cond = (
-        f"run-up from a heading error of {math.degrees(options.run_up_error):g} deg on a level "
-        f"base at rest at latitude {math.degrees(phi):g} deg; settled: three readings 30 min "
-        "apart within 0.7 deg"
+        f"run-up from an azimuth error of {math.degrees(options.run_up_error):g} deg "
+        f"({_switch_on(run)}) on a level base at rest at latitude {math.degrees(phi):g} deg; "
+        "settled: three readings 30 min apart within 0.7 deg, and the record between them "
+        "(read each minute) within the band too (the project's reading: a 30-min sampling "
+        "of the 84-min swing alone can fall within 0.7 deg while it swings by degrees)"
     )
     out.append(
         _result(
@@ -93,9 +95,16 @@ def _settling_clause(
             marker=run.settled_at if math.isfinite(run.settled_at) else None,
             wall_time=wall,
             model=run.model,
+            details=run.readings_dict(),
         )
     )
     return run
+
+
+def _switch_on(run: _RunUp) -> str:
+    """The heading error at switch-on, which the latitude corrector moves off the
+    azimuth error."""
+    return f"heading error {float(run.error[0]):+.3g} deg at switch-on after the correctors"
 
 
 def _unsettled_reading_clauses(
@@ -144,6 +153,7 @@ def _reading_clauses(std: Standard, phi: float, run: _RunUp, out: list[ClauseRes
             band=std.settle_point.at(phi),
             marker=run.settled_at,
             model=run.model,
+            details=run.readings_dict(),
         )
     )
     out.append(
@@ -156,6 +166,7 @@ def _reading_clauses(std: Standard, phi: float, run: _RunUp, out: list[ClauseRes
             read_cond,
             rms,
             model=run.model,
+            details=run.readings_dict(),
         )
     )
     return mean
@@ -178,8 +189,8 @@ def _repeatability_clause(
     )
     wall = time.perf_counter() - start
     cond = (
-        f"second run-up from {-math.degrees(options.run_up_error):g} deg; difference of the "
-        "two settle point headings"
+        f"second run-up from an azimuth error of {-math.degrees(options.run_up_error):g} deg "
+        f"({_switch_on(other)}); difference of the two settle point headings"
     )
     if len(other.readings) == 0:
         out.append(
@@ -215,5 +226,6 @@ def _repeatability_clause(
             marker=other.settled_at,
             wall_time=wall,
             model=other.model,
+            details=other.readings_dict(),
         )
     )

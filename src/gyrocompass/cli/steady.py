@@ -71,8 +71,10 @@ def equilibrium_text(name: str, eq: Any) -> str:
             f"{name}: steady position of the spin axis ({_conditions_note(eq.steady)})",
             f"  alpha*          = {_angle(eq.alpha)}  (azimuth from the meridian, + west)",
             f"  beta*           = {_angle(eq.beta)}  (elevation above the horizon)",
-            f"  speed error     = {_angle(eq.classical_speed_error)}  (classical formula)",
-            f"  alpha* - delta  = {_angle(eq.difference)}",
+            f"  speed error     = {_angle(eq.classical_speed_error)}  (delta: classical "
+            "tan d = v cos K/(R W cos phi + v sin K))",
+            f"  alpha* - delta  = {_angle(eq.difference)}  (the latitude error: what damping "
+            "and the acceleration terms add to the speed error)",
             f"  tilt w/o J_e    = {_angle(eq.tilt_estimate)}  (pendulous balance)",
             f"  residual        = {eq.residual:.3g} rad/s^2 ({eq.iterations} evaluations)",
         ]

@@ -309,7 +309,7 @@ def test_averaged_and_exact_models_agree_on_settling_while_rolling() -> None:
     assert averaged.settled_at == pytest.approx(exact.settled_at, abs=60.0)
     assert exact.settled_at < 6 * 3600.0
     # The settle point (mean of the ten readings) agrees within 1e-3 deg: measured
-    # 1.706971 deg exact, 1.706950 deg averaged (2e-5 deg).  The nutation damper of
+    # 1.809129 deg exact, 1.809113 deg averaged (2e-5 deg).  The nutation damper of
     # examples/certify-small.toml decays the nutation the roll excites (at 0.25 1/s on
     # this rotor); without it the exact run's nutation grew (tilt damping is
     # circulatory) and the two differed by 0.09 deg.

@@ -78,7 +78,7 @@ def test_certify_prints_what_the_docs_show(capsys: pytest.CaptureFixture[str]) -
     start = text.index("```\nsmall: IMO A.821(19)") + 4
     shown = text[start : text.index("```", start)]
     assert (
-        main(["certify", str(ROOT / "examples" / "certify-small.toml"), "--standard", "a821"]) == 1
+        main(["certify", str(ROOT / "examples" / "certify-small.toml"), "--standard", "a821"]) == 0
     )
     printed = capsys.readouterr().out
 
@@ -86,21 +86,23 @@ def test_certify_prints_what_the_docs_show(capsys: pytest.CaptureFixture[str]) -
         return [re.sub(r"\(\d+ s\)$", "(N s)", line) for line in block.strip().splitlines()]
 
     assert untimed(printed) == untimed(shown)
-    # The small rotor fails the rolling clause at 15 s (the paper's rotor at 6 s, below).
-    assert "at 15 s the readings after settling left" in printed
-    assert "the paper's rotor at 6 s and the small rotor at\n15 s" in text
+    # Judged on the whole record the small rotor settles while rolling at 4.63 h (on three
+    # readings alone it "settled" at 1.35 h and then read out of the band).
+    assert "settling while rolling and pitching: measured 4.63 h" in printed
+    assert "(4.63 h for the small rotor, 4.88 h for the paper's rotor)" in text
 
 
-@pytest.mark.slow  # the paper's rotor's rolling run-ups: about 6 s of CPU
-def test_the_paper_rotor_fails_the_rolling_clause_at_six_seconds(
+@pytest.mark.slow  # the paper's rotor's rolling run-ups: about 15 s of CPU
+def test_the_paper_rotor_settles_while_rolling_as_the_docs_say(
     capsys: pytest.CaptureFixture[str],
 ) -> None:
     from gyrocompass.cli.main import main
 
-    assert main(["certify", str(ROOT / "examples" / "certify.toml"), "--standard", "a821"]) == 1
-    assert "(IMO A.821(19) 4.2.1; averaged model); at 6 s the readings after settling left" in (
-        capsys.readouterr().out
-    )
+    assert main(["certify", str(ROOT / "examples" / "certify.toml"), "--standard", "a821"]) == 0
+    assert (
+        "PASS           settling while rolling and pitching: measured 4.88 h, limit 6 h, margin "
+        "1.12 h (IMO A.821(19) 4.2.1; averaged model)"
+    ) in capsys.readouterr().out
 
 
 def test_a_swell_sets_the_averaged_models_steps() -> None:

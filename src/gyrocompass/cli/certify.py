@@ -40,7 +40,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     parser.add_argument("--report", metavar="DIR", help="write report.md, report.html, PNGs")
     parser.add_argument(
-        "--run-up-error", default="5 deg", help="heading error at switch-on (default 5 deg)"
+        "--run-up-error",
+        default="5 deg",
+        help="azimuth error at switch-on (default 5 deg; the heading error read is it less "
+        "the correctors)",
     )
     parser.add_argument(
         "--latitude", help="latitude of the manoeuvre clauses (default: the scenario's)"

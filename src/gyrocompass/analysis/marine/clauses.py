@@ -133,7 +133,8 @@ class Options:
     Attributes
     ----------
     run_up_error
-        Heading error at switch-on, rad (the repeatability run starts from minus it).
+        Azimuth error at switch-on, rad (the repeatability run starts from minus it);
+        the heading error read at switch-on is it less the correctors.
     latitude
         Latitude of the manoeuvre and residual-error clauses, rad; None: the scenario's,
         capped at the standard's top latitude.  The run-ups are at the top latitude.

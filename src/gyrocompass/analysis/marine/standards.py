@@ -175,7 +175,7 @@ class Standard:
 
 
 _NSI = "read in the Netherlands Shipping Inspectorate's copy of A.821(19)"
-_ISO = "read in a published draft of ISO 22090-1"
+_ISO = "read in a published draft of ISO 22090-1 (the Nippon Foundation library's copy)"
 _A424_DEF = "definitions 2.3-2.5 read in Transport Canada's TP 3668 copy of A.424(XI)"
 _UNCONFIRMED = "commonly cited value; the clause's text could not be confirmed"
 
@@ -183,7 +183,7 @@ _UNCONFIRMED = "commonly cited value; the clause's text could not be confirmed"
 _SETTLED = Condition(
     "settled",
     "three readings at 30-min intervals within a band of 0.7 deg, level and stationary",
-    "3.10 (ISO 22090-1)",
+    "ISO 22090-1 3.10",
     True,
     _ISO + "; the suite also holds the whole record between the three readings to the band "
     "(the project's reading: three samples of the 84-min swing 30 min apart can fall "
@@ -192,7 +192,7 @@ _SETTLED = Condition(
 _READINGS = Condition(
     "settle point heading",
     "mean of 10 readings at 20-min intervals after settling",
-    "3.11 (ISO 22090-1); 2.4 (A.424(XI))",
+    "ISO 22090-1 3.11; A.424(XI) 2.4",
     True,
     _ISO + "; " + _A424_DEF,
 )
@@ -375,7 +375,9 @@ STANDARDS: dict[str, Standard] = {
         rolling=Limit(6 * HOUR, False, "5.3.1", True, _ISO),
         deck_motion=_ISO_MOTION,
         conditions=(
-            Condition("latitudes", "0 to 70 deg", "", False, _UNCONFIRMED),
+            Condition(
+                "latitudes", "up to 70 deg N or S (operational clauses)", "5.3.3", True, _ISO
+            ),
             Condition("speed", "20 kn", "5.3.3", True, _ISO),
             Condition("rate of turn", "20 deg/s", "5.3.3", True, _ISO),
             Condition("largest horizontal acceleration", "2 m/s^2", "5.3.3", True, _ISO),
@@ -383,11 +385,11 @@ STANDARDS: dict[str, Standard] = {
             _READINGS,
             _ISO_MOTION.condition,
             Condition(
-                "static error",
-                "class A 0.75 deg sec(lat), class B 1.0 deg sec(lat)",
+                "static error (settle point error)",
+                "class A 0.75 deg sec(lat)",
                 "5.2",
                 False,
-                "commonly cited; 5.2 could not be read: the settle point clause judges class A",
+                "5.2 could not be read: A.424(XI)'s class A value taken",
             ),
         ),
         unevaluated=(

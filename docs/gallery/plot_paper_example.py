@@ -12,16 +12,16 @@ each printed number is from its reference, section by section.
 In the figure, each dot is one printed number: its distance from the line at 1 is its
 relative difference from the exact value (or from the recomputed one where the exact
 solution has nothing to say).  Green dots agree, orange ones differ within the printed
-rounding, red ones differ; the sign slips of eq. (11) and the drift formula of the
-averaging stand far out.  ``gyrocompass paper --report out/report`` writes the whole
-table with a note per row.
+rounding, red ones differ; the roots printed for (24) and some coefficients of the
+second approximation (22) stand far out.  ``gyrocompass paper --report out/report``
+writes the whole table with a note per row.
 """
 
 # %%
 # Reproduce the example
 # ---------------------
 # The reproduction recomputes the paper's quantities and runs the short exact
-# simulations behind its ``exact`` column (a few seconds in all).
+# simulations behind its ``exact`` column (about a second).
 import time
 
 import matplotlib.pyplot as plt
@@ -37,11 +37,12 @@ print(f"{len(reproduction.rows)} rows in {time.perf_counter() - start:.1f} s")
 # %%
 # A few rows: printed, recomputed, exact
 # --------------------------------------
-# The kinetic moment and the nutation come out as printed; the coefficient B3 of (16)
-# inherits the sign slip of eq. (11); the first approximation (15) as printed has no
-# drift, where the exact solution precesses at 3.9·10⁻⁵ rad/s; the paper's averaged
-# drift rule is nine times the drift measured, the complete second-order average
-# matches it.
+# The nutation frequency comes out as printed, within its rounding (ω0 = 3640 rad/s was
+# computed from the rounded H and Je); the coefficient B3 of (16) inherits the sign
+# slip of eq. (11); the first approximation (15) as printed has no drift, where the
+# exact solution precesses at 3.9·10⁻⁵ rad/s; the averaged drift printed is about nine
+# times the drift measured on the exact solution, which the complete second-order
+# average matches.
 quantities = [
     "H, kinetic moment",
     "ω0, nutation angular frequency",

@@ -9,7 +9,7 @@ and streams one row per scenario to a Parquet dataset; pandas reads it directly,
 Here a small grid over the paper's example: five initial azimuth rates α̇0 × four
 pendulum offsets l, each integrated for 50 ms (29 nutation periods) and linearised for
 its modes, twenty scenarios run in this process (``serial=True``) in a temporary
-directory.  The left panel, from the pandas table, is the largest |α| of each run
+directory.  The left panel, from the pandas table, is the largest :math:`|\\alpha|` of each run
 against α̇0, one line per offset: the offset sets the drift (the paper's steady
 acceleration of 1 m/s² acts on the pendulum and makes the axis precess), the initial
 rate adds the nutation.  The right panel, from the xarray Dataset, is the north-seeking
@@ -79,7 +79,10 @@ print(f"{run.status}: {run.computed} scenarios in {run.wall_time:.2f} s, {run.fa
 # The results directory is a Parquet dataset: one row per scenario, a column per grid
 # key and per output (named ``output.column``, SI units).
 frame = pd.read_parquet(folder / "results")
-frame[["initial.alpha_rate", "pendulum.offset", "simulate.max_abs_alpha", "modes.slow_period"]]
+columns = ["initial.alpha_rate", "pendulum.offset", "simulate.max_abs_alpha", "modes.slow_period"]
+frame[columns].style.format(
+    {"pendulum.offset": "{:.2e}", "simulate.max_abs_alpha": "{:.3e}", "modes.slow_period": "{:.1f}"}
+)
 
 # %%
 # With xarray

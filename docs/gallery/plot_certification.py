@@ -16,7 +16,8 @@ record inside the band its limit allows (red dashes), with the settling time mar
 in green: the envelope of the standard against what the instrument does.  It passes
 every clause but settling while rolling, where the readings at a 15-s roll leave the
 settle-point band.  ``gyrocompass certify examples/certify.toml --standard a821
---report out/cert`` certifies the full-size instrument (the paper's rotor, minutes).
+--report out/cert`` certifies the full-size instrument (the paper's rotor); :doc:`/certification`
+says where each clause and its limit come from.
 """
 
 # %%

@@ -8,7 +8,7 @@ heading ψ, and the rate of turn.
 :func:`gyrocompass.analysis.marine.bridge.compass_readings` turns a run's samples into
 those readings, :func:`gyrocompass.io.nmea.gyro_sentences` into the NMEA 0183 sentences
 (``$HEHDT``, ``$HETHS``, ``$HEROT``) that ``gyrocompass stream`` sends to an autopilot
-or an ECDIS (see the NMEA guide).
+or an ECDIS (:doc:`/nmea`).
 
 The run is ``examples/voyage.toml`` on the model :func:`gyrocompass.choose_model`
 picks (here the averaged one), sampled once a second.  In the figure the top panel is

@@ -16,7 +16,7 @@ characteristic exponent, log scale); the label at the tongue's tip names its res
 cells lie between them to the resolution of the grid.  The chart is small (16 × 11
 cells, a few seconds in one process); ``gyrocompass stability examples/paper.toml --frequency
 "7296.6024..7296.6042 rad/s" --amplitude "0..10 m/s^2" --grid 40x20 --axis heave``
-computes the full chart on every core.
+computes the full chart on every core (:doc:`/stability`).
 """
 
 # %%

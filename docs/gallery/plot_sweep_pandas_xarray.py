@@ -15,7 +15,7 @@ acceleration of 1 m/s² acts on the pendulum and makes the axis precess), the in
 rate adds the nutation.  The right panel, from the xarray Dataset, is the north-seeking
 period against the offset: the pendulum's moment sets it.  A sweep of thousands of scenarios is the
 same file with more values, run with ``gyrocompass sweep FILE`` on every core or a
-Dask cluster (see the sweeps guide).
+Dask cluster (:doc:`/sweeps`).
 """
 
 # %%

@@ -53,7 +53,7 @@ print(choice.model, "--", choice.reason)
 # ---------------------------
 # The whole five minutes (a few seconds for the exact run); a 24-h voyage is the same
 # call with ``duration=86400.0`` on the averaged model (``model="auto"``), where the
-# exact one would take hours.
+# exact one would take 288 times as long as the exact run here (:doc:`/voyages`).
 duration = voyage.simulation.duration
 averaged = simulate(voyage, model="averaged", output_step=0.5)
 comparison = compare_averaged(voyage, duration, windows=60)

@@ -4,7 +4,7 @@ The first approximation against the exact solution
 
 The paper solves its equations by successive approximations: the first approximation
 (15) is the linear nutation about the initial position, and its closed form (19)–(21)
-neglects the stiffness terms.  Both are compared here with the exact solution of the
+neglects the stiffness terms.  They are compared here with the exact solution of the
 paper's example over 50 ms (29 nutation periods).
 
 As printed, (15) is homogeneous: it leaves out the zeroth-order torque at the initial
@@ -13,7 +13,7 @@ approximation (``corrected=True``) expands about that precession.  In the figure
 top row shows α and β, the bottom row each approximation's error on a logarithmic
 axis: the paper's (15) and its closed form (dashed; it lies on (15) at this scale) drift
 off linearly with time, the corrected approximation stays nine orders of magnitude
-closer, at the level of the terms of second order.
+closer.
 """
 
 # %%

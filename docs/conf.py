@@ -77,6 +77,7 @@ sphinx_gallery_conf = {
     "abort_on_example_error": True,
     "matplotlib_animations": False,
     "reset_modules": ("matplotlib",),
+    "capture_repr": (),  # what the scripts print is shown, not the repr of a last expression
 }
 
 html_theme = "pydata_sphinx_theme"

@@ -27,7 +27,7 @@ PAGES = (
     "index.html",
     "stability.html",
     "api/gyrocompass.solvers.html",
-    "auto_examples/plot_exact_solution.html",
+    "auto_examples/plot_02_exact_solution.html",
 )
 # Flags for a machine without a network or a screen (the closed network refuses
 # Chromium's background connections, many at a time).

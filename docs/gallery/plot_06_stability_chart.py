@@ -12,7 +12,7 @@ boundaries that first-order averaging (Krylov–Bogolyubov) predicts.
 
 In the figure the pale cells are stable, the coloured ones unstable (colour: the largest
 characteristic exponent, log scale); the label at the tongue's tip names its resonance
-(2ωn/1, the principal one); the lines are the averaging's boundaries, and the unstable
+(2ωn, the principal one); the lines are the averaging's boundaries, and the unstable
 cells lie between them to the resolution of the grid.  The chart is small (16 × 11
 cells, a few seconds in one process); ``gyrocompass stability examples/paper.toml --frequency
 "7296.6024..7296.6042 rad/s" --amplitude "0..10 m/s^2" --grid 40x20 --axis heave``

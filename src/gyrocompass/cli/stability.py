@@ -171,7 +171,13 @@ def _check_cost(
 
 
 def _point(scenario: Any, args: argparse.Namespace, nu: float, amp: float) -> int:
-    from gyrocompass.analysis.stability import Excitation, FloquetError, floquet, slow_floquet
+    from gyrocompass.analysis.stability import (
+        Excitation,
+        FloquetError,
+        floquet,
+        periodic_motions,
+        slow_floquet,
+    )
 
     extra: dict[str, Any] = {}
     try:
@@ -186,12 +192,14 @@ def _point(scenario: Any, args: argparse.Namespace, nu: float, amp: float) -> in
             }
         else:
             res = floquet(scenario, Excitation(args.axis, amp, nu))
+            extra = {"periodic_motions": periodic_motions(scenario, Excitation(args.axis, amp, nu))}
     except FloquetError as exc:
         _common.note(
             f"gyrocompass stability: the Floquet analysis of {args.axis} {amp:.6g} at nu = "
             f"{nu:.6g} rad/s failed: {exc}"
         )
         return 1
+    motions = extra.pop("periodic_motions", None)
     data = {
         "axis": args.axis,
         "angular_frequency_rad_s": nu,
@@ -199,6 +207,8 @@ def _point(scenario: Any, args: argparse.Namespace, nu: float, amp: float) -> in
         **res.to_dict(),
         **extra,
     }
+    if motions is not None:
+        data["periodic_motions"] = motions.to_dict()
     if args.json:
         _common.print_json(data)
         return 0
@@ -206,7 +216,19 @@ def _point(scenario: Any, args: argparse.Namespace, nu: float, amp: float) -> in
         f"{scenario.name}: {args.axis} {amp:.6g} at nu = {nu:.12g} rad/s "
         f"(T = {res.period:.6g} s): {data['verdict']}"
     )
-    if extra:
+    if not res.converged:
+        print(f"  {res.reason}")
+        return 0
+    if motions is not None and len(motions.motions) > 1:
+        print(f"  {len(motions.motions)} periodic motions: {motions.verdict}")
+        for k, m in enumerate(motions.motions):
+            print(
+                f"  motion {k + 1}: response {m.alpha_amplitude:.4g} rad (alpha), "
+                f"{m.beta_amplitude:.4g} rad (beta): {m.verdict}, largest exponent "
+                f"{m.floquet.largest_exponent:.6e} 1/s"
+            )
+        print("  the multipliers below are those of the motion continued from the rest point")
+    if "inertia_scale" in extra:
         print(
             f"  J_e scaled by {extra['inertia_scale']:.4g}; multipliers of the scaled "
             f"instrument; exponent extrapolated {extra['extrapolated_exponent_1_s']:.6e} "

@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -31,9 +32,13 @@ from gyrocompass.analysis.stability.excitation import (
     rest_point,
 )
 from gyrocompass.analysis.stability.monodromy import (
+    Continuation,
     FloquetResult,
+    Shooting,
     VariationalFlow,
-    periodic_floquet,
+    continue_orbits,
+    floquet_of,
+    shoot,
 )
 from gyrocompass.analysis.steady.linearise import Dual, DualMath, refuse_liquid
 from gyrocompass.equations import System
@@ -48,11 +53,14 @@ __all__ = [
     "Excitation",
     "ExcitationAxis",
     "LinearPeriodicSystem",
+    "PeriodicMotion",
+    "PeriodicMotions",
     "PeriodicSystem",
     "SlowFloquetResult",
     "base_period",
     "excited",
     "linear_periodic_system",
+    "periodic_motions",
     "quiet",
     "rest_point",
 ]
@@ -218,16 +226,94 @@ class PeriodicSystem:
     def floquet(
         self, flow: VariationalFlow, start: Sequence[float] | NDArray[np.float64] | None = None
     ) -> FloquetResult:
-        """Floquet analysis about the periodic motion (see :func:`floquet`), its search
-        started from ``start`` (default: the quiet base's rest point)."""
-        inst = self.scenario.instrument
+        """Floquet analysis about the periodic motion (see :func:`floquet`): damped Newton
+        shooting from ``start`` (default: the quiet base's rest point), and where that
+        does not converge, the first periodic motion that continuation in amplitude from
+        the quiet base meets (:meth:`periodic_motions`); "no periodic motion", with the
+        reason, where neither finds one."""
         first = self.rest if start is None else tuple(float(x) for x in start)
-        return periodic_floquet(
+        direct = self._analysis(shoot(flow, self.parameters, self.period, first), flow)
+        if direct.converged:
+            return direct
+        found = self._continued(flow)
+        if found.solutions:
+            return self._analysis(found.solutions[0], flow)
+        return replace(direct, reason=f"{direct.reason}; {_continuation_text(found)}")
+
+    def periodic_motions(self, flow: VariationalFlow) -> PeriodicMotions:
+        """Every periodic motion found: Newton shooting from the rest point, and
+        pseudo-arclength continuation in the excitation's amplitude from the quiet base
+        (through its turning points, to twice the amplitude), each with its Floquet
+        analysis (:class:`PeriodicMotions`)."""
+        sh = shoot(flow, self.parameters, self.period, self.rest)
+        direct = self._analysis(sh, flow)
+        found = self._continued(flow)
+        shootings = list(found.solutions)
+        if sh.converged:
+            # The same motion twice: keep the closer shooting (the orbit's rounding moves a
+            # combination tongue's exponent by up to 1 %).
+            same = [
+                k
+                for k, o in enumerate(shootings)
+                if np.max(np.abs(sh.start - o.start)) <= 1e-6 * max(1.0, np.max(np.abs(o.start)))
+            ]
+            if not same:
+                shootings.append(sh)
+            elif sh.residual < shootings[same[0]].residual:
+                shootings[same[0]] = sh
+        motions = sorted(
+            (self._motion(self._analysis(o, flow)) for o in shootings),
+            key=lambda m: max(m.alpha_amplitude, m.beta_amplitude),
+        )
+        reason = "" if motions else f"{direct.reason}; {_continuation_text(found)}"
+        return PeriodicMotions(tuple(motions), direct, found, reason)
+
+    def _analysis(self, sh: Shooting, flow: VariationalFlow) -> FloquetResult:
+        inst = self.scenario.instrument
+        conservative = not (inst.damping.active or inst.parts.friction)
+        # The nutation's H/J_e sets the rates' natural size (that of the scaled J_e too).
+        w_n = self.parameters[1] / self.parameters[0]
+        return floquet_of(
+            sh, self.period, flow.tolerance, conservative=conservative, scale=(1.0, 1.0, w_n, w_n)
+        )
+
+    def _continued(self, flow: VariationalFlow) -> Continuation:
+        nu = 2.0 * math.pi / self.period
+        half = 0.5 * self.period
+
+        def mirror(y: NDArray[np.float64]) -> NDArray[np.float64]:
+            # The motion under -A sin(nu t), half a period on, is one under A sin(nu t).
+            return flow(y, 0.0, half, self._scaled_parameters(-1.0))[0]
+
+        return continue_orbits(
             flow,
-            self.parameters,
+            self._scaled_parameters,
             self.period,
-            first,
-            conservative=not (inst.damping.active or inst.parts.friction),
+            self.rest,
+            (1.0, 1.0, nu, nu),
+            mirror=mirror if self.excitation is not None else None,
+        )
+
+    def _scaled_parameters(self, s: float) -> tuple[float, ...]:
+        """The parameters with every amplitude of the base motion multiplied by ``s``."""
+        base = self.scenario.base
+        sc = replace(
+            self.scenario,
+            base=replace(
+                base,
+                harmonics=tuple(replace(h, amplitude=s * h.amplitude) for h in base.harmonics),
+                oscillations=tuple(
+                    replace(o, amplitude=s * o.amplitude) for o in base.oscillations
+                ),
+            ),
+        )
+        return tuple(self.system.parameters(sc))
+
+    def _motion(self, res: FloquetResult) -> PeriodicMotion:
+        nu = 2.0 * math.pi / self.period
+        d = res.orbit_start - np.array(self.rest)
+        return PeriodicMotion(
+            res, float(math.hypot(d[0], d[2] / nu)), float(math.hypot(d[1], d[3] / nu))
         )
 
     def flow(self, tolerance: float = TOLERANCE) -> VariationalFlow:
@@ -306,6 +392,16 @@ class LinearPeriodicSystem:
             + self.mean_matrix
             + np.sum(self.cos * np.cos(phase) + self.sin * np.sin(phase), axis=0)
         )
+
+
+def periodic_motions(
+    scenario: Scenario, excitation: Excitation, *, tolerance: float = TOLERANCE
+) -> PeriodicMotions:
+    """Every periodic motion of ``scenario``'s ship shaken by ``excitation`` that Newton
+    shooting from the rest point and continuation in amplitude from the quiet base find,
+    each with its Floquet analysis (:meth:`PeriodicSystem.periodic_motions`)."""
+    ps = PeriodicSystem.of(scenario, excitation)
+    return ps.periodic_motions(ps.flow(tolerance))
 
 
 def linear_periodic_system(
@@ -418,3 +514,107 @@ class SlowFloquetResult:
         if not self.converged:
             return "no periodic motion"
         return "stable" if self.stable else "unstable"
+
+
+@dataclass(frozen=True)
+class PeriodicMotion:
+    """One periodic motion on the shaken base, with its Floquet analysis.
+
+    Attributes
+    ----------
+    floquet
+        Its multipliers, exponents and verdict (:attr:`FloquetResult.orbit_start` is the
+        motion's state at :math:`t = 0`).
+    alpha_amplitude, beta_amplitude
+        The size of its response, rad: :math:`\\sqrt{\\Delta q^2 + (\\Delta\\dot q/\\nu)^2}`
+        of its start about the rest point (the amplitude of a harmonic response).
+    """
+
+    floquet: FloquetResult
+    alpha_amplitude: float
+    beta_amplitude: float
+
+    @property
+    def verdict(self) -> str:
+        return self.floquet.verdict
+
+    def to_dict(self) -> dict[str, Any]:
+        res = self.floquet
+        return {
+            "verdict": res.verdict,
+            "alpha_amplitude_rad": self.alpha_amplitude,
+            "beta_amplitude_rad": self.beta_amplitude,
+            "largest_exponent_1_s": res.largest_exponent,
+            "spectral_radius": res.spectral_radius,
+            "margin": res.margin,
+            "multiplier_moduli": [float(abs(z)) for z in res.multipliers],
+            "orbit_start": [float(x) for x in res.orbit_start],
+            "orbit_residual": res.orbit_residual,
+        }
+
+
+@dataclass(frozen=True)
+class PeriodicMotions:
+    """Every periodic motion found at one excitation (:meth:`PeriodicSystem.periodic_motions`).
+
+    Attributes
+    ----------
+    motions
+        The periodic motions, smallest response first.
+    from_rest
+        Damped Newton shooting from the quiet base's rest point (converged or not).
+    continuation
+        The continuation in amplitude from the quiet base: the motions it met, how far
+        it got, its turning points and why it stopped.
+    reason
+        Why there is no periodic motion (empty when there is one).
+    """
+
+    motions: tuple[PeriodicMotion, ...]
+    from_rest: FloquetResult
+    continuation: Continuation
+    reason: str
+
+    @property
+    def verdict(self) -> str:
+        """``"stable"`` or ``"unstable"`` when every motion found says so,
+        ``"stable and unstable periodic motions coexist"``, or ``"no periodic motion"``."""
+        verdicts = {m.verdict for m in self.motions}
+        if not verdicts:
+            return "no periodic motion"
+        if len(verdicts) == 1:
+            return verdicts.pop()
+        return "stable and unstable periodic motions coexist"
+
+    def to_dict(self) -> dict[str, Any]:
+        c = self.continuation
+        return {
+            "verdict": self.verdict,
+            "motions": [m.to_dict() for m in self.motions],
+            "newton_from_rest": {
+                "converged": self.from_rest.converged,
+                "iterations": self.from_rest.iterations,
+                "residual": self.from_rest.orbit_residual,
+            },
+            "continuation": {
+                "reached_amplitude_fraction": c.reached,
+                "turning_points_amplitude_fraction": list(c.turning_points),
+                "steps": c.steps,
+                "integrations": c.integrations,
+                "stopped": c.stopped,
+            },
+            "reason": self.reason or None,
+        }
+
+
+def _continuation_text(c: Continuation) -> str:
+    turns = (
+        f", turning at {', '.join(f'{s:.4g}' for s in c.turning_points)} of it"
+        if c.turning_points
+        else ""
+    )
+    return (
+        f"continuation in amplitude from the quiet base reached {c.reached:.4g} times the "
+        f"amplitude in {c.steps} steps{turns} without a converged periodic motion at it "
+        f"({c.stopped})"
+    )

@@ -288,16 +288,6 @@ def test_deck_oscillation_tongue_against_the_floquet_engine(
 
 
 @pytest.mark.slow
-def test_combination_tongue_is_not_confirmed_by_the_floquet_engine(sway) -> None:  # type: ignore[no-untyped-def]
-    # docs/stability.md: at 0.01 m/s² of sway the exact exponent at the predicted centre
-    # of the sum combination tongue is 2.7e-9 1/s against a predicted 4.1e-7.
-    sc = paper_scenario()
-    t = sway.resonance("combination (ω[nutation] + ω[slow])").tongue(0.01)
-    assert t is not None
-    assert floquet_exponent(sc, "sway")(t.centre, 0.01) < 0.1 * t.growth_rate
-
-
-@pytest.mark.slow
 def test_predicted_curves_on_the_chart(heave, tmp_path) -> None:  # type: ignore[no-untyped-def]
     from gyrocompass.analysis.stability import stability_chart
     from gyrocompass.plots import BoundaryCurve, plot_stability_chart

@@ -38,9 +38,9 @@ def register(subparsers: Any) -> None:
     parser.add_argument("scenario", metavar="SCENARIO.toml", help="scenario file")
     parser.add_argument(
         "--frequency",
-        required=True,
         metavar="RANGE",
-        help='angular frequency or range, e.g. "7296.6 rad/s" or "7296.6..7296.61 rad/s"',
+        help='angular frequency or range, e.g. "7296.6 rad/s" or "7296.6..7296.61 rad/s" '
+        "(required but with --combination)",
     )
     parser.add_argument(
         "--amplitude",
@@ -60,6 +60,12 @@ def register(subparsers: Any) -> None:
         "--slow",
         action="store_true",
         help="excitations far below the nutation: scaled-inertia analysis (docs/stability.md)",
+    )
+    parser.add_argument(
+        "--combination",
+        choices=("sum", "difference"),
+        help="locate the combination tongue nu ~ omega_n +- omega_s at one --amplitude: by "
+        "averaging about the forced response and by Floquet analysis (docs/stability.md)",
     )
     parser.add_argument("--workers", type=int, metavar="N", help="processes (default: all cores)")
     parser.add_argument(
@@ -293,6 +299,10 @@ def _run(args: argparse.Namespace) -> int:
 
     scenario = _common.load(args.scenario)
     amp_kind = "angle" if args.axis in ("roll", "pitch", "yaw") else "acceleration"
+    if args.combination is not None:
+        return _combination(scenario, args, amp_kind)
+    if args.frequency is None:
+        raise InputError("--frequency is required (a value or a range) unless --combination")
     f_lo, f_hi = parse_range(args.frequency, "angular_rate", "--frequency")
     a_lo, a_hi = parse_range(args.amplitude, amp_kind, "--amplitude")
     if (f_hi is None) != (a_hi is None):
@@ -327,6 +337,51 @@ def _run(args: argparse.Namespace) -> int:
         return _chart(scenario, args, freqs, amps, refine, out)
     finally:
         lock.release()
+
+
+def _combination(scenario: Any, args: argparse.Namespace, amp_kind: str) -> int:
+    """Locate one combination tongue at one amplitude and print it."""
+    from gyrocompass import InputError
+    from gyrocompass.analysis.stability import combination_tongue
+
+    if args.axis not in ("surge", "sway", "heave"):
+        raise InputError(f"--combination needs --axis surge, sway or heave; got {args.axis!r}")
+    if args.frequency is not None or args.grid is not None or args.slow:
+        raise InputError(
+            "--combination finds the frequency itself: drop --frequency, --grid and --slow"
+        )
+    amp, high = parse_range(args.amplitude, amp_kind, "--amplitude")
+    if high is not None or amp <= 0.0:
+        raise InputError(
+            f"--amplitude: --combination needs one positive amplitude; got {args.amplitude!r}"
+        )
+    ct = combination_tongue(scenario, args.axis, amp, kind=args.combination)
+    if args.json:
+        _common.print_json(ct.to_dict())
+        return 0
+    print(f"{scenario.name}: {args.combination} combination tongue, {args.axis} {amp:.6g}")
+    rows = (
+        ("first-order averaging about the rest point", ct.first_order),
+        ("averaging about the forced response", ct.predicted),
+        ("Floquet (converged periodic motions)", ct.floquet),
+    )
+    for what, t in rows:
+        if t is None:
+            print(f"  {what}: closed")
+            continue
+        print(
+            f"  {what}: centre {t.centre:.13g} rad/s, edges {t.lower:.13g} .. "
+            f"{t.upper:.13g} (width {t.width:.3g}), growth {t.growth_rate:.4g} 1/s"
+        )
+    print(
+        f"  Floquet centre {ct.displacement:+.1f} first-order widths from the first order's; "
+        f"averaging about the response {ct.prediction_error:+.3f} Floquet widths from it"
+    )
+    print(
+        f"  modes about the response: omega_n' = {ct.nutation_frequency:.13g} rad/s, "
+        f"omega_s' = {ct.slow_frequency:.6g} rad/s"
+    )
+    return 0
 
 
 def _chart(

@@ -13,6 +13,7 @@ from gyrocompass.analysis.stability.chart import (
     resonances,
     stability_chart,
 )
+from gyrocompass.analysis.stability.combination import CombinationTongue, combination_tongue
 from gyrocompass.analysis.stability.exponent import LargestExponent, largest_floquet_exponent
 from gyrocompass.analysis.stability.floquet import floquet, slow_floquet
 from gyrocompass.analysis.stability.monodromy import (
@@ -43,6 +44,7 @@ __all__ = [
     "MAX_CHART_CELLS",
     "Boundary",
     "CheckpointError",
+    "CombinationTongue",
     "Excitation",
     "FloquetError",
     "FloquetResult",
@@ -59,6 +61,7 @@ __all__ = [
     "base_period",
     "chart_grid",
     "classify",
+    "combination_tongue",
     "excited",
     "finest_refinement",
     "floquet",

@@ -26,8 +26,10 @@ MUCH_LARGER = 10.0
 #: acceleration).
 VIBRATION = 1.0
 
-#: Amplitude at which the combination tongue is checked, m/s².
-COMBINATION_CHECK = 0.01
+#: Amplitude at which the combination tongue is located and checked, m/s² (sway): next to
+#: the direct resonance the tongue lies 346 first-order widths from where first-order
+#: averaging puts it, and at 0.01 m/s² there is none on the small response's branch.
+COMBINATION_CHECK = 1e-3
 
 
 @dataclass(frozen=True)

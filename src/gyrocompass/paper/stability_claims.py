@@ -13,11 +13,11 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 from gyrocompass.analysis.approximation import averaging as av
-from gyrocompass.analysis.stability import Excitation, slow_floquet
+from gyrocompass.analysis.stability import Excitation, combination_tongue, slow_floquet
 from gyrocompass.analysis.stability.periodic import ExcitationAxis
 from gyrocompass.analysis.stability.vibration import floquet_exponent, vibration_analysis
 from gyrocompass.analysis.steady.modes import modes
-from gyrocompass.model import Scenario
+from gyrocompass.model import ComputationError, Scenario
 from gyrocompass.paper import _generated as generated
 from gyrocompass.paper.claims import (
     COMBINATION_CHECK,
@@ -58,14 +58,15 @@ class _AxisCheck:
 
     evidence: tuple[Evidence, ...]
     predicted_unstable: tuple[bool, ...]
-    exact_unstable: tuple[bool, ...]
+    exact_unstable: tuple[bool | None, ...]
     opened: frozenset[str]
     closed: frozenset[str]
 
 
 def _axis_check(sc: Scenario, axis: ExcitationAxis, exact: bool) -> _AxisCheck:
     evidence: list[Evidence] = []
-    unstable_pred, unstable_exact = [], []
+    unstable_pred: list[bool] = []
+    unstable_exact: list[bool | None] = []
     opened: set[str] = set()
     closed: set[str] = set()
     va = vibration_analysis(sc, axis)
@@ -78,11 +79,13 @@ def _axis_check(sc: Scenario, axis: ExcitationAxis, exact: bool) -> _AxisCheck:
         ex = None
         if exact and r.label == "principal 2ω[nutation]":
             ex = floquet_exponent(sc, axis)(t.centre, VIBRATION)
-            unstable_exact.append(ex > 0.5 * t.growth_rate)
         elif exact and r.label == "principal 2ω[slow]":
             # One excitation period is hours: the reduced (scaled-inertia) analysis.
             ex = slow_floquet(sc, Excitation(axis, VIBRATION, t.centre)).largest_exponent
-            unstable_exact.append(ex > 0.5 * t.growth_rate)
+        if ex is not None:
+            # NaN: the periodic motion was not found, and no exponent decides.
+            ex = ex if math.isfinite(ex) else None
+            unstable_exact.append(None if ex is None else ex > 0.5 * t.growth_rate)
         unstable_pred.append(t.growth_rate > 0.0)
         evidence.append(
             Evidence(
@@ -104,16 +107,71 @@ def _axis_check(sc: Scenario, axis: ExcitationAxis, exact: bool) -> _AxisCheck:
     )
 
 
-def _combination_check(sc: Scenario) -> tuple[Evidence, bool] | None:
-    # The combination tongue lies next to the direct resonance, where the forced
-    # response is large: it is checked at a hundredth of the amplitude.
-    r = vibration_analysis(sc, "sway").resonance("combination (ω[nutation] + ω[slow])")
-    t = r.tongue(COMBINATION_CHECK)
-    if t is None:
-        return None
-    ex = floquet_exponent(sc, "sway")(t.centre, COMBINATION_CHECK)
-    label = f"sway {COMBINATION_CHECK:g} m/s²: growth at the centre of {r.label}"
-    return Evidence(label, t.growth_rate, ex, "1/s"), ex > 0.5 * t.growth_rate
+@dataclass(frozen=True)
+class _CombinationCheck:
+    """The sum combination tongue located (:func:`combination_tongue`), or why not.
+
+    ``confirmed`` is True when the Floquet analysis of the converged periodic motions
+    finds the tongue, None when undecided (no tongue could be located).
+    """
+
+    evidence: tuple[Evidence, ...]
+    confirmed: bool | None
+    note: str
+
+
+def _combination_check(sc: Scenario) -> _CombinationCheck:
+    # The tongue lies next to the direct resonance, where the forced response moves the
+    # modes: it is located about that response and checked by Floquet on converged
+    # periodic motions, not at first-order averaging's centre.
+    label = "combination (ω[nutation] + ω[slow])"
+    head = f"sway {COMBINATION_CHECK:g} m/s²"
+    try:
+        ct = combination_tongue(sc, "sway", COMBINATION_CHECK)
+    except ComputationError as exc:
+        r = vibration_analysis(sc, "sway").resonance(label)
+        t = r.tongue(COMBINATION_CHECK)
+        growth = None if t is None else t.growth_rate
+        return _CombinationCheck(
+            (Evidence(f"{head}: growth at the centre of {label}", growth, None, "1/s"),),
+            None,
+            f"the sum combination tongue ({head}) is undecided: {exc}",
+        )
+    first, located = ct.first_order, ct.floquet
+    evidence = (
+        Evidence(
+            f"{head}: growth at the centre of {label}, averaged about the forced response "
+            "against Floquet",
+            ct.predicted.growth_rate,
+            located.growth_rate,
+            "1/s",
+        ),
+        Evidence(
+            f"{head}: centre of {label}, averaged about the forced response against Floquet",
+            ct.predicted.centre,
+            located.centre,
+            "rad/s",
+        ),
+        Evidence(
+            f"{head}: centre of {label}, first-order averaging about the rest point "
+            "against Floquet",
+            None if first is None else first.centre,
+            located.centre,
+            "rad/s",
+        ),
+    )
+    confirmed = located.growth_rate > 0.5 * ct.predicted.growth_rate
+    where = (
+        f"{ct.displacement:.0f} first-order widths above where first-order averaging puts "
+        f"it, and within {abs(ct.prediction_error):.2f} of its width of where averaging "
+        "about the forced response does"
+    )
+    return _CombinationCheck(
+        evidence,
+        confirmed,
+        f"{'confirms' if confirmed else 'does not confirm'} the sum combination tongue "
+        f"({head}: {located.growth_rate:.3g} 1/s), which lies {where}",
+    )
 
 
 #: The axes of the stability claim, in the order of its evidence.
@@ -133,32 +191,38 @@ def stability_checks(sc: Scenario, exact: bool, pool: ThreadPoolExecutor) -> Cal
 
 
 def _stability(
-    checks: Sequence[_AxisCheck], combination: tuple[Evidence, bool] | None, exact: bool
+    checks: Sequence[_AxisCheck], combination: _CombinationCheck | None, exact: bool
 ) -> Claim:
     evidence = [e for c in checks for e in c.evidence]
     unstable_pred = [u for c in checks for u in c.predicted_unstable]
     unstable_exact = [u for c in checks for u in c.exact_unstable]
     opened = set().union(*(c.opened for c in checks))
     closed = set().union(*(c.closed for c in checks))
-    combination_ok = None
     if combination is not None:
-        evidence.append(combination[0])
-        combination_ok = combination[1]
+        evidence.extend(combination.evidence)
     verdict: ClaimVerdict
-    if not unstable_exact:
+    if not unstable_exact or combination is None:
         verdict = "holds" if any(unstable_pred) else "does not hold"
         checked = "not checked by the exact Floquet exponent"
     else:
-        confirmed = [all(unstable_exact), bool(combination_ok)]
+        # An undecided check (no periodic motion, no tongue located) confirms nothing
+        # and refutes nothing.
+        principal = (
+            None if any(u is None for u in unstable_exact) else all(u for u in unstable_exact)
+        )
+        confirmed = [principal, combination.confirmed]
         verdict = (
-            "holds" if all(confirmed) else "holds in part" if any(confirmed) else "does not hold"
+            "holds"
+            if all(c is True for c in confirmed)
+            else "does not hold"
+            if all(c is False for c in confirmed)
+            else "holds in part"
         )
         checked = (
             "the exact Floquet exponent "
-            + ("confirms" if confirmed[0] else "does not confirm")
+            + {True: "confirms", False: "does not confirm", None: "leaves undecided"}[principal]
             + " the principal tongues (nutation and north-seeking) and "
-            + ("confirms" if confirmed[1] else "does not confirm")
-            + f" the sum combination tongue (sway, {COMBINATION_CHECK:g} m/s²)"
+            + combination.note
         )
     return Claim(
         "conclusion",

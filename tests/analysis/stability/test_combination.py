@@ -34,11 +34,14 @@ def test_the_tongue_is_where_averaging_about_the_forced_response_puts_it(
     assert ct.displacement == pytest.approx(displacement, rel=0.01)
     assert first.growth_rate == pytest.approx(4.1245e-9 * amplitude / 1e-4, rel=1e-3)
     # Averaging about the forced response puts the centre within a quarter of the
-    # Floquet tongue's width of it (measured 0.04 and 0.08), and the growth at it
-    # within 15 % at 1e-4 (where the noise is 5 % of it) and 3 % at 1e-3.
+    # Floquet tongue's width of it (measured 0.04 and 0.08).  The growths are the
+    # largest of scans whose noise (2e-10 1/s for Floquet, more for the harmonic
+    # balance's rounding) lifts them at 1e-4: measured 4.39e-9 and 4.88e-9 there, 4.62e-8
+    # and 4.63e-8 at 1e-3.
     assert abs(ct.prediction_error) < 0.25
     assert exact.growth_rate == pytest.approx(growth, rel=0.1 if amplitude < 1e-3 else 0.03)
-    assert predicted.growth_rate == pytest.approx(exact.growth_rate, rel=0.15)
+    small = amplitude < 1e-3
+    assert predicted.growth_rate == pytest.approx(exact.growth_rate, rel=0.2 if small else 0.03)
     # Why: about the response the nutation is faster by 7.4e-7 rad/s at 1e-4 and 5.5e-5
     # at 1e-3 (the slow mode's frequency moves by 6e-11 and 4e-9), and the combination
     # omega_n' + omega_s' is 44.6 and 334 widths above the first-order centre: the

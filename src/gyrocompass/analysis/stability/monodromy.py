@@ -49,8 +49,11 @@ SHOOTING_TOLERANCE = 1e-13
 # A miss this many times SHOOTING_TOLERANCE, where the Newton steps stop reducing it, is
 # the rounding of the return map (a slow direction, mu ~ 1, keeps it above the tolerance).
 ROUNDING_FACTOR = 1e3
-# Newton steps after the tolerance is met, while each halves the miss.
+# Newton steps after the tolerance is met, while each halves the miss, unless the miss
+# is already below POLISHED (relative): the rounding of the angles (the rates, ~1 rad/s
+# next to the direct resonance, round at 1e-16).
 POLISH = 3
+POLISHED = 2e-17
 # Halvings of a Newton step that does not reduce the miss before the shooting gives up.
 MAX_HALVINGS = 8
 # Singular values of M - I below this fraction of the largest are neutral directions.
@@ -394,7 +397,7 @@ def shoot(
             # Polish while a step halves the miss: next to a direct resonance M - I is
             # ~3e-7, so a miss at the tolerance leaves the orbit 3e-7 off, which moved
             # a combination tongue's exponent by 1 % (4.56e-8 against 4.61e-8 1/s).
-            for _ in range(POLISH):
+            for _ in range(POLISH if residual > POLISHED * scale else 0):
                 trial = y0 + _newton_step(phi, miss)
                 t1, t_phi, t_steps = flow(trial, 0.0, period, pars)
                 t_res = float(np.max(np.abs(t1 - trial)))

@@ -76,6 +76,10 @@ TOLERANCE = 1e-15
 # within its stated errors 3.8e-8, 3.2e-9 and 7.0e-10; the linear one from k, 2k at
 # 1000, with twice the steps, lay 9.1e-9, 8.0e-10 and 2.5e-10 from it.
 SEPARATION = 500.0
+# The continuation in amplitude takes some 100-700 integrations over a period: it is
+# tried where one takes at most this many Taylor steps (a few seconds in all; a slow
+# excitation's period takes 16 400, and its continuation would take minutes a point).
+CONTINUATION_STEPS = 2000
 
 
 @dataclass(frozen=True)
@@ -232,9 +236,16 @@ class PeriodicSystem:
         the quiet base meets (:meth:`periodic_motions`); "no periodic motion", with the
         reason, where neither finds one."""
         first = self.rest if start is None else tuple(float(x) for x in start)
-        direct = self._analysis(shoot(flow, self.parameters, self.period, first), flow)
+        sh = shoot(flow, self.parameters, self.period, first)
+        direct = self._analysis(sh, flow)
         if direct.converged:
             return direct
+        if sh.steps > CONTINUATION_STEPS:
+            return replace(
+                direct,
+                reason=f"{direct.reason}; continuation in amplitude not tried: one period "
+                f"takes {sh.steps} Taylor steps (more than {CONTINUATION_STEPS})",
+            )
         found = self._continued(flow)
         if found.solutions:
             return self._analysis(found.solutions[0], flow)

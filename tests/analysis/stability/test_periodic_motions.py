@@ -115,6 +115,17 @@ def test_the_saddle_motion_departs_at_its_floquet_exponent() -> None:
     assert rate == pytest.approx(saddle.largest_exponent, rel=2e-3)
 
 
+def test_the_margin_does_not_hide_the_combination_instability() -> None:
+    # The motion continued from the rest point at COEXISTING grows at 4.6e-8 1/s
+    # (rho - 1 = 7.95e-11, the same to 7e-13 from tolerance 1e-15 to 1e-11; the exact
+    # solution's disturbance grows at 4.54e-8, test_combination.py).  With the condition
+    # number taken in rad and rad/s (3189) the margin was 2.0e-10 and the verdict
+    # "stable"; with the rates over the nutation frequency (2.8) it is 1.8e-13.
+    res = floquet(paper_scenario(), COEXISTING)
+    assert res.verdict == "unstable"
+    assert res.margin < 1e-12 < res.spectral_radius - 1.0
+
+
 def test_no_exponent_without_a_periodic_motion() -> None:
     # A monodromy of a shooting that did not converge gives no exponent: NaN, and null
     # in the JSON, with the verdict "no periodic motion" (the chart's cells, the paper's

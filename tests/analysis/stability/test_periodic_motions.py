@@ -19,6 +19,7 @@ from gyrocompass.analysis.stability import (
     floquet,
     periodic_motions,
 )
+from gyrocompass.analysis.stability.monodromy import continue_orbits
 from gyrocompass.model import Scenario
 from gyrocompass.paper.example import paper_scenario
 
@@ -113,6 +114,23 @@ def test_the_saddle_motion_departs_at_its_floquet_exponent() -> None:
     # 7.5e-4 with a disturbance of 1e-8, whose integration noise is larger), is bounded
     # here by 2e-3.
     assert rate == pytest.approx(saddle.largest_exponent, rel=2e-3)
+
+
+def test_the_continuation_says_how_far_it_got() -> None:
+    # The path to the motion at NEAR_DIRECT turns back at 0.086 of the amplitude and
+    # reaches it only through zero amplitude (the free nutation), from the far side.
+    # Without the half-period mirror the path ends there, having found nothing, and
+    # says so: what floquet() then reports, beside Newton's last miss, instead of an
+    # exponent.
+    sc = paper_scenario()
+    ps = PeriodicSystem.of(sc, NEAR_DIRECT)
+    nu = NEAR_DIRECT.angular_frequency
+    found = continue_orbits(ps.flow(), ps._scaled_parameters, ps.period, ps.rest, (1, 1, nu, nu))
+    assert found.solutions == () and found.stopped == "the path returned to zero amplitude"
+    assert len(found.turning_points) == 1 and 0.08 < found.turning_points[0] < 0.09
+    assert found.reached == pytest.approx(found.turning_points[0], rel=1e-6)
+    # With it the motion is found: one, stable.
+    assert [m.verdict for m in ps.periodic_motions(ps.flow()).motions] == ["stable"]
 
 
 def test_the_margin_does_not_hide_the_combination_instability() -> None:

@@ -13,6 +13,7 @@ from gyrocompass.analysis.stability.chart import (
     resonances,
     stability_chart,
 )
+from gyrocompass.analysis.stability.combination import CombinationTongue, combination_tongue
 from gyrocompass.analysis.stability.exponent import LargestExponent, largest_floquet_exponent
 from gyrocompass.analysis.stability.floquet import floquet, slow_floquet
 from gyrocompass.analysis.stability.monodromy import (
@@ -26,11 +27,14 @@ from gyrocompass.analysis.stability.periodic import (
     EXCITATION_AXES,
     Excitation,
     LinearPeriodicSystem,
+    PeriodicMotion,
+    PeriodicMotions,
     PeriodicSystem,
     SlowFloquetResult,
     base_period,
     excited,
     linear_periodic_system,
+    periodic_motions,
     rest_point,
 )
 
@@ -40,11 +44,14 @@ __all__ = [
     "MAX_CHART_CELLS",
     "Boundary",
     "CheckpointError",
+    "CombinationTongue",
     "Excitation",
     "FloquetError",
     "FloquetResult",
     "LargestExponent",
     "LinearPeriodicSystem",
+    "PeriodicMotion",
+    "PeriodicMotions",
     "PeriodicSystem",
     "Region",
     "Resonance",
@@ -54,12 +61,14 @@ __all__ = [
     "base_period",
     "chart_grid",
     "classify",
+    "combination_tongue",
     "excited",
     "finest_refinement",
     "floquet",
     "largest_floquet_exponent",
     "linear_periodic_system",
     "periodic_floquet",
+    "periodic_motions",
     "resonances",
     "rest_point",
     "slow_floquet",

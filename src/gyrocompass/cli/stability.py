@@ -59,7 +59,13 @@ def register(subparsers: Any) -> None:
     parser.add_argument(
         "--slow",
         action="store_true",
-        help="excitations far below the nutation: scaled-inertia analysis (docs/stability.md)",
+        help="excitations far below the nutation: the slow analysis (docs/stability.md)",
+    )
+    parser.add_argument(
+        "--slow-method",
+        choices=("reduced", "scaled"),
+        help="with --slow: the reduced model's Floquet analysis (default) or the scaled "
+        "inertia, extrapolated",
     )
     parser.add_argument("--workers", type=int, metavar="N", help="processes (default: all cores)")
     parser.add_argument(
@@ -141,7 +147,12 @@ def _check_cost(
 
     limit = _common.max_run_time(args.max_run_time)
     costs = [
-        floquet_cost(scenario, Excitation(args.axis, amplitude, nu), slow=args.slow)
+        floquet_cost(
+            scenario,
+            Excitation(args.axis, amplitude, nu),
+            slow=args.slow,
+            slow_method=args.slow_method,
+        )
         for nu in frequencies
     ]
     worst = max(costs, key=lambda c: c.seconds)
@@ -158,7 +169,7 @@ def _check_cost(
         where, hint = "--grid", "use fewer points or more --workers"
     elif fast.key.startswith("base.harmonics[0].amplitude"):
         where, hint = "--amplitude", "check the value"
-    elif fast.key.startswith("base.") or fast.what.startswith("nutation"):
+    elif fast.key.startswith("base.") or fast.what.startswith(("nutation", "north-seeking")):
         where = "--frequency"
         hint = "check the value" + ("" if args.slow else ", or use --slow far below the nutation")
     else:
@@ -173,19 +184,11 @@ def _check_cost(
 def _point(scenario: Any, args: argparse.Namespace, nu: float, amp: float) -> int:
     from gyrocompass.analysis.stability import Excitation, FloquetError, floquet, slow_floquet
 
-    extra: dict[str, Any] = {}
     try:
         if args.slow:
-            reduced = slow_floquet(scenario, Excitation(args.axis, amp, nu))
-            res = reduced.scaled
-            extra = {
-                "inertia_scale": reduced.inertia_scale,
-                "extrapolated_exponent_1_s": reduced.largest_exponent,
-                "exponent_error_1_s": reduced.exponent_error,
-                "verdict": reduced.verdict,
-            }
-        else:
-            res = floquet(scenario, Excitation(args.axis, amp, nu))
+            slow = slow_floquet(scenario, Excitation(args.axis, amp, nu), method=args.slow_method)
+            return _slow_point(scenario, args, nu, amp, slow)
+        res = floquet(scenario, Excitation(args.axis, amp, nu))
     except FloquetError as exc:
         _common.note(
             f"gyrocompass stability: the Floquet analysis of {args.axis} {amp:.6g} at nu = "
@@ -197,7 +200,6 @@ def _point(scenario: Any, args: argparse.Namespace, nu: float, amp: float) -> in
         "angular_frequency_rad_s": nu,
         "amplitude": amp,
         **res.to_dict(),
-        **extra,
     }
     if args.json:
         _common.print_json(data)
@@ -206,12 +208,6 @@ def _point(scenario: Any, args: argparse.Namespace, nu: float, amp: float) -> in
         f"{scenario.name}: {args.axis} {amp:.6g} at nu = {nu:.12g} rad/s "
         f"(T = {res.period:.6g} s): {data['verdict']}"
     )
-    if extra:
-        print(
-            f"  J_e scaled by {extra['inertia_scale']:.4g}; multipliers of the scaled "
-            f"instrument; exponent extrapolated {extra['extrapolated_exponent_1_s']:.6e} "
-            f"+- {extra['exponent_error_1_s']:.1e} 1/s"
-        )
     for k, mu in enumerate(res.multipliers):
         print(
             f"  mu{k + 1} = {mu.real:+.15f} {mu.imag:+.15f}i   |mu| - 1 = {abs(mu) - 1.0:+.3e}   "
@@ -221,6 +217,33 @@ def _point(scenario: Any, args: argparse.Namespace, nu: float, amp: float) -> in
         f"  largest exponent {res.largest_exponent:.6e} 1/s; margin {res.margin:.2e}; "
         f"|det M - 1| = {res.determinant_error:.1e}; pairing error {res.pairing_error:.1e}"
     )
+    return 0
+
+
+def _slow_point(scenario: Any, args: argparse.Namespace, nu: float, amp: float, res: Any) -> int:
+    """Report one slow analysis: the real instrument's exponent, error bar, multipliers."""
+    data = {"axis": args.axis, "angular_frequency_rad_s": nu, "amplitude": amp, **res.to_dict()}
+    if args.json:
+        _common.print_json(data)
+        return 0
+    how = (
+        "the reduced model (precession equations)"
+        if res.method == "reduced"
+        else f"J_e scaled by {res.inertia_scale:.4g}, 2x and 4x, extrapolated"
+    )
+    print(
+        f"{scenario.name}: {args.axis} {amp:.6g} at nu = {nu:.12g} rad/s "
+        f"(T = {res.period:.6g} s): {res.verdict}"
+    )
+    print(
+        f"  slow analysis by {how}: largest exponent {res.largest_exponent:.6e} "
+        f"+- {res.exponent_error:.1e} 1/s"
+    )
+    for k, mu in enumerate(res.multipliers):
+        print(
+            f"  north-seeking mu{k + 1} = {mu.real:+.15f} {mu.imag:+.15f}i   "
+            f"|mu| - 1 = {abs(mu) - 1.0:+.3e}"
+        )
     return 0
 
 
@@ -278,6 +301,9 @@ def _run(args: argparse.Namespace) -> int:
             "--frequency and --amplitude must both be ranges or both single values; got "
             f"--frequency {args.frequency!r} and --amplitude {args.amplitude!r}"
         )
+    if args.slow_method is not None and not args.slow:
+        raise InputError(f"--slow-method: only with --slow; got {args.slow_method!r}")
+    args.slow_method = args.slow_method or "reduced"
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers must be a positive integer; got {args.workers}")
     refine = _common.quantity(args.refine, "angular_rate", "--refine")
@@ -325,6 +351,7 @@ def _chart(
             checkpoint=checkpoint,
             refine=refine,
             slow=args.slow,
+            slow_method=args.slow_method,
             progress=lambda done, total: bar(float(done), float(total)),
         )
     # A signal now waits until the files are written.
@@ -409,7 +436,8 @@ def _print_chart(name: str, axis: str, chart: Any, summary: dict[str, Any], n: i
     counts = summary["cells"]
     print(
         f"{name}: {axis} chart {n}x{m}: {counts['stable']} stable, "
-        f"{counts['unstable']} unstable, {counts['no periodic motion']} without periodic "
+        f"{counts['unstable']} unstable, {counts['undecided']} undecided, "
+        f"{counts['no periodic motion']} without periodic "
         f"motion, {counts['not computed']} not computed ({chart.wall_time:.3g} s wall, "
         f"{chart.resumed} resumed)"
     )

@@ -21,6 +21,7 @@ CHART_COLUMNS = (
     "margin",
     "region",
     "resonance",
+    "exponent_error_1_s",
 )
 
 
@@ -37,7 +38,8 @@ def write_chart_csv(chart: StabilityChart, path: str | Path) -> Path:
                 lines.append(
                     f"{nu!r},{amp!r},{VERDICTS[int(chart.verdicts[i, j])]},"
                     f"{chart.spectral_radius[i, j]!r},{chart.largest_exponent[i, j]!r},"
-                    f"{chart.margin[i, j]!r},{region},{names.get(region, '')}\n"
+                    f"{chart.margin[i, j]!r},{region},{names.get(region, '')},"
+                    f"{chart.exponent_error[i, j]!r}\n"
                 )
             out.file.write("".join(lines))
     return Path(path)
@@ -53,6 +55,7 @@ def write_chart_npz(chart: StabilityChart, path: str | Path) -> Path:
         "spectral_radius": chart.spectral_radius,
         "largest_exponent": chart.largest_exponent,
         "margin": chart.margin,
+        "exponent_error": chart.exponent_error,
         "verdicts": chart.verdicts,
         "regions": chart.regions,
     }

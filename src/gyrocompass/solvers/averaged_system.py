@@ -8,7 +8,7 @@ full state (:func:`guiding_centre`).
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cache
 from typing import Any
@@ -49,25 +49,49 @@ def _expressions(system: System, n_pars: int) -> _Expressions:
     ad, bd, clock = hy.make_vars("alpha_rate", "beta_rate", "clock")
     p = [hy.par[i] for i in range(n_pars)]
     full = system.rhs(hy, clock, [al, be, ad, bd, phi, r, k, *slow[5:]], p)
-    f = [full[2], full[3]]
     # The ship's states and the liquid's imbalance: rates free of the nutation's.
     ship = full[4:]
+    u, _, b0 = _slow_manifold(hy, full[2:4], [*slow, clock], [*ship, hy.expression(1.0)])
+    now = {"clock": hy.time}
+    rates, ship, b0 = hy.subs(u, now), hy.subs(ship, now), hy.subs(b0, now)
+    return _Expressions(list(slow), [*rates, *ship], rates, b0)
+
+
+def _slow_manifold(
+    hy: Any, f: list[Any], args: list[Any], rest_of_flow: list[Any]
+) -> tuple[list[Any], list[Any], list[Any]]:
+    """The slow rates :math:`u` (one Newton step), the precession rates :math:`u_a` and
+    :math:`B_0` (row-major) of the accelerations ``f`` of (α, β), which are functions of
+    the variables ``alpha_rate``, ``beta_rate`` and of ``args`` (α, β first, then the
+    other slow states and the clock), ``rest_of_flow`` the rates of ``args[2:]``."""
     rest = {"alpha_rate": hy.expression(0.0), "beta_rate": hy.expression(0.0)}
+    ad, bd = hy.make_vars("alpha_rate", "beta_rate")
     f0 = hy.subs(f, rest)
     b0 = hy.subs([hy.diff(fi, v) for fi in f for v in (ad, bd)], rest)
     solve = _solver(b0)
     ua = solve([-f0[0], -f0[1]])
     # One Newton step on the invariance equation (see the module notes); a second one
     # gains a factor eps but costs 4x the run time and 10x the compile time.
-    flow = [ua[0], ua[1], *ship, hy.expression(1.0)]
-    args = [*slow, clock]
+    flow = [ua[0], ua[1], *rest_of_flow]
     dua = [hy.sum([hy.diff(ui, a) * fa for a, fa in zip(args, flow, strict=True)]) for ui in ua]
     fa = hy.subs(f, {"alpha_rate": ua[0], "beta_rate": ua[1]})
     corr = solve([dua[0] - fa[0], dua[1] - fa[1]])
-    u = [ua[0] + corr[0], ua[1] + corr[1]]
-    now = {"clock": hy.time}
-    rates, ship, b0 = hy.subs(u, now), hy.subs(ship, now), hy.subs(b0, now)
-    return _Expressions(list(slow), [*rates, *ship], rates, b0)
+    return [ua[0] + corr[0], ua[1] + corr[1]], ua, b0
+
+
+def periodic_slow_rates(
+    system: System, m: Any, t: Any, q: Sequence[Any], p: Sequence[Any], *, corrected: bool = True
+) -> list[Any]:
+    r"""The averaged model of the 4-state periodic system ``system`` (a steady ship on a
+    periodically moving base): :math:`\dot q = u(t, q)` for :math:`q = (\alpha,
+    \beta)`, as heyoka expressions of the variables ``q``, time ``t`` and parameters
+    ``p``, in the signature of :meth:`~gyrocompass.equations.System.rhs` (``m`` is
+    heyoka).  ``corrected``: :math:`u` with its Newton step (the model's own); else the
+    precession rates :math:`u_a = -B_0^{-1}f_0` alone (the limit :math:`J_e \to 0`)."""
+    ad, bd, clock = m.make_vars("alpha_rate", "beta_rate", "clock")
+    f = system.rhs(m, clock, [q[0], q[1], ad, bd], list(p))[2:4]
+    u, ua, _ = _slow_manifold(m, f, [q[0], q[1], clock], [m.expression(1.0)])
+    return list(m.subs(u if corrected else ua, {"clock": t}))
 
 
 def voyage_system(scenario: Scenario) -> System:

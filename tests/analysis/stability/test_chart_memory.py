@@ -31,7 +31,8 @@ def _stand_in(system: Any, flow: Any, nu: float, amp: float) -> tuple:
     """A Floquet point in no time: unstable above 5 m/s^2 (the files' content follows)."""
     unstable = amp > 5.0
     rho = 1.5 if unstable else 1.0
-    return (UNSTABLE if unstable else STABLE, np.full(4, rho + 0j), rho, math.log(rho), 0.1)
+    code = UNSTABLE if unstable else STABLE
+    return (code, np.full(4, rho + 0j), rho, math.log(rho), 0.1, 1e-3)
 
 
 def test_a_pool_gets_a_few_tasks_per_worker_at_a_time(

@@ -109,7 +109,7 @@ def test_a_slow_roll_is_analysed_by_the_scaled_inertia_and_is_stable() -> None:
     # unit circle: the exponent is zero to its stated error.
     sc = example.paper_scenario()
     roll = Oscillation("roll", math.radians(5.0), 10.0)
-    res = largest_floquet_exponent(_shaken(sc, roll))
+    res = largest_floquet_exponent(_shaken(sc, roll), slow_method="scaled")
     assert (res.method, res.verdict, res.period) == ("slow", "stable", 10.0)
     assert abs(res.exponent) <= res.error < 1e-10
     # A damped instrument (examples/certify.toml) under a weak roll: the exponent is the
@@ -118,7 +118,7 @@ def test_a_slow_roll_is_analysed_by_the_scaled_inertia_and_is_stable() -> None:
     # 3.9e-11 1/s).
     damped_sc = load_scenario(EXAMPLES / "certify.toml")
     weak = Oscillation("roll", math.radians(0.5), 10.0)
-    res = largest_floquet_exponent(_shaken(damped_sc, weak))
+    res = largest_floquet_exponent(_shaken(damped_sc, weak), slow_method="scaled")
     assert (res.method, res.verdict) == ("slow", "stable")
     assert abs(res.exponent - modes(damped_sc).slow_growth) < res.error < 1e-10
 

@@ -275,8 +275,8 @@ def test_slow_excitation_of_the_north_seeking_mode() -> None:
     sc = example.paper_scenario()
     ws = modes(sc).slow_angular_frequency
     ex = Excitation("heave", 1.0, 2.0 * ws)
-    tongue = slow_floquet(sc, ex)
-    finer = slow_floquet(sc, ex, separation=3000.0)
+    tongue = slow_floquet(sc, ex, method="scaled")
+    finer = slow_floquet(sc, ex, method="scaled", separation=3000.0)
     assert tongue.verdict == "unstable" and tongue.inertia_scale > 5e3
     assert abs(tongue.largest_exponent - finer.largest_exponent) < tongue.exponent_error
     assert tongue.exponent_error < 0.01 * tongue.largest_exponent
@@ -285,7 +285,7 @@ def test_slow_excitation_of_the_north_seeking_mode() -> None:
     assert tongue.converged
     failed = replace(tongue, quadrupled=replace(tongue.quadrupled, converged=False))
     assert failed.verdict == "no periodic motion"
-    assert slow_floquet(sc, Excitation("heave", 1.0, 3.0 * ws)).verdict == "stable"
+    assert slow_floquet(sc, Excitation("heave", 1.0, 3.0 * ws), method="scaled").verdict == "stable"
     with pytest.raises(InputError, match="is not slow"):
         slow_floquet(sc, Excitation("heave", 1.0, 1000.0))
 
@@ -303,7 +303,7 @@ def test_slow_analysis_equals_the_direct_one() -> None:
     lps = linear_periodic_system(sc, Excitation("heave", 1.0, 1.0))
     ws = float(np.min(np.abs(np.linalg.eigvals(lps.state_matrix).imag)))
     ex = Excitation("heave", 1.0, 2.0 * ws)
-    reduced = slow_floquet(sc, ex)
+    reduced = slow_floquet(sc, ex, method="scaled")
     direct = floquet(sc, ex)
     assert not direct.stable and reduced.verdict == "unstable"
     assert abs(reduced.largest_exponent - direct.largest_exponent) < reduced.exponent_error
@@ -326,9 +326,9 @@ def test_the_quadratic_extrapolation_converges_faster_than_the_linear_one() -> N
     t = vibration_analysis(sc, "heave").resonance("principal 2ω[slow]").tongue(1.0)
     assert t is not None
     ex = Excitation("heave", 1.0, t.centre)
-    fine = slow_floquet(sc, ex, separation=1000.0)
-    default = slow_floquet(sc, ex)
-    coarse = slow_floquet(sc, ex, separation=250.0)
+    fine = slow_floquet(sc, ex, method="scaled", separation=1000.0)
+    default = slow_floquet(sc, ex, method="scaled")
+    coarse = slow_floquet(sc, ex, method="scaled", separation=250.0)
     assert default.inertia_scale == pytest.approx(2.0 * fine.inertia_scale)
     assert abs(coarse.largest_exponent - default.largest_exponent) < coarse.exponent_error
     assert abs(default.largest_exponent - fine.largest_exponent) < default.exponent_error
@@ -385,8 +385,8 @@ def test_floquet_cost_against_the_analysis() -> None:
     assert 0.5 < (cost.steps / FLOWS) / res.steps < 2.0
     # The scaled-inertia analysis: the scaled nutation, slower by the inertia scale.
     ws = modes(sc).slow_angular_frequency
-    slow = floquet_cost(sc, Excitation("heave", 1.0, 2.0 * ws), slow=True)
-    reduced = slow_floquet(sc, Excitation("heave", 1.0, 2.0 * ws))
+    slow = floquet_cost(sc, Excitation("heave", 1.0, 2.0 * ws), slow=True, slow_method="scaled")
+    reduced = slow_floquet(sc, Excitation("heave", 1.0, 2.0 * ws), method="scaled")
     assert slow.fastest.what == "nutation of the scaled instrument"
     assert slow.fastest.rate == pytest.approx(
         modes(sc).nutation_angular_frequency / reduced.inertia_scale, rel=1e-3

@@ -100,17 +100,19 @@ def test_principal_nutation_tongue_against_floquet(heave) -> None:  # type: igno
 
 def test_slow_tongue_against_the_reduced_floquet_analysis(heave) -> None:  # type: ignore[no-untyped-def]
     # Heave modulates the pendulous moment: at 2 ws the north-seeking mode is excited
-    # parametrically.  One period is 4.7 h; slow_floquet (scaled J_e, extrapolated to the
-    # real J_e) is the exact analysis here, with its own error bound (0.56 % of the
-    # exponent).  The averaging must fall within that bound (measured: 1.3e-3 apart), and
-    # 20 % of a width beyond the predicted edge the motion must be stable.
+    # parametrically.  One period is 4.7 h; slow_floquet (the reduced model, the
+    # precession equations of the same equations of motion) is the exact analysis here,
+    # to its error bar (3e-12 1/s).  First-order averaging is first order in the
+    # amplitude: it puts the growth 0.11 % high (6.789063e-6 against 6.781577e-6 1/s),
+    # so it must lie above the exact value by 0.05 to 0.2 %; and 20 % of a width beyond
+    # the predicted edge the motion must be stable.
     sc = paper_scenario()
     t = heave.resonance("principal 2ω[slow]").tongue(1.0)
     assert t is not None
     inside = slow_floquet(sc, Excitation("heave", 1.0, t.centre))
     assert inside.verdict == "unstable"
-    assert abs(inside.largest_exponent - t.growth_rate) < inside.exponent_error
-    assert inside.exponent_error < 0.01 * t.growth_rate
+    assert inside.exponent_error < 1e-6 * t.growth_rate
+    assert 5e-4 < t.growth_rate / inside.largest_exponent - 1.0 < 2e-3
     outside = slow_floquet(sc, Excitation("heave", 1.0, t.upper + 0.2 * t.width))
     assert outside.verdict == "stable"
 

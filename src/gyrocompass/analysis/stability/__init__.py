@@ -27,17 +27,18 @@ from gyrocompass.analysis.stability.periodic import (
     Excitation,
     LinearPeriodicSystem,
     PeriodicSystem,
-    SlowFloquetResult,
     base_period,
     excited,
     linear_periodic_system,
     rest_point,
 )
+from gyrocompass.analysis.stability.slow import SLOW_METHODS, SlowFloquetResult
 
 __all__ = [
     "CELL_BYTES",
     "EXCITATION_AXES",
     "MAX_CHART_CELLS",
+    "SLOW_METHODS",
     "Boundary",
     "CheckpointError",
     "Excitation",

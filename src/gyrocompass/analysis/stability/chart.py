@@ -32,6 +32,7 @@ from gyrocompass.analysis.stability.checkpoint import (
     NO_PERIODIC_MOTION,
     NOT_COMPUTED,
     STABLE,
+    UNDECIDED,
     UNSTABLE,
     VERDICTS,
     CheckpointError,
@@ -74,6 +75,7 @@ __all__ = [
     "NOT_COMPUTED",
     "NO_PERIODIC_MOTION",
     "STABLE",
+    "UNDECIDED",
     "UNSTABLE",
     "VERDICTS",
     "Boundary",
@@ -117,6 +119,10 @@ class StabilityChart:
         NaN where not computed.
     spectral_radius, largest_exponent, margin
         :math:`\rho`, :math:`\ln\rho/T` (1/s) and the verdict's margin, per cell.
+    exponent_error
+        The exponent's error bar, 1/s: the margin as an exponent, or the slow
+        analysis's error bar (:attr:`~gyrocompass.analysis.stability.SlowFloquetResult.
+        exponent_error`).
     verdicts
         Codes per cell (:data:`VERDICTS`).
     regions
@@ -150,6 +156,7 @@ class StabilityChart:
     spectral_radius: NDArray[np.float64]
     largest_exponent: NDArray[np.float64]
     margin: NDArray[np.float64]
+    exponent_error: NDArray[np.float64]
     verdicts: NDArray[np.int64]
     regions: NDArray[np.int64]
     region_info: tuple[Region, ...]
@@ -178,6 +185,7 @@ class StabilityChart:
             "cells": counts,
             "nutation_frequency_rad_s": self.nutation_frequency,
             "slow_frequency_rad_s": self.slow_frequency,
+            "slow_method": self.inputs.get("slow_method"),
             "largest_exponent_1_s": float(np.nanmax(self.largest_exponent))
             if self.computed
             else None,
@@ -229,6 +237,7 @@ def stability_chart(
     refine: float | None = None,
     progress: Progress | None = None,
     slow: bool = False,
+    slow_method: str = "reduced",
 ) -> StabilityChart:
     r"""Floquet verdicts over ``frequencies`` × ``amplitudes`` of an excitation along ``axis``.
 
@@ -259,10 +268,14 @@ def stability_chart(
     progress
         Called as ``progress(done, total)`` as points finish.
     slow
-        Analyse every point by :func:`~gyrocompass.analysis.stability.slow_floquet` (an
-        equatorial inertia scaled up, the exponent extrapolated back), for excitations far
-        below the nutation; ``largest_exponent`` is then the extrapolated one, the
-        multipliers those of the scaled instrument.
+        Analyse every point by :func:`~gyrocompass.analysis.stability.slow_floquet`, for
+        excitations far below the nutation: ``largest_exponent``, ``spectral_radius`` and
+        ``exponent_error`` are the real instrument's, the multipliers its north-seeking
+        pair (the nutation pair's are NaN), and a cell whose error bar straddles zero is
+        ``UNDECIDED``.
+    slow_method
+        The slow analysis's method: ``"reduced"`` (the reduced model) or ``"scaled"``
+        (the scaled inertia, extrapolated).
 
     Returns
     -------
@@ -279,8 +292,12 @@ def stability_chart(
         how many points the file holds).  Only its last write failing, once every
         point is computed, is a :class:`UserWarning` and the chart is returned.
     """
-    plan = chart_plan(scenario, axis, frequencies, amplitudes, workers, refine, slow)
+    plan = chart_plan(
+        scenario, axis, frequencies, amplitudes, workers, refine, slow, slow_method, tolerance
+    )
     inputs = {**_inputs(scenario, axis, plan.freqs, plan.amps, tolerance), "slow": slow}
+    if slow:
+        inputs["slow_method"] = slow_method
     path = None if checkpoint is None else Path(checkpoint)
     recorder = _Recorder(plan, path, _key(inputs), progress)
     outcome = _compute(plan, recorder, tolerance, refine)
@@ -302,6 +319,7 @@ class _Recorder:
             "spectral_radius": np.full(shape, np.nan),
             "largest_exponent": np.full(shape, np.nan),
             "margin": np.full(shape, np.nan),
+            "exponent_error": np.full(shape, np.nan),
         }
         self.path, self.key, self.progress = path, key, progress
         self.resumed = 0
@@ -332,12 +350,13 @@ class _Recorder:
     def store(self, batch: list[tuple[int, int, tuple]]) -> None:
         """Keep a batch of evaluated points."""
         arrays = self.arrays
-        for i, j, (code, mu, rho, lam, margin) in batch:
+        for i, j, (code, mu, rho, lam, margin, error) in batch:
             arrays["verdicts"][i, j] = code
             arrays["multipliers"][i, j] = mu
             arrays["spectral_radius"][i, j] = rho
             arrays["largest_exponent"][i, j] = lam
             arrays["margin"][i, j] = margin
+            arrays["exponent_error"][i, j] = error
         self.done += len(batch)
         if self.progress is not None:
             self.progress(self.done, self.total)
@@ -394,14 +413,14 @@ def _compute(
             compute_here(
                 plan.template,
                 tolerance,
-                plan.slow_modes,
+                plan.slow,
                 verdicts,
                 plan.freqs,
                 plan.amps,
                 recorder.store,
             )
         else:
-            pool = start_pool(plan.template, tolerance, plan.slow_modes, plan.workers)
+            pool = start_pool(plan.template, tolerance, plan.slow, plan.workers)
             compute_pooled(pool, plan.workers, verdicts, plan.freqs, plan.amps, recorder.store)
         if refine is not None:
             boundaries = refine_edges(verdicts, plan.freqs, plan.amps, refine, pool)
@@ -439,6 +458,7 @@ def _assemble(
         spectral_radius=arrays["spectral_radius"],
         largest_exponent=arrays["largest_exponent"],
         margin=arrays["margin"],
+        exponent_error=arrays["exponent_error"],
         verdicts=arrays["verdicts"],
         regions=regions,
         region_info=info,

@@ -18,14 +18,16 @@ from numpy.typing import NDArray
 from gyrocompass._files import AtomicFile
 from gyrocompass.model import InputError, Scenario
 
-# Verdict codes of the chart's cells.
-NOT_COMPUTED, STABLE, UNSTABLE, NO_PERIODIC_MOTION, FAILED = -1, 0, 1, 2, 3
+# Verdict codes of the chart's cells (undecided: a slow analysis whose exponent's error
+# bar straddles zero, an edge nearer than the error).
+NOT_COMPUTED, STABLE, UNSTABLE, NO_PERIODIC_MOTION, FAILED, UNDECIDED = -1, 0, 1, 2, 3, 4
 VERDICTS = {
     NOT_COMPUTED: "not computed",
     STABLE: "stable",
     UNSTABLE: "unstable",
     NO_PERIODIC_MOTION: "no periodic motion",
     FAILED: "integration failed",
+    UNDECIDED: "undecided",
 }
 
 

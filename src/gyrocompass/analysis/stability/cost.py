@@ -7,8 +7,9 @@ period (:func:`gyrocompass.solvers.estimate.rates` of the excited scenario: the
 nutation, a pendulum, the damping, the excitation itself), so a period that spans
 :math:`10^{30}` nutation periods, or an amplitude that makes the pendulum swing at
 :math:`10^{15}` rad/s, is known to be out of reach before the first step.  For the
-scaled-inertia analysis (:func:`~gyrocompass.analysis.stability.slow_floquet`) the
-nutation is that of the scaled instrument.
+scaled-inertia analysis (:func:`~gyrocompass.analysis.stability.slow_floquet`,
+``"scaled"``) the nutation is that of the scaled instrument; the reduced model
+(``"reduced"``) has no nutation at all.
 """
 
 from __future__ import annotations
@@ -34,6 +35,11 @@ FLOWS = 4
 #: The scaled-inertia analysis repeats the search at larger scales, each cheaper by the
 #: scale's factor: at most twice the steps of the finest scale.
 SLOW_RUNS = 2.0
+#: The reduced model is analysed twice (with and without its Newton step).
+REDUCED_RUNS = 2.0
+#: Seconds per Taylor step of the reduced model's variational flow (compact mode, 2
+#: states): 55 µs on the paper's example (one core of a shared 2-core machine).
+REDUCED_STEP_SECONDS = 55e-6
 
 
 @dataclass(frozen=True)
@@ -59,12 +65,15 @@ class FloquetCost:
     seconds: float
 
 
-def floquet_cost(scenario: Scenario, excitation: Excitation, *, slow: bool = False) -> FloquetCost:
+def floquet_cost(
+    scenario: Scenario, excitation: Excitation, *, slow: bool = False, slow_method: str = "reduced"
+) -> FloquetCost:
     """The expected cost of :func:`~gyrocompass.analysis.stability.floquet` (or, with
-    ``slow``, :func:`~gyrocompass.analysis.stability.slow_floquet`) of ``scenario``
-    shaken by ``excitation``: :data:`FLOWS` integrations of the period, at
-    :data:`STEPS_PER_PERIOD` steps per period of the fastest motion and
-    :data:`STEP_SECONDS` a step.  Nothing is integrated or compiled.
+    ``slow``, :func:`~gyrocompass.analysis.stability.slow_floquet` by ``slow_method``)
+    of ``scenario`` shaken by ``excitation``: :data:`FLOWS` integrations of the period,
+    at :data:`STEPS_PER_PERIOD` steps per period of the fastest motion and
+    :data:`STEP_SECONDS` a step (the reduced model: without the nutation, at
+    :data:`REDUCED_STEP_SECONDS` a step).  Nothing is integrated or compiled.
 
     Raises
     ------
@@ -74,18 +83,24 @@ def floquet_cost(scenario: Scenario, excitation: Excitation, *, slow: bool = Fal
     """
     ps = PeriodicSystem.of(scenario, excitation)
     sources = rates(ps.scenario)
-    runs = 1.0
-    if slow:
-        w_n, w_s = ps.mode_frequencies()
-        k = ps.inertia_scale(w_n, w_s)
-        if k > 1.0:  # otherwise slow_floquet refuses: the direct analysis's cost
-            runs = SLOW_RUNS
-            sources = [
-                replace(s, rate=s.rate / k, what="nutation of the scaled instrument")
-                if s.what == "nutation"
-                else s
-                for s in sources
-            ]
+    runs, step_seconds = 1.0, STEP_SECONDS
+    w_n, w_s = ps.mode_frequencies() if slow else (0.0, 0.0)
+    # Not slow (k <= 1): slow_floquet refuses, and this is the direct analysis's cost.
+    k = ps.inertia_scale(w_n, w_s) if slow else 0.0
+    if k > 1.0 and slow_method == "reduced":
+        # The reduced model follows the excitation and the north-seeking mode alone (no
+        # nutation, and the periodic motion starts at rest).
+        runs, step_seconds = REDUCED_RUNS, REDUCED_STEP_SECONDS
+        sources = [s for s in sources if s.what not in ("nutation", "initial rate")]
+        sources.append(RateSource(w_s, "pendulum.offset", "north-seeking mode"))
+    elif k > 1.0:
+        runs = SLOW_RUNS
+        sources = [
+            replace(s, rate=s.rate / k, what="nutation of the scaled instrument")
+            if s.what == "nutation"
+            else s
+            for s in sources
+        ]
     fastest = max(sources, key=lambda s: s.rate)
     steps = runs * FLOWS * STEPS_PER_PERIOD * max(ps.period * fastest.rate / (2.0 * math.pi), 1.0)
-    return FloquetCost(ps.period, fastest, steps, steps * STEP_SECONDS)
+    return FloquetCost(ps.period, fastest, steps, steps * step_seconds)

@@ -2,15 +2,14 @@ r"""Floquet analysis of a scenario on a shaken base: its ship on a steady course
 shaken by one harmonic (:class:`~gyrocompass.analysis.stability.periodic.Excitation`).
 
 :func:`floquet` analyses the exact equations of motion directly; :func:`slow_floquet` makes
-an excitation far below the nutation affordable by scaling the equatorial inertia and
-extrapolating.  Both build the shaken base's periodic system
-(:class:`~gyrocompass.analysis.stability.periodic.PeriodicSystem`) and run the Floquet
-engine of :mod:`gyrocompass.analysis.stability.monodromy` on it.
+an excitation far below the nutation affordable, by the reduced model (the precession
+equations) or by scaling the equatorial inertia and extrapolating
+(:mod:`gyrocompass.analysis.stability.slow`).  Both build the shaken base's periodic
+system (:class:`~gyrocompass.analysis.stability.periodic.PeriodicSystem`) and run the
+Floquet engine of :mod:`gyrocompass.analysis.stability.monodromy` on it.
 """
 
 from __future__ import annotations
-
-import math
 
 from gyrocompass.analysis.stability.monodromy import FloquetResult
 from gyrocompass.analysis.stability.periodic import (
@@ -18,9 +17,9 @@ from gyrocompass.analysis.stability.periodic import (
     TOLERANCE,
     Excitation,
     PeriodicSystem,
-    SlowFloquetResult,
 )
-from gyrocompass.model import InputError, Scenario
+from gyrocompass.analysis.stability.slow import SlowAnalysis, SlowFloquetResult
+from gyrocompass.model import Scenario
 
 
 def floquet(
@@ -48,6 +47,7 @@ def slow_floquet(
     scenario: Scenario,
     excitation: Excitation,
     *,
+    method: str = "reduced",
     separation: float = SEPARATION,
     tolerance: float = TOLERANCE,
 ) -> SlowFloquetResult:
@@ -55,23 +55,29 @@ def slow_floquet(
 
     One period of an excitation near the north-seeking frequency spans some :math:`10^7`
     nutation periods (81 minutes per point on the paper's example,
-    ``benchmarks/stability_chart.py``).  The slow motion depends on :math:`J_e` only
-    through terms of relative size :math:`J_e\omega/H` (the modes' expansion in
-    :func:`~gyrocompass.analysis.steady.modes`), while the nutation frequency is
-    :math:`H/J_e`.  So :math:`J_e` is multiplied by
-    :math:`k = \omega_n/(\text{separation}\cdot\max(\nu, \omega_s))`, which keeps the
-    nutation ``separation`` times faster than both and cuts the steps by :math:`k`; the
-    analysis is repeated at :math:`2k` and :math:`4k` and the largest exponent
-    extrapolated quadratically to :math:`s = 1` (:class:`SlowFloquetResult`), with the
-    quadratic correction's size as its error.
+    ``benchmarks/stability_chart.py``).  Two methods (:mod:`~gyrocompass.analysis.
+    stability.slow`) give the real instrument's north-seeking multipliers with an error:
+
+    * ``"reduced"`` (default): the Floquet analysis of the precession equations, the
+      nutation-averaged model of the same equations of motion (a few milliseconds);
+    * ``"scaled"``: the full equations with :math:`J_e` multiplied by
+      :math:`k = \omega_n/(\text{separation}\cdot\max(\nu, \omega_s))`, :math:`2k`
+      and :math:`4k`, the pair's trace and product extrapolated quadratically to the
+      real instrument.
+
+    Returns
+    -------
+    SlowFloquetResult
+        The real instrument's exponent with its error bar and interval, its
+        north-seeking multipliers, and the verdict (``"undecided"`` when the interval
+        straddles zero).
 
     Raises
     ------
     InputError
-        If the excitation is not slow (:math:`k \le 1`: use :func:`floquet`).
+        An unknown method, or an excitation that is not slow (the nutation less than
+        ``separation`` times faster: use :func:`floquet`).
     """
-    if not (math.isfinite(separation) and separation > 1.0):
-        raise InputError(f"separation must be a number above 1; got {separation!r}")
     ps = PeriodicSystem.of(scenario, excitation)
-    w_n, w_s = ps.mode_frequencies()
-    return ps.slow_floquet(ps.flow(tolerance), w_n, w_s, separation)
+    analysis = SlowAnalysis.of(ps, method, tolerance=tolerance, separation=separation)
+    return analysis.analyse(ps)

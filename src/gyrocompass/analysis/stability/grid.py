@@ -14,17 +14,19 @@ from numpy.typing import NDArray
 from gyrocompass.analysis.stability.periodic import (
     EXCITATION_AXES,
     SEPARATION,
+    TOLERANCE,
     Excitation,
     PeriodicSystem,
 )
+from gyrocompass.analysis.stability.slow import SlowAnalysis
 from gyrocompass.model import InputError, Scenario
 
 #: Most cells of a chart: its arrays take about :data:`CELL_BYTES` each (2000 x 2000
 #: cells, 0.4 GB), finer than any figure of it shows.
 MAX_CHART_CELLS = 4_000_000
-#: Bytes of the chart's arrays per cell: four complex multipliers, three reals, the
+#: Bytes of the chart's arrays per cell: four complex multipliers, four reals, the
 #: verdict and the region label.
-CELL_BYTES = 4 * 16 + 3 * 8 + 8 + 8
+CELL_BYTES = 4 * 16 + 4 * 8 + 8 + 8
 
 
 def _grid(
@@ -73,7 +75,7 @@ class ChartPlan:
     template: PeriodicSystem
     w_n: float
     w_s: float
-    slow_modes: tuple[float, float] | None
+    slow: SlowAnalysis | None
 
 
 def chart_plan(
@@ -84,6 +86,8 @@ def chart_plan(
     workers: int | None,
     refine: float | None,
     slow: bool,
+    slow_method: str = "reduced",
+    tolerance: float = TOLERANCE,
 ) -> ChartPlan:
     """Check every input of :func:`stability_chart`, before any work."""
     if axis not in EXCITATION_AXES:
@@ -114,11 +118,11 @@ def chart_plan(
     # Validates the scenario and the excitation's axis and units before any work.
     template = PeriodicSystem.of(scenario, Excitation(axis, float(amps[-1]), float(freqs[0])))  # type: ignore[arg-type]
     w_n, w_s = template.mode_frequencies()
-    slow_modes = (w_n, w_s) if slow else None
+    analysis = SlowAnalysis.of(template, slow_method, tolerance=tolerance) if slow else None
     if slow and w_n <= SEPARATION * max(float(freqs[-1]), w_s):
         raise InputError(
             f"slow charts need every frequency {SEPARATION:g} times below the nutation "
             f"({w_n:.6g} rad/s); got up to {float(freqs[-1]):.6g} rad/s"
         )
 
-    return ChartPlan(axis, freqs, amps, workers, template, w_n, w_s, slow_modes)
+    return ChartPlan(axis, freqs, amps, workers, template, w_n, w_s, analysis)

@@ -49,7 +49,6 @@ __all__ = [
     "ExcitationAxis",
     "LinearPeriodicSystem",
     "PeriodicSystem",
-    "SlowFloquetResult",
     "base_period",
     "excited",
     "linear_periodic_system",
@@ -180,40 +179,9 @@ class PeriodicSystem:
 
     def inertia_scale(self, w_n: float, w_s: float, separation: float = SEPARATION) -> float:
         """:math:`k = \\omega_n/(\\text{separation}\\cdot\\max(\\nu, \\omega_s))` of
-        :func:`slow_floquet`, :math:`\\nu` the fastest excitation."""
+        the scaled-inertia analysis (:mod:`~gyrocompass.analysis.stability.slow`),
+        :math:`\\nu` the fastest excitation."""
         return w_n / (separation * max(self.fastest, w_s))
-
-    def slow_floquet(
-        self, flow: VariationalFlow, w_n: float, w_s: float, separation: float = SEPARATION
-    ) -> SlowFloquetResult:
-        """The analysis of :func:`slow_floquet` with the modes' frequencies given."""
-        nu = self.fastest
-        k = self.inertia_scale(w_n, w_s, separation)
-        if k <= 1.0:
-            raise InputError(
-                f"excitation.angular_frequency {nu:.6g} rad/s is not slow: the nutation "
-                f"({w_n:.6g} rad/s) is less than {separation:g} times faster; use floquet()"
-            )
-        # The periodic motion hardly depends on J_e (it is the slow one): each run starts
-        # its shooting from the motion found at the next coarser scale, a Newton step or
-        # two nearer.  The coarsest goes first: its nutation is 4 times slower, so each of
-        # the more Newton steps a start from the rest point needs takes a quarter of the
-        # Taylor steps.
-        runs: list[FloquetResult] = []
-        for scale in (4.0 * k, 2.0 * k, k):
-            scaled = replace(self, parameters=(scale * self.parameters[0], *self.parameters[1:]))
-            found = runs[-1] if runs and runs[-1].converged else None
-            runs.append(scaled.floquet(flow, None if found is None else found.orbit_start))
-        quadrupled, doubled, finest = runs
-        scales = (k, 2.0 * k, 4.0 * k)
-        lam = (finest.largest_exponent, doubled.largest_exponent, quadrupled.largest_exponent)
-        extrapolated = _at_unit_scale(scales, lam)
-        error = abs(extrapolated - _at_unit_scale(scales[:2], lam[:2]))
-        growth = (extrapolated - error) * self.period
-        # A run without its periodic motion has no exponent to extrapolate from.
-        converged = all(r.converged for r in runs)
-        stable = converged and growth <= math.log1p(finest.margin)
-        return SlowFloquetResult(finest, doubled, quadrupled, k, extrapolated, error, stable)
 
     def floquet(
         self, flow: VariationalFlow, start: Sequence[float] | NDArray[np.float64] | None = None
@@ -346,75 +314,3 @@ def linear_periodic_system(
         period=excitation.period,
         excitation=excitation,
     )
-
-
-def _at_unit_scale(scales: Sequence[float], exponents: Sequence[float]) -> float:
-    r"""The polynomial through :math:`(s_i, \lambda_i)` at :math:`s = 1` (Lagrange):
-
-    .. math::
-
-        \lambda(1) = \sum_i \lambda_i \prod_{j \ne i} \frac{1 - s_j}{s_i - s_j}.
-    """
-    total = 0.0
-    for i, (s_i, lam_i) in enumerate(zip(scales, exponents, strict=True)):
-        weight = math.prod((1.0 - s_j) / (s_i - s_j) for j, s_j in enumerate(scales) if j != i)
-        total += weight * lam_i
-    return total
-
-
-@dataclass(frozen=True)
-class SlowFloquetResult:
-    r"""Floquet analysis of a slow excitation on a gyrocompass with a scaled :math:`J_e`.
-
-    Attributes
-    ----------
-    scaled
-        The analysis with :math:`J_e` multiplied by ``inertia_scale`` (its multipliers,
-        margin and periodic motion): the finest of the three runs.
-    doubled
-        The same with twice the scale.
-    quadrupled
-        The same with four times the scale (the first run, started from the rest point).
-    inertia_scale
-        :math:`k`.
-    largest_exponent
-        :math:`\lambda` extrapolated to the real instrument by the parabola
-        :math:`\lambda(s) = a + b s + c s^2` through the three runs
-        :math:`s = k, 2k, 4k`, evaluated at :math:`s = 1`:
-
-        .. math::
-
-            \lambda(1) = \frac{(1-2k)(1-4k)}{3k^2}\lambda(k)
-                - \frac{(1-k)(1-4k)}{2k^2}\lambda(2k)
-                + \frac{(1-k)(1-2k)}{6k^2}\lambda(4k),
-
-        1/s.
-    exponent_error
-        The size of the quadratic correction,
-        :math:`|\lambda(1) - \lambda_{lin}(1)|` with
-        :math:`\lambda_{lin}(1) = \lambda(k) - (\lambda(2k) - \lambda(k))(k - 1)/k` the
-        straight line through :math:`k` and :math:`2k`: a bound of the extrapolation's
-        error while the remainder is dominated by the quadratic term.
-    stable
-        True unless :math:`(\lambda - \text{error})\,T` exceeds the finest run's margin,
-        or a run found no periodic motion (:attr:`converged`).
-    """
-
-    scaled: FloquetResult
-    doubled: FloquetResult
-    quadrupled: FloquetResult
-    inertia_scale: float
-    largest_exponent: float
-    exponent_error: float
-    stable: bool
-
-    @property
-    def converged(self) -> bool:
-        """Whether all three runs found the periodic motion."""
-        return all(r.converged for r in (self.scaled, self.doubled, self.quadrupled))
-
-    @property
-    def verdict(self) -> str:
-        if not self.converged:
-            return "no periodic motion"
-        return "stable" if self.stable else "unstable"

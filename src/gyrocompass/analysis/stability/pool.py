@@ -21,11 +21,13 @@ from gyrocompass.analysis.stability.checkpoint import (
     NO_PERIODIC_MOTION,
     NOT_COMPUTED,
     STABLE,
+    UNDECIDED,
     UNSTABLE,
 )
-from gyrocompass.analysis.stability.monodromy import FloquetError, FloquetResult, VariationalFlow
+from gyrocompass.analysis.stability.monodromy import FloquetError, FloquetResult
 from gyrocompass.analysis.stability.periodic import Excitation, PeriodicSystem
 from gyrocompass.analysis.stability.regions import Boundary
+from gyrocompass.analysis.stability.slow import SlowAnalysis
 
 #: Points per task handed to a worker.
 CHUNK = 16
@@ -34,22 +36,25 @@ LOCAL_CHUNK = 4  # in this process: progress (and Ctrl-C) seen every few points
 # stay indices into the chart's arrays, not queued Python objects.
 IN_FLIGHT = 2
 
-#: A batch of evaluated points, ``(i, j, (code, multipliers, rho, exponent, margin))``.
+#: A batch of evaluated points,
+#: ``(i, j, (code, multipliers, rho, exponent, margin, exponent error))``.
 Store = Callable[[list[tuple[int, int, tuple]]], None]
 
 _WORKER: dict[str, Any] = {}
 
 
 def _worker_init(
-    template: PeriodicSystem, tolerance: float, slow: tuple[float, float] | None = None
+    template: PeriodicSystem, tolerance: float, slow: SlowAnalysis | None = None
 ) -> None:
     _WORKER["system"] = template
-    _WORKER["flow"] = template.flow(tolerance)
     _WORKER["slow"] = slow
+    # The slow analysis's flows (the reduced model's, or the full equations' for the
+    # scaled route), else the full equations' variational flow.
+    _WORKER["flows"] = (template.flow(tolerance),) if slow is None else slow.flows(template)
 
 
 def _pool_worker_init(
-    parent: int, template: PeriodicSystem, tolerance: float, slow: tuple[float, float] | None
+    parent: int, template: PeriodicSystem, tolerance: float, slow: SlowAnalysis | None
 ) -> None:
     """A worker process of the chart: stops with the chart's process (it leaves the
     signals to it), then is set up as :func:`_worker_init`."""
@@ -57,36 +62,50 @@ def _pool_worker_init(
     _worker_init(template, tolerance, slow)
 
 
-def _evaluate(system: PeriodicSystem, flow: VariationalFlow, nu: float, amp: float) -> tuple:
+def _evaluate(system: PeriodicSystem, flows: tuple[Any, ...], nu: float, amp: float) -> tuple:
     ps = system.with_excitation(Excitation(system.axis, amp, nu))
-    slow = _WORKER.get("slow")
+    slow: SlowAnalysis | None = _WORKER.get("slow")
+    failed = (FAILED, np.full(4, np.nan + 0j), math.nan, math.nan, math.nan, math.nan)
     try:
-        if slow is None:
-            res: FloquetResult = ps.floquet(flow)
-            lam, stable, converged = res.largest_exponent, res.stable, res.converged
-        else:
-            reduced = ps.slow_floquet(flow, *slow)
-            res, lam, stable = reduced.scaled, reduced.largest_exponent, reduced.stable
-            converged = reduced.converged
+        if slow is not None:
+            return _slow_cell(slow.analyse(ps, flows))
+        res: FloquetResult = ps.floquet(flows[0])
     except FloquetError:
-        return (FAILED, np.full(4, np.nan + 0j), math.nan, math.nan, math.nan)
-    code = STABLE if stable else (UNSTABLE if converged else NO_PERIODIC_MOTION)
-    return (code, res.multipliers, res.spectral_radius, lam, res.margin)
+        return failed
+    code = STABLE if res.stable else (UNSTABLE if res.converged else NO_PERIODIC_MOTION)
+    rho = res.spectral_radius
+    error = math.log1p(res.margin / rho) / res.period
+    return (code, res.multipliers, rho, res.largest_exponent, res.margin, error)
+
+
+_SLOW_CODES = {"stable": STABLE, "unstable": UNSTABLE, "undecided": UNDECIDED}
+
+
+def _slow_cell(res: Any) -> tuple:
+    """A chart cell of a slow analysis: the real instrument's exponent and error bar,
+    its north-seeking pair (the nutation pair's multipliers are not computed: NaN), and
+    the error bar as a margin on :math:`\rho`."""
+    code = _SLOW_CODES.get(res.verdict, NO_PERIODIC_MOTION)
+    mu = np.full(4, np.nan + 0j)
+    mu[:2] = res.multipliers
+    rho = res.spectral_radius
+    margin = rho * math.expm1(res.exponent_error * res.period)
+    return (code, mu, rho, res.largest_exponent, margin, res.exponent_error)
 
 
 def _work(points: list[tuple[int, int, float, float]]) -> list[tuple[int, int, tuple]]:
-    system, flow = _WORKER["system"], _WORKER["flow"]
-    return [(i, j, _evaluate(system, flow, nu, amp)) for i, j, nu, amp in points]
+    system, flows = _WORKER["system"], _WORKER["flows"]
+    return [(i, j, _evaluate(system, flows, nu, amp)) for i, j, nu, amp in points]
 
 
 def _bisect_work(task: tuple[float, float, float, float]) -> tuple[float, float, float, int]:
     """Bisect between a stable and an unstable frequency at one amplitude."""
     amp, stable_nu, unstable_nu, tol = task
-    system, flow = _WORKER["system"], _WORKER["flow"]
+    system, flows = _WORKER["system"], _WORKER["flows"]
     n = 0
     while abs(unstable_nu - stable_nu) > tol:
         mid = 0.5 * (stable_nu + unstable_nu)
-        code = _evaluate(system, flow, mid, amp)[0]
+        code = _evaluate(system, flows, mid, amp)[0]
         n += 1
         if code == STABLE:
             stable_nu = mid
@@ -114,7 +133,7 @@ def _tasks(
 def compute_here(
     template: PeriodicSystem,
     tolerance: float,
-    slow: tuple[float, float] | None,
+    slow: SlowAnalysis | None,
     verdicts: NDArray[np.int64],
     freqs: NDArray[np.float64],
     amps: NDArray[np.float64],
@@ -127,13 +146,16 @@ def compute_here(
 
 
 def start_pool(
-    template: PeriodicSystem, tolerance: float, slow: tuple[float, float] | None, workers: int
+    template: PeriodicSystem, tolerance: float, slow: SlowAnalysis | None, workers: int
 ) -> ProcessPoolExecutor:
     """A pool of ``workers`` processes, each set up with the compiled system."""
     # Compile here, then fork: the workers inherit the imported modules and the
     # compiled code (a fresh interpreter would spend seconds importing heyoka
     # and compiling, per worker).  Without fork, they start afresh.
-    template.flow(tolerance)
+    if slow is None:
+        template.flow(tolerance)
+    else:
+        slow.flows(template)
     method = "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
     return ProcessPoolExecutor(
         max_workers=workers,

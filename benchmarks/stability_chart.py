@@ -21,7 +21,13 @@ Tables
    chart is not run: it would take the time printed).
 4. A low-frequency excitation, ν = 2ωs (one period ≈ 4.7 h ≈ 1e7 nutation periods):
    the cost of integrating one period, extrapolated from a measured stretch, and the
-   cost of the scaled-inertia analysis ``slow_floquet`` at the same point.
+   cost of the slow analysis ``slow_floquet`` at the same point by each method (the
+   reduced model and the scaled inertia).
+5. The slow chart: the principal north-seeking heave tongue (ν = 3.3e-4..4.1e-4 rad/s,
+   0..1 m/s²) by the reduced model on every core, and by the scaled route a small chart
+   whose time per point is extrapolated to the full grid.
+
+``--slow-only`` runs tables 4 and 5 alone.
 
 The machine is shared: each timing is the median of repeats, with the spread shown.
 """
@@ -50,6 +56,7 @@ from gyrocompass.analysis.stability import (
     stability_chart,
 )
 from gyrocompass.analysis.stability.periodic import TOLERANCE
+from gyrocompass.model import Scenario
 from gyrocompass.paper import example
 
 
@@ -77,6 +84,7 @@ def scipy_monodromy(ps: PeriodicSystem, start: np.ndarray) -> tuple[np.ndarray, 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="30 x 30 chart")
+    parser.add_argument("--slow-only", action="store_true", help="tables 4 and 5 alone")
     args = parser.parse_args()
     n_grid = 30 if args.quick else 100
 
@@ -88,8 +96,16 @@ def main() -> int:
     print(f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores")
     if hasattr(os, "getloadavg"):
         print("load average at start: " + ", ".join(f"{x:.2f}" for x in os.getloadavg()))
-    print(f"paper example: wn = {wn:.9g} rad/s, ws = {ws:.6g} rad/s; heave around 2wn")
+    print(f"paper example: wn = {wn:.9g} rad/s, ws = {ws:.6g} rad/s")
 
+    if not args.slow_only:
+        _fast_tables(sc, nu0, n_grid)
+    _slow_tables(sc, wn, ws, n_grid)
+    return 0
+
+
+def _fast_tables(sc: Scenario, nu0: float, n_grid: int) -> None:
+    """Tables 1 to 3: the principal nutation tongue."""
     # 1. One point -------------------------------------------------------------
     ex = Excitation("heave", 5.0, nu0)
     ps = PeriodicSystem.of(sc, ex)
@@ -171,6 +187,9 @@ def main() -> int:
     if n_grid == 100:
         print(f"   target 100 x 100 in < 120 s: {'met' if wall < 120 else 'NOT met'}")
 
+
+def _slow_tables(sc: Scenario, wn: float, ws: float, n_grid: int) -> None:
+    """Tables 4 and 5: one slow period, and the slow chart by both methods."""
     # 4. One slow period -------------------------------------------------------------
     slow = Excitation("heave", 1.0, 2.0 * ws)
     ps_slow = PeriodicSystem.of(sc, slow)
@@ -186,15 +205,56 @@ def main() -> int:
         f"   {steps} steps in {stretch:g} s simulated took {cost:.3f} s: one period "
         f"= {per_period:.0f} s ({per_period / 60:.1f} min) per chart point"
     )
+    for method in ("reduced", "scaled"):
+        slow_floquet(sc, slow, method=method)  # compiled once per process
+        t0 = time.perf_counter()
+        res_slow = slow_floquet(sc, slow, method=method)
+        cost = time.perf_counter() - t0
+        how = (
+            "reduced model, two flows"
+            if method == "reduced"
+            else f"J_e x {res_slow.inertia_scale:.3g}, three runs"
+        )
+        print(
+            f"   slow_floquet {method} ({how}): {cost:.3f} s; exponent "
+            f"{res_slow.largest_exponent:.7e} +- {res_slow.exponent_error:.1e} 1/s, "
+            f"{res_slow.verdict}"
+        )
+
+    # 5. The slow chart --------------------------------------------------------------
+    freqs = np.linspace(3.3e-4, 4.1e-4, n_grid)
+    amps = np.linspace(0.0, 1.0, n_grid)
+    cores = os.cpu_count()
+    if hasattr(os, "getloadavg"):
+        print("\n   load average now: " + ", ".join(f"{x:.2f}" for x in os.getloadavg()))
     t0 = time.perf_counter()
-    reduced = slow_floquet(sc, slow)
-    cost = time.perf_counter() - t0
+    chart = stability_chart(sc, "heave", freqs, amps, slow=True)
+    wall = time.perf_counter() - t0
+    n_points = n_grid * n_grid
+    print(f"\n5. Slow {n_grid} x {n_grid} chart, heave 2ws tongue ({cores} processes)")
+    print(f"   reduced: {wall:.1f} s wall ({wall / n_points * 1e3:.2f} ms per point, all included)")
+    cells = chart.summary()["cells"]
     print(
-        f"   slow_floquet (J_e x {reduced.inertia_scale:.3g}, three runs): {cost:.2f} s, "
-        f"{reduced.scaled.steps} steps per period; exponent "
-        f"{reduced.largest_exponent:.4e} +- {reduced.exponent_error:.1e} 1/s, {reduced.verdict}"
+        f"   cells: {cells['stable']} stable, {cells['unstable']} unstable, "
+        f"{cells['undecided']} undecided"
     )
-    return 0
+    if n_grid == 100:
+        print(f"   target 100 x 100 in < 120 s: {'met' if wall < 120 else 'NOT met'}")
+    small = 6
+    t0 = time.perf_counter()
+    stability_chart(
+        sc,
+        "heave",
+        np.linspace(3.3e-4, 4.1e-4, small),
+        np.linspace(0.0, 1.0, small),
+        slow=True,
+        slow_method="scaled",
+    )
+    per_point = (time.perf_counter() - t0) / small**2
+    print(
+        f"   scaled: {small} x {small} chart {per_point:.3f} s per point (wall, {cores} "
+        f"processes): {n_points} points would take {per_point * n_points:.0f} s"
+    )
 
 
 if __name__ == "__main__":

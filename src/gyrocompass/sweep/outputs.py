@@ -315,8 +315,8 @@ def _settling(scenario: Scenario) -> Mapping[str, Value]:
     ),
     Column("error", "1/s", "error bound of largest_exponent"),
     Column("period", "s", "T, the common period of the base's harmonics and oscillations"),
-    Column("method", "", "direct, or slow (scaled inertia, extrapolated; method auto)", "string"),
-    Column("verdict", "", "stable, unstable or no periodic motion", "string"),
+    Column("method", "", "direct, or slow (the reduced model; method auto)", "string"),
+    Column("verdict", "", "stable, unstable, undecided or no periodic motion", "string"),
     Column("stable", "", "verdict is stable", "bool"),
 )
 def _floquet(scenario: Scenario) -> Mapping[str, Value]:

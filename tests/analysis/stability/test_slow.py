@@ -8,6 +8,7 @@ import cmath
 import csv
 import json
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -19,16 +20,19 @@ from gyrocompass.analysis import modes
 from gyrocompass.analysis.stability import (
     Excitation,
     PeriodicSystem,
+    SlowFloquetResult,
     largest_floquet_exponent,
     slow_floquet,
     stability_chart,
 )
 from gyrocompass.analysis.stability.chart import STABLE, UNDECIDED, UNSTABLE
 from gyrocompass.analysis.stability.cost import floquet_cost
+from gyrocompass.analysis.stability.periodic import ExcitationAxis
 from gyrocompass.analysis.stability.slow import SlowAnalysis
 from gyrocompass.cli.main import main
 from gyrocompass.io import load_scenario
 from gyrocompass.io.stability import write_chart_csv
+from gyrocompass.model import Oscillation, Scenario
 
 PAPER = Path(__file__).resolve().parents[3] / "examples" / "paper.toml"
 # The centre of the principal north-seeking tongue by first-order averaging (1 m/s²,
@@ -37,12 +41,14 @@ CENTRE = 3.7269e-4
 
 
 @pytest.fixture(scope="module")
-def paper() -> object:
+def paper() -> Scenario:
     return load_scenario(PAPER)
 
 
 @pytest.mark.parametrize("axis", ["heave", "sway", "surge"])
-def test_the_reduced_model_agrees_with_the_scaled_extrapolation(paper: object, axis: str) -> None:
+def test_the_reduced_model_agrees_with_the_scaled_extrapolation(
+    paper: Scenario, axis: ExcitationAxis
+) -> None:
     # Two independent routes to the real instrument's exponent at the tongue's centre:
     # the precession equations (no nutation at all) and the full equations with J_e
     # scaled by 2e4, 4e4, 8e4, extrapolated.  Measured (1/s): heave 6.7815773e-6 against
@@ -51,8 +57,8 @@ def test_the_reduced_model_agrees_with_the_scaled_extrapolation(paper: object, a
     # route's stated error, and the reduced model's own error bar must be far below it
     # (3e-12 to 3e-11 measured: under 1e-6 of the exponent).
     ex = Excitation(axis, 1.0, CENTRE)
-    reduced = slow_floquet(paper, ex)  # type: ignore[arg-type]
-    scaled = slow_floquet(paper, ex, method="scaled")  # type: ignore[arg-type]
+    reduced = slow_floquet(paper, ex)
+    scaled = slow_floquet(paper, ex, method="scaled")
     assert (reduced.method, scaled.method) == ("reduced", "scaled")
     assert reduced.verdict == scaled.verdict == "unstable"
     assert abs(reduced.largest_exponent - scaled.largest_exponent) < scaled.exponent_error
@@ -61,27 +67,27 @@ def test_the_reduced_model_agrees_with_the_scaled_extrapolation(paper: object, a
 
 
 def test_the_heave_centre_is_the_independent_analysis_and_the_averaging_is_high(
-    paper: object,
+    paper: Scenario,
 ) -> None:
     # An independent analysis (its own derivation, the J_e -> 0 limit and J_e scaled
     # over separations 500 to 32 000) gives 6.779977e-6 +- 3.8e-8 1/s at the heave
     # centre; a cubic in the scale through four finer scalings 6.781584e-6.  The reduced
     # model's 6.7815773e-6 lies 7e-12 from the cubic; first-order averaging's 6.789063e-6
     # is 0.11 % high (first order in the amplitude).
-    lam = slow_floquet(paper, Excitation("heave", 1.0, CENTRE)).largest_exponent  # type: ignore[arg-type]
+    lam = slow_floquet(paper, Excitation("heave", 1.0, CENTRE)).largest_exponent
     assert abs(lam - 6.779977e-6) < 3.8e-8
     assert abs(lam - 6.781584e-6) < 1e-10  # the cubic's own spread: 1.6e-9 / 16
     assert 1e-3 < 6.789063e-6 / lam - 1.0 < 1.2e-3
 
 
-def test_the_reduced_model_precesses_at_the_full_models_slow_frequency(paper: object) -> None:
+def test_the_reduced_model_precesses_at_the_full_models_slow_frequency(paper: Scenario) -> None:
     # An analytic limit: on the quiet base the reduced model's multipliers are
     # exp(+-i ws T), ws the full equations' north-seeking eigenvalue (modes, from their
     # exact Jacobian).  At nu = 3 ws the angle is 2 pi/3.  Measured: 3.7e-10 relative,
     # the O(eps^2) left by the model's Newton step (the precession rates alone, its
     # J_e -> 0 limit, are 1.5e-7 off); 1e-8 lies between.
-    ws = modes(paper).slow_angular_frequency  # type: ignore[arg-type]
-    res = slow_floquet(paper, Excitation("heave", 0.0, 3.0 * ws))  # type: ignore[arg-type]
+    ws = modes(paper).slow_angular_frequency
+    res = slow_floquet(paper, Excitation("heave", 0.0, 3.0 * ws))
     assert res.verdict == "stable" and res.largest_exponent == 0.0
     w = abs(cmath.phase(res.multipliers[0])) / res.period
     assert abs(w / ws - 1.0) < 1e-8
@@ -102,13 +108,13 @@ def _edge(analysis: SlowAnalysis, ps: PeriodicSystem, lo: float, hi: float) -> f
     return float(brentq(excess, lo, hi, xtol=1e-12))
 
 
-def test_the_tongue_edges_agree_within_a_percent_of_the_half_width(paper: object) -> None:
+def test_the_tongue_edges_agree_within_a_percent_of_the_half_width(paper: Scenario) -> None:
     # The heave tongue at 1 m/s²: edges 3.5883469e-4 and 3.8600095e-4 rad/s by the
     # reduced model (half-width 1.358e-5); the scaled route's lie 1.9e-4 and 1.4e-4 of
     # the half-width from them (and 1.9e-3 at 0.3 m/s², where the half-width is 3.3
     # times smaller); the target is 1 %.  The scaled route before put the upper edge
     # below 3.85e-4, more than 7 % of the half-width too low.
-    ps = PeriodicSystem.of(paper, Excitation("heave", 1.0, CENTRE))  # type: ignore[arg-type]
+    ps = PeriodicSystem.of(paper, Excitation("heave", 1.0, CENTRE))
     edges = {}
     for method in ("reduced", "scaled"):
         an = SlowAnalysis.of(ps, method)
@@ -120,15 +126,15 @@ def test_the_tongue_edges_agree_within_a_percent_of_the_half_width(paper: object
     assert abs(s_lo - r_lo) < 0.01 * half and abs(s_hi - r_hi) < 0.01 * half
 
 
-def test_inside_the_upper_edge_is_unstable_by_both_methods(paper: object) -> None:
+def test_inside_the_upper_edge_is_unstable_by_both_methods(paper: Scenario) -> None:
     # 3.85e-4 rad/s lies 1.1e-6 inside the upper edge 3.86e-4 (8 % of the half-width).
     # The scaled route called it stable (3.2e-19 +- 7e-20: all three scaled runs lay
     # outside their own shifted tongues); the pair's trace, extrapolated, puts it inside.
     # The reduced model: 2.555775e-6 +- 7.7e-11 1/s; the scaled route 2.558395e-6 +-
     # 7.6e-8, which must cover it.
     ex = Excitation("heave", 1.0, 3.85e-4)
-    reduced = slow_floquet(paper, ex)  # type: ignore[arg-type]
-    scaled = slow_floquet(paper, ex, method="scaled")  # type: ignore[arg-type]
+    reduced = slow_floquet(paper, ex)
+    scaled = slow_floquet(paper, ex, method="scaled")
     assert reduced.verdict == scaled.verdict == "unstable"
     assert reduced.largest_exponent == pytest.approx(2.555775e-6, abs=1e-11)
     assert abs(scaled.largest_exponent - reduced.largest_exponent) < scaled.exponent_error
@@ -169,7 +175,9 @@ def test_the_command_line_reports_the_real_instruments_exponent(
                 assert data["exponent_error_1_s"] < centre_error
 
 
-def test_below_the_lower_edge_the_exponent_is_never_negative(paper: object, tmp_path: Path) -> None:
+def test_below_the_lower_edge_the_exponent_is_never_negative(
+    paper: Scenario, tmp_path: Path
+) -> None:
     # 3.65e-4 rad/s at 0.5 m/s² lies just below the lower edge (the reduced model's
     # trace -1.99911, |trace| < 2 by 8.9e-4 against an error 6e-8): stable, and the
     # largest exponent of a conservative instrument is 0, never negative.  The scaled
@@ -177,11 +185,11 @@ def test_below_the_lower_edge_the_exponent_is_never_negative(paper: object, tmp_
     # instrument's rho = 1.0116.  The chart's (and so the CSV's) rho must be
     # exp(lambda T) of the real instrument's exponent, for both methods.
     for method in ("reduced", "scaled"):
-        res = slow_floquet(paper, Excitation("heave", 0.5, 3.65e-4), method=method)  # type: ignore[arg-type]
+        res = slow_floquet(paper, Excitation("heave", 0.5, 3.65e-4), method=method)
         assert res.verdict == "stable" and res.largest_exponent == 0.0
         assert res.lower_exponent == res.upper_exponent == 0.0
         chart = stability_chart(
-            paper,  # type: ignore[arg-type]
+            paper,
             "heave",
             [3.65e-4, CENTRE],
             [0.4, 0.5],
@@ -204,19 +212,19 @@ def test_below_the_lower_edge_the_exponent_is_never_negative(paper: object, tmp_
         assert chart.summary()["slow_method"] == method
 
 
-def test_an_edge_nearer_than_the_error_is_undecided_never_stable(paper: object) -> None:
+def test_an_edge_nearer_than_the_error_is_undecided_never_stable(paper: Scenario) -> None:
     # Within 3e-8 rad/s (0.2 % of the half-width) of the upper edge 3.8600095e-4 the
     # scaled route's trace error (1e-4) straddles |trace| = 2: undecided on both sides,
     # where the reduced model (trace error 1.1e-7: 1e-9 rad/s) decides.
     edge = 3.8600095e-4
     for offset, reduced_verdict in ((-1e-8, "unstable"), (1e-8, "stable")):
         ex = Excitation("heave", 1.0, edge + offset)
-        assert slow_floquet(paper, ex).verdict == reduced_verdict  # type: ignore[arg-type]
-        scaled = slow_floquet(paper, ex, method="scaled")  # type: ignore[arg-type]
+        assert slow_floquet(paper, ex).verdict == reduced_verdict
+        scaled = slow_floquet(paper, ex, method="scaled")
         assert scaled.verdict == "undecided"
         assert scaled.lower_exponent <= 0.0 < scaled.upper_exponent
     chart = stability_chart(
-        paper,  # type: ignore[arg-type]
+        paper,
         "heave",
         [edge - 1e-8, edge + 1e-8],
         [1.0],
@@ -228,11 +236,11 @@ def test_an_edge_nearer_than_the_error_is_undecided_never_stable(paper: object) 
     assert chart.summary()["cells"]["undecided"] == 2
 
 
-def test_the_slow_method_is_checked(paper: object, capsys: pytest.CaptureFixture[str]) -> None:
+def test_the_slow_method_is_checked(paper: Scenario, capsys: pytest.CaptureFixture[str]) -> None:
     with pytest.raises(InputError, match="slow method must be one of reduced, scaled"):
-        slow_floquet(paper, Excitation("heave", 1.0, CENTRE), method="fast")  # type: ignore[arg-type]
+        slow_floquet(paper, Excitation("heave", 1.0, CENTRE), method="fast")
     with pytest.raises(InputError, match="slow method must be one of reduced, scaled"):
-        largest_floquet_exponent(paper, slow_method="fast")  # type: ignore[arg-type]
+        largest_floquet_exponent(paper, slow_method="fast")
     code = main(
         [
             "stability",
@@ -249,15 +257,31 @@ def test_the_slow_method_is_checked(paper: object, capsys: pytest.CaptureFixture
     assert code == 2 and err.splitlines() == [err] and "--slow-method: only with --slow" in err
 
 
-def test_the_reduced_routes_cost_follows_the_north_seeking_mode(paper: object) -> None:
+def test_the_reduced_routes_cost_follows_the_north_seeking_mode(paper: Scenario) -> None:
     # No nutation to follow: the reduced model's steps follow the excitation and the
     # north-seeking mode (10 a period measured at 2 ws, 56 for its two analyses), so its
     # estimate is under a second where the scaled route's is the scaled nutation's.
-    ws = modes(paper).slow_angular_frequency  # type: ignore[arg-type]
+    ws = modes(paper).slow_angular_frequency
     ex = Excitation("heave", 1.0, 2.0 * ws)
-    reduced = floquet_cost(paper, ex, slow=True)  # type: ignore[arg-type]
-    scaled = floquet_cost(paper, ex, slow=True, slow_method="scaled")  # type: ignore[arg-type]
+    reduced = floquet_cost(paper, ex, slow=True)
+    scaled = floquet_cost(paper, ex, slow=True, slow_method="scaled")
     assert reduced.fastest.what in ("harmonic", "north-seeking mode")
     assert reduced.seconds < 0.1 and 20 < reduced.steps < 200
     assert scaled.fastest.what == "nutation of the scaled instrument"
     assert scaled.seconds > 10.0 * reduced.seconds
+
+
+def test_the_reduced_model_of_a_damped_instrument_decays_as_its_slow_mode() -> None:
+    # A damped instrument (examples/certify.toml) under a weak 10 s roll: the largest
+    # exponent is the quiet base's slowest decay (modes' eigenvalues, -1.86e-4 1/s), the
+    # roll moving it at second order.  Measured: the reduced model 1.4e-14 1/s from it,
+    # stating 1.5e-9 (the Newton step's change of the pair's trace and product, 4.4e-8
+    # and 3.0e-8: the precession rates alone damp a little differently); the nutation,
+    # damped at -4.2e-2 1/s, is not the largest.
+    damped = load_scenario(PAPER.parent / "certify.toml")
+    roll = Oscillation("roll", math.radians(0.5), 10.0)
+    shaken = replace(damped, base=replace(damped.base, oscillations=(roll,), harmonics=()))
+    res = largest_floquet_exponent(shaken)
+    assert res.method == "slow" and res.verdict == "stable"
+    assert isinstance(res.analysis, SlowFloquetResult) and res.analysis.method == "reduced"
+    assert abs(res.exponent - modes(damped).slow_growth) < res.error < 1e-8

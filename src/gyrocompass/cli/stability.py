@@ -235,6 +235,11 @@ def _slow_point(scenario: Any, args: argparse.Namespace, nu: float, amp: float, 
         f"{scenario.name}: {args.axis} {amp:.6g} at nu = {nu:.12g} rad/s "
         f"(T = {res.period:.6g} s): {res.verdict}"
     )
+    if not res.converged:
+        print(
+            f"  slow analysis by {how}: the shooting found no periodic motion near the rest point"
+        )
+        return 0
     print(
         f"  slow analysis by {how}: largest exponent {res.largest_exponent:.6e} "
         f"+- {res.exponent_error:.1e} 1/s"

@@ -285,3 +285,15 @@ def test_the_reduced_model_of_a_damped_instrument_decays_as_its_slow_mode() -> N
     assert res.method == "slow" and res.verdict == "stable"
     assert isinstance(res.analysis, SlowFloquetResult) and res.analysis.method == "reduced"
     assert abs(res.exponent - modes(damped).slow_growth) < res.error < 1e-8
+
+
+def test_without_a_periodic_motion_the_reduced_model_says_so(paper: Scenario) -> None:
+    # Surge at 1 m/s² towards the direct resonance at ws (1.86e-4 rad/s): at 2e-4 and
+    # 2.5e-4 rad/s the model's shooting from the rest point does not close (it misses by
+    # 1e2 and 1e1 rad), so there is no exponent to state: "no periodic motion", no error
+    # bar, and the precession rates' analysis (which from there may leave the finite
+    # numbers) is not run.
+    for nu in (2.0e-4, 2.5e-4):
+        res = slow_floquet(paper, Excitation("surge", 1.0, nu))
+        assert res.verdict == "no periodic motion" and res.precession is None
+        assert math.isnan(res.exponent_error)

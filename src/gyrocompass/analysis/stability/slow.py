@@ -126,7 +126,8 @@ class SlowFloquetResult:
     reduced
         The reduced model's analysis with its Newton step (``"reduced"``), else None.
     precession
-        The reduced model's analysis without it (the precession rates :math:`u_a`).
+        The reduced model's analysis without it (the precession rates :math:`u_a`);
+        None when the model has no periodic motion (its errors are then NaN).
     scaled, doubled, quadrupled
         The scaled runs at :math:`k, 2k, 4k` (``"scaled"``), else None.
     inertia_scale
@@ -361,6 +362,11 @@ class SlowAnalysis:
         start = ps.rest[:2]
         conservative = not _dissipative(ps)
         model = periodic_floquet(full, ps.parameters, ps.period, start, conservative=conservative)
+        if not model.converged:
+            # No periodic motion to compare the precession rates' about (and their
+            # shooting, started from where the model's failed, may leave the numbers).
+            sig = _pair(model.monodromy)
+            return self._result(ps, sig[0], math.nan, sig[1], math.nan, reduced=model)
         limit = periodic_floquet(
             precession, ps.parameters, ps.period, list(model.orbit_start), conservative=conservative
         )
@@ -419,10 +425,14 @@ class SlowAnalysis:
     ) -> SlowFloquetResult:
         period = ps.period
         mu = _roots(trace, product)
-        lower, upper = _radius_range(trace, trace_error, product, product_error)
         growth = self.modes.nutation_growth
         lam = max(math.log(abs(mu[0])) / period, growth)
-        lo, hi = max(math.log(lower) / period, growth), max(math.log(upper) / period, growth)
+        if math.isnan(trace_error):  # no periodic motion: no error bar
+            lo = hi = math.nan
+        else:
+            lower, upper = _radius_range(trace, trace_error, product, product_error)
+            lo = max(math.log(lower) / period, growth)
+            hi = max(math.log(upper) / period, growth)
         return SlowFloquetResult(
             method=self.method,
             multipliers=mu,

@@ -264,7 +264,8 @@ def stability_chart(
         its points are computed again.
     refine
         If given, locate every stable/unstable edge along the frequency axis by
-        bisection to this tolerance, rad/s.
+        bisection to this tolerance, rad/s (an undecided point counts as not stable:
+        the edge found is that of the points known to be stable).
     progress
         Called as ``progress(done, total)`` as points finish.
     slow

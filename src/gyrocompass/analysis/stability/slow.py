@@ -30,10 +30,10 @@ the exponent's interval follows from the intervals of :math:`\sigma` and :math:`
 ``"unstable"`` only when its whole interval grows, ``"stable"`` when none of it does,
 and ``"undecided"`` when it straddles zero (an edge closer than the error).  For a
 conservative instrument :math:`\pi = 1` exactly (Liouville), so the exponent is never
-negative.  The nutation pair's exponent is the quiet base's
-(:attr:`~gyrocompass.analysis.steady.Modes.nutation_growth`, zero for a conservative
-instrument), which an excitation :math:`\epsilon` times slower leaves unchanged to that
-order.
+negative.  The nutation pair's exponent is taken as the quiet base's
+(:attr:`~gyrocompass.analysis.steady.Modes.nutation_growth`): zero for a conservative
+instrument; with damping, the slow excitation's effect on it (of relative order
+:math:`\epsilon` by averaging over the nutation) is not computed.
 """
 
 from __future__ import annotations
@@ -363,8 +363,8 @@ class SlowAnalysis:
         conservative = not _dissipative(ps)
         model = periodic_floquet(full, ps.parameters, ps.period, start, conservative=conservative)
         if not model.converged:
-            # No periodic motion to compare the precession rates' about (and their
-            # shooting, started from where the model's failed, may leave the numbers).
+            # No periodic motion: no exponent to bound (and the precession rates'
+            # shooting, started where the model's failed, may overflow).
             sig = _pair(model.monodromy)
             return self._result(ps, sig[0], math.nan, sig[1], math.nan, reduced=model)
         limit = periodic_floquet(

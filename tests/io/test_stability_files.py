@@ -28,6 +28,7 @@ def _stand_in(system: Any, flow: Any, nu: float, amp: float) -> tuple:
         rho,
         math.log(rho) / 3.0 if unstable else -1.0 / 3.0,
         0.1 + nu * 1e-5,
+        1e-9 * amp,  # the exponent's error bar
     )
 
 

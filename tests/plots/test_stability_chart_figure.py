@@ -30,7 +30,7 @@ def _stand_in(system: Any, flow: Any, nu: float, amp: float) -> tuple:
     unstable = abs(nu - NU) < 5e-5 * amp
     lam = 1e-4 * amp if unstable else 0.0
     rho = math.exp(lam * 2 * math.pi / nu)
-    return (UNSTABLE if unstable else STABLE, np.full(4, rho + 0j), rho, lam, 0.1)
+    return (UNSTABLE if unstable else STABLE, np.full(4, rho + 0j), rho, lam, 0.1, 0.0)
 
 
 @pytest.fixture

@@ -59,7 +59,13 @@ def register(subparsers: Any) -> None:
     parser.add_argument(
         "--slow",
         action="store_true",
-        help="excitations far below the nutation: scaled-inertia analysis (docs/stability.md)",
+        help="excitations far below the nutation: the slow analysis (docs/stability.md)",
+    )
+    parser.add_argument(
+        "--slow-method",
+        choices=("reduced", "scaled"),
+        help="with --slow: the reduced model's Floquet analysis (default) or the scaled "
+        "inertia, extrapolated",
     )
     parser.add_argument(
         "--combination",
@@ -154,7 +160,12 @@ def _check_cost(
 
     limit = _common.max_run_time(args.max_run_time)
     costs = [
-        floquet_cost(scenario, Excitation(args.axis, amplitude, nu), slow=args.slow)
+        floquet_cost(
+            scenario,
+            Excitation(args.axis, amplitude, nu),
+            slow=args.slow,
+            slow_method=args.slow_method,
+        )
         for nu in frequencies
     ]
     worst = max(costs, key=lambda c: c.seconds)
@@ -171,7 +182,7 @@ def _check_cost(
         where, hint = "--grid", "use fewer points or more --workers"
     elif fast.key.startswith("base.harmonics[0].amplitude"):
         where, hint = "--amplitude", "check the value"
-    elif fast.key.startswith("base.") or fast.what.startswith("nutation"):
+    elif fast.key.startswith("base.") or fast.what.startswith(("nutation", "north-seeking")):
         where = "--frequency"
         hint = "check the value" + ("" if args.slow else ", or use --slow far below the nutation")
     else:
@@ -192,36 +203,25 @@ def _point(scenario: Any, args: argparse.Namespace, nu: float, amp: float) -> in
         slow_floquet,
     )
 
-    extra: dict[str, Any] = {}
     try:
         if args.slow:
-            reduced = slow_floquet(scenario, Excitation(args.axis, amp, nu))
-            res = reduced.scaled
-            extra = {
-                "inertia_scale": reduced.inertia_scale,
-                "extrapolated_exponent_1_s": reduced.largest_exponent,
-                "exponent_error_1_s": reduced.exponent_error,
-                "verdict": reduced.verdict,
-            }
-        else:
-            res = floquet(scenario, Excitation(args.axis, amp, nu))
-            extra = {"periodic_motions": periodic_motions(scenario, Excitation(args.axis, amp, nu))}
+            slow = slow_floquet(scenario, Excitation(args.axis, amp, nu), method=args.slow_method)
+            return _slow_point(scenario, args, nu, amp, slow)
+        res = floquet(scenario, Excitation(args.axis, amp, nu))
+        motions = periodic_motions(scenario, Excitation(args.axis, amp, nu))
     except FloquetError as exc:
         _common.note(
             f"gyrocompass stability: the Floquet analysis of {args.axis} {amp:.6g} at nu = "
             f"{nu:.6g} rad/s failed: {exc}"
         )
         return 1
-    motions = extra.pop("periodic_motions", None)
     data = {
         "axis": args.axis,
         "angular_frequency_rad_s": nu,
         "amplitude": amp,
         **res.to_dict(),
-        **extra,
     }
-    if motions is not None:
-        data["periodic_motions"] = motions.to_dict()
+    data["periodic_motions"] = motions.to_dict()
     if args.json:
         _common.print_json(data)
         return 0
@@ -232,7 +232,7 @@ def _point(scenario: Any, args: argparse.Namespace, nu: float, amp: float) -> in
     if not res.converged:
         print(f"  {res.reason}")
         return 0
-    if motions is not None and len(motions.motions) > 1:
+    if len(motions.motions) > 1:
         print(f"  {len(motions.motions)} periodic motions: {motions.verdict}")
         for k, m in enumerate(motions.motions):
             print(
@@ -241,12 +241,6 @@ def _point(scenario: Any, args: argparse.Namespace, nu: float, amp: float) -> in
                 f"{m.floquet.largest_exponent:.6e} 1/s"
             )
         print("  the multipliers below are those of the motion continued from the rest point")
-    if "inertia_scale" in extra:
-        print(
-            f"  J_e scaled by {extra['inertia_scale']:.4g}; multipliers of the scaled "
-            f"instrument; exponent extrapolated {extra['extrapolated_exponent_1_s']:.6e} "
-            f"+- {extra['exponent_error_1_s']:.1e} 1/s"
-        )
     for k, mu in enumerate(res.multipliers):
         print(
             f"  mu{k + 1} = {mu.real:+.15f} {mu.imag:+.15f}i   |mu| - 1 = {abs(mu) - 1.0:+.3e}   "
@@ -256,6 +250,38 @@ def _point(scenario: Any, args: argparse.Namespace, nu: float, amp: float) -> in
         f"  largest exponent {res.largest_exponent:.6e} 1/s; margin {res.margin:.2e}; "
         f"|det M - 1| = {res.determinant_error:.1e}; pairing error {res.pairing_error:.1e}"
     )
+    return 0
+
+
+def _slow_point(scenario: Any, args: argparse.Namespace, nu: float, amp: float, res: Any) -> int:
+    """Report one slow analysis: the real instrument's exponent, error bar, multipliers."""
+    data = {"axis": args.axis, "angular_frequency_rad_s": nu, "amplitude": amp, **res.to_dict()}
+    if args.json:
+        _common.print_json(data)
+        return 0
+    how = (
+        "the reduced model (precession equations)"
+        if res.method == "reduced"
+        else f"J_e scaled by {res.inertia_scale:.4g}, 2x and 4x, extrapolated"
+    )
+    print(
+        f"{scenario.name}: {args.axis} {amp:.6g} at nu = {nu:.12g} rad/s "
+        f"(T = {res.period:.6g} s): {res.verdict}"
+    )
+    if not res.converged:
+        print(
+            f"  slow analysis by {how}: the shooting found no periodic motion near the rest point"
+        )
+        return 0
+    print(
+        f"  slow analysis by {how}: largest exponent {res.largest_exponent:.6e} "
+        f"+- {res.exponent_error:.1e} 1/s"
+    )
+    for k, mu in enumerate(res.multipliers):
+        print(
+            f"  north-seeking mu{k + 1} = {mu.real:+.15f} {mu.imag:+.15f}i   "
+            f"|mu| - 1 = {abs(mu) - 1.0:+.3e}"
+        )
     return 0
 
 
@@ -365,6 +391,9 @@ def _run(args: argparse.Namespace) -> int:
             "--frequency and --amplitude must both be ranges or both single values; got "
             f"--frequency {args.frequency!r} and --amplitude {args.amplitude!r}"
         )
+    if args.slow_method is not None and not args.slow:
+        raise InputError(f"--slow-method: only with --slow; got {args.slow_method!r}")
+    args.slow_method = args.slow_method or "reduced"
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers must be a positive integer; got {args.workers}")
     refine = _common.quantity(args.refine, "angular_rate", "--refine")
@@ -457,6 +486,7 @@ def _chart(
             checkpoint=checkpoint,
             refine=refine,
             slow=args.slow,
+            slow_method=args.slow_method,
             progress=lambda done, total: bar(float(done), float(total)),
         )
     # A signal now waits until the files are written.
@@ -551,7 +581,8 @@ def _print_chart(name: str, axis: str, chart: Any, summary: dict[str, Any], n: i
     counts = summary["cells"]
     print(
         f"{name}: {axis} chart {n}x{m}: {counts['stable']} stable, "
-        f"{counts['unstable']} unstable, {counts['no periodic motion']} without periodic "
+        f"{counts['unstable']} unstable, {counts['undecided']} undecided, "
+        f"{counts['no periodic motion']} without periodic "
         f"motion, {counts['not computed']} not computed ({chart.wall_time:.3g} s wall, "
         f"{chart.resumed} resumed)"
     )

@@ -21,6 +21,7 @@ CHART_COLUMNS = (
     "margin",
     "region",
     "resonance",
+    "exponent_error_1_s",
 )
 
 
@@ -40,7 +41,8 @@ def write_chart_csv(chart: StabilityChart, path: str | Path) -> Path:
                     f"{float(nu)!r},{float(amp)!r},{VERDICTS[int(chart.verdicts[i, j])]},"
                     f"{float(chart.spectral_radius[i, j])!r},"
                     f"{float(chart.largest_exponent[i, j])!r},"
-                    f"{float(chart.margin[i, j])!r},{region},{names.get(region, '')}\n"
+                    f"{float(chart.margin[i, j])!r},{region},{names.get(region, '')},"
+                    f"{float(chart.exponent_error[i, j])!r}\n"
                 )
             out.file.write("".join(lines))
     return Path(path)
@@ -56,6 +58,7 @@ def write_chart_npz(chart: StabilityChart, path: str | Path) -> Path:
         "spectral_radius": chart.spectral_radius,
         "largest_exponent": chart.largest_exponent,
         "margin": chart.margin,
+        "exponent_error": chart.exponent_error,
         "verdicts": chart.verdicts,
         "regions": chart.regions,
     }

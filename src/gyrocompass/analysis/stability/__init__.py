@@ -30,18 +30,19 @@ from gyrocompass.analysis.stability.periodic import (
     PeriodicMotion,
     PeriodicMotions,
     PeriodicSystem,
-    SlowFloquetResult,
     base_period,
     excited,
     linear_periodic_system,
     periodic_motions,
     rest_point,
 )
+from gyrocompass.analysis.stability.slow import SLOW_METHODS, SlowFloquetResult
 
 __all__ = [
     "CELL_BYTES",
     "EXCITATION_AXES",
     "MAX_CHART_CELLS",
+    "SLOW_METHODS",
     "Boundary",
     "CheckpointError",
     "CombinationTongue",

@@ -37,6 +37,15 @@ from gyrocompass.model import (
     SimulationSettings,
 )
 from gyrocompass.model.damping import FRICTION_RATE
+from gyrocompass.model.sea import (
+    COMPONENTS,
+    DOFS,
+    ParametricRao,
+    RecordedMotion,
+    Response,
+    SeaState,
+    Spectrum,
+)
 
 _MISSING: Any = object()
 
@@ -294,7 +303,75 @@ def _lever_arm(t: _Table) -> tuple[float, float, float]:
     return (x, y, z)
 
 
-def _base(t: _Table) -> BaseMotion:
+def _file_path(t: _Table, name: str, directory: Path) -> str:
+    """A file named by key ``name``, relative to the scenario file's directory."""
+    value = t.string(name)
+    if not value.strip():
+        raise ScenarioError("expected the path of a file; got ''", key=t.key(name))
+    return str((directory / value).resolve())
+
+
+def _integer(t: _Table, name: str, default: int) -> int:
+    value = t.raw(name, default)
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise ScenarioError(f"expected an integer; got {_shown(value)}", key=t.key(name))
+    return value
+
+
+def _sea(t: _Table, directory: Path) -> SeaState:
+    from gyrocompass.io.sea_files import read_rao_table
+
+    kind = t.string("spectrum")
+    hs = t.quantity("hs", "length")
+    tp = t.quantity("tp", "time", None)
+    t1 = t.quantity("t1", "time", None)
+    gamma = t.number("gamma", 3.3)
+    heading = t.quantity("heading", "angle")
+    spreading = t.number("spreading", 0.0)
+    seed = _integer(t, "seed", 0)
+    components = _integer(t, "components", 1 if kind == "regular" else COMPONENTS)
+    raos: list[tuple[str, Any]] = []
+    if t.has("rao_table"):
+        path = _file_path(t, "rao_table", directory)
+        table = read_rao_table(path, t.key("rao_table"))
+        raos += [(dof, table) for dof in table.values]
+    rao = t.table("rao", required=False)
+    if rao is not None:
+        for dof in DOFS:
+            sub = rao.table(dof, required=False)
+            if sub is None:
+                continue
+            if any(d == dof for d, _ in raos):
+                raise ScenarioError(
+                    f"{dof} is in base.sea.rao_table already; give it once", key=sub.path
+                )
+            period = sub.quantity("period", "time")
+            damping = sub.number("damping")
+            gain = sub.number("gain", 1.0)
+            sub.done()
+            with _model(sub.path, "rao"):
+                raos.append((dof, ParametricRao(period, damping, gain)))
+        rao.done()
+    t.done()
+    with _model(t.path, "sea"):
+        spectrum = Spectrum(kind, hs, tp, gamma, t1)
+        return SeaState(spectrum, heading, Response(tuple(raos)), spreading, seed, components)
+
+
+def _record(t: _Table, directory: Path) -> RecordedMotion:
+    from gyrocompass.io.sea_files import recorded_motion
+
+    path = _file_path(t, "file", directory)
+    components = _integer(t, "components", COMPONENTS)
+    if not 1 <= components <= 400:
+        raise ScenarioError(
+            f"expected an integer from 1 to 400; got {components}", key=t.key("components")
+        )
+    t.done()
+    return recorded_motion(path, components, t.key("file"))
+
+
+def _base(t: _Table, directory: Path = Path()) -> BaseMotion:
     latitude = t.quantity("latitude", "angle")
     speed = t.quantity("speed", "speed", 0.0)
     course = t.quantity("course", "angle", 0.0)
@@ -305,6 +382,10 @@ def _base(t: _Table) -> BaseMotion:
     harmonics = tuple(_harmonic(h) for h in t.tables("harmonics"))
     oscillations = tuple(_oscillation(o) for o in t.tables("oscillations"))
     lever_arm = _lever_arm(t)
+    sea_table = t.table("sea", required=False)
+    sea = None if sea_table is None else _sea(sea_table, directory)
+    record_table = t.table("record", required=False)
+    record = None if record_table is None else _record(record_table, directory)
     t.done()
     with _model(t.path):
         return BaseMotion(
@@ -318,6 +399,8 @@ def _base(t: _Table) -> BaseMotion:
             coriolis=coriolis,
             oscillations=oscillations,
             lever_arm=lever_arm,
+            sea=sea,
+            record=record,
         )
 
 
@@ -411,7 +494,9 @@ def check_name(name: Any, key: str = "name") -> str:
     return name
 
 
-def _scenario(data: Mapping[str, Any], default_name: str, simulation: bool = True) -> Scenario:
+def _scenario(
+    data: Mapping[str, Any], default_name: str, simulation: bool = True, directory: Path = Path()
+) -> Scenario:
     top = _Table(data, "")
     name = check_name(top.string("name", default_name))
     earth = _earth(top.table("earth", required=False))
@@ -429,7 +514,7 @@ def _scenario(data: Mapping[str, Any], default_name: str, simulation: bool = Tru
         instrument = Gyrocompass(rotor, offset, pendulum_mass, damping, parts)
     base_table = top.table("base", required=True)
     assert base_table is not None
-    base = _base(base_table)
+    base = _base(base_table, directory)
     initial = _initial(top.table("initial", required=False))
     sim_table = top.table("simulation", required=False)
     settings = _simulation(sim_table if simulation else None)
@@ -439,6 +524,14 @@ def _scenario(data: Mapping[str, Any], default_name: str, simulation: bool = Tru
     top.done()
     with _model(""):
         return Scenario(instrument, base, earth, initial, settings, name)
+
+
+def _directory(source: str | None) -> Path:
+    """Where the files a scenario names are looked for: its own file's directory (the
+    working directory for text of no file)."""
+    if source is not None and Path(source).is_file():
+        return Path(source).parent
+    return Path()
 
 
 def parse_scenario(
@@ -482,7 +575,7 @@ def parse_scenario(
         else:
             raise ScenarioError(f"expected TOML text or a table; got {type(data).__name__}")
         try:
-            return _scenario(table, default_name, simulation)
+            return _scenario(table, default_name, simulation, _directory(source))
         except RecursionError:
             raise ScenarioError("a value is nested too deeply to be read") from None
     except ScenarioError as exc:

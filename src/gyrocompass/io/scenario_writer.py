@@ -14,7 +14,8 @@ from dataclasses import dataclass
 from typing import Any
 
 from gyrocompass.io.units import Kind, format_quantity
-from gyrocompass.model import Leg, Scenario
+from gyrocompass.model import BaseMotion, Leg, Scenario
+from gyrocompass.model.sea import ParametricRao, RaoTable
 
 
 @dataclass(frozen=True)
@@ -56,6 +57,44 @@ def _leg_inputs(leg: Leg) -> dict[str, Any]:
         "speed": _Q("speed", leg.speed),
         "acceleration": _Q("acceleration", leg.acceleration),
     }
+
+
+def _sea_inputs(base: BaseMotion) -> dict[str, Any]:
+    sea = base.sea
+    if sea is None:
+        return {}
+    sp = sea.spectrum
+    raos = dict(sea.response.raos)
+    tables = {r.source for r in raos.values() if isinstance(r, RaoTable)}
+    out: dict[str, Any] = {
+        "spectrum": sp.kind,
+        "hs": _Q("length", sp.hs),
+        "tp": _Q("time", sp.tp),
+        "t1": _Q("time", sp.t1),
+        "heading": _Q("angle", sea.heading),
+        "spreading": sea.spreading,
+        "seed": sea.seed,
+        "components": sea.components,
+    }
+    if sp.kind == "jonswap":
+        out["gamma"] = sp.gamma
+    if tables:
+        out["rao_table"] = tables.pop()
+    parametric = {
+        dof: {"period": _Q("time", r.period), "damping": r.damping, "gain": r.gain}
+        for dof, r in raos.items()
+        if isinstance(r, ParametricRao)
+    }
+    if parametric:
+        out["rao"] = parametric
+    return out
+
+
+def _record_inputs(base: BaseMotion) -> dict[str, Any]:
+    rec = base.record
+    if rec is None:
+        return {}
+    return {"file": rec.source, "components": rec.components}
 
 
 def _inputs(s: Scenario) -> dict[str, Any]:
@@ -112,6 +151,7 @@ def _inputs(s: Scenario) -> dict[str, Any]:
                     "phase": _Q("angle", h.phase),
                 }
                 for h in base.harmonics
+                if not h.source
             ],
             "oscillations": [
                 {
@@ -121,8 +161,11 @@ def _inputs(s: Scenario) -> dict[str, Any]:
                     "phase": _Q("angle", o.phase),
                 }
                 for o in base.oscillations
+                if not o.source
             ],
             "lever_arm": [_Q("length", x) for x in base.lever_arm],
+            "sea": _sea_inputs(base),
+            "record": _record_inputs(base),
         },
         "initial": {
             "alpha": _Q("angle", s.initial.alpha),
@@ -174,6 +217,8 @@ def _toml_value(value: Any) -> str:
         return "true" if value else "false"
     if isinstance(value, str):
         return json.dumps(value)  # a JSON string is a valid TOML basic string
+    if isinstance(value, int):
+        return str(value)
     if isinstance(value, float):
         return repr(value)
     if isinstance(value, list):
@@ -188,6 +233,8 @@ def _toml_table(header: str, table: Mapping[str, Any]) -> list[str]:
             continue  # not set: the reader's default gives the same scenario
         if isinstance(value, list) and (not value or isinstance(value[0], dict)):
             continue  # legs and harmonics are written as arrays of tables
+        if isinstance(value, Mapping):
+            continue  # the sea and the record are tables of their own
         lines.append(f"{key} = {_toml_value(value)}")
     return lines
 
@@ -205,6 +252,13 @@ def scenario_to_toml(scenario: Scenario) -> str:
     for array in ("legs", "harmonics", "oscillations"):
         for item in tree["base"][array]:
             lines += [*_toml_table(f"[[base.{array}]]", item), ""]
+    sea = tree["base"]["sea"]
+    if sea:
+        lines += [*_toml_table("[base.sea]", sea), ""]
+        for dof, rao in sea.get("rao", {}).items():
+            lines += [*_toml_table(f"[base.sea.rao.{dof}]", rao), ""]
+    if tree["base"]["record"]:
+        lines += [*_toml_table("[base.record]", tree["base"]["record"]), ""]
     for section in ("initial", "simulation"):
         lines += [*_toml_table(f"[{section}]", tree[section]), ""]
     return "\n".join(lines)

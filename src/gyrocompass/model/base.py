@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Literal
 
 from gyrocompass.model._checks import InputError, finite, non_negative, physics_warning, positive
+from gyrocompass.model.sea import Line, RecordedMotion, SeaState, deck_lines, sea_components
 
 MAX_LATITUDE = math.radians(89.0)
 AXES = ("surge", "sway", "heave")
@@ -28,12 +30,16 @@ class Harmonic:
         :math:`T`, s.
     phase
         :math:`\\psi`, rad.
+    source
+        ``""`` for a harmonic of its own, ``"sea"`` or ``"record"`` for one of the
+        base's sea state or motion log (which the base makes itself).
     """
 
     axis: Literal["surge", "sway", "heave"]
     amplitude: float
     period: float
     phase: float = 0.0
+    source: Literal["", "sea", "record"] = ""
 
     def __post_init__(self) -> None:
         if self.axis not in AXES:
@@ -63,6 +69,8 @@ class Oscillation:
         :math:`T`, s.
     phase
         :math:`\\psi`, rad.
+    source
+        As :attr:`Harmonic.source`.
 
     Notes
     -----
@@ -74,6 +82,7 @@ class Oscillation:
     amplitude: float
     period: float
     phase: float = 0.0
+    source: Literal["", "sea", "record"] = ""
 
     def __post_init__(self) -> None:
         if self.axis not in ANGULAR_AXES:
@@ -93,6 +102,34 @@ class Oscillation:
     @property
     def angular_frequency(self) -> float:
         return 2.0 * math.pi / self.period
+
+
+def _lines_as_motion(
+    lines: tuple[Line, ...], source: Literal["sea", "record"]
+) -> tuple[tuple[Oscillation, ...], tuple[Harmonic, ...]]:
+    osc: list[Oscillation] = []
+    harm: list[Harmonic] = []
+    for line in lines:
+        period = 2.0 * math.pi / line.angular_frequency
+        if line.dof in ANGULAR_AXES:
+            if abs(line.amplitude) >= math.pi / 2:
+                raise InputError(
+                    f"base.{source}: a {line.dof} component of {math.degrees(line.amplitude):.4g} "
+                    "deg is not below 90 deg"
+                )
+            osc.append(Oscillation(line.dof, line.amplitude, period, line.phase, source))  # type: ignore[arg-type]
+        else:
+            harm.append(Harmonic(line.dof, line.amplitude, period, line.phase, source))  # type: ignore[arg-type]
+    return tuple(osc), tuple(harm)
+
+
+@lru_cache(maxsize=64)
+def sea_motion(
+    sea: SeaState, speed: float
+) -> tuple[tuple[Oscillation, ...], tuple[Harmonic, ...]]:
+    """The deck oscillations and harmonics a sea state makes at ``speed`` (m/s)."""
+    comp = sea_components(sea, speed)
+    return _lines_as_motion(deck_lines(comp.encounter, comp.response), "sea")
 
 
 def _given(name: str, value: float | None) -> float:
@@ -199,6 +236,12 @@ class BaseMotion:
         Position of the suspension point relative to the roll centre in the ship's axes
         (starboard, forward, up along the deck normal), m: the deck's rotation moves the
         suspension point, adding tangential and centripetal accelerations.
+    sea
+        A sea state: its components join the harmonics and oscillations (marked
+        ``source = "sea"``, remade from the sea state and the start speed whenever the
+        base is made, so that a changed speed or sea changes them too).
+    record
+        A recorded motion log's lines, joining them likewise (``source = "record"``).
     follow_latitude
         Let the latitude follow the northward motion, :math:`\\dot\\varphi = v\\cos K/R`.
     coriolis
@@ -217,6 +260,8 @@ class BaseMotion:
     coriolis: bool = True
     oscillations: tuple[Oscillation, ...] = ()
     lever_arm: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    sea: SeaState | None = None
+    record: RecordedMotion | None = None
 
     def __post_init__(self) -> None:
         lat = finite("base.latitude", self.latitude)
@@ -239,8 +284,18 @@ class BaseMotion:
             tuple(finite(f"base.acceleration[{i}]", a) for i, a in enumerate(acc)),
         )
         object.__setattr__(self, "legs", tuple(self.legs))
-        object.__setattr__(self, "harmonics", tuple(self.harmonics))
-        object.__setattr__(self, "oscillations", tuple(self.oscillations))
+        osc = [o for o in self.oscillations if not o.source]
+        harm = [h for h in self.harmonics if not h.source]
+        if self.sea is not None:
+            sea_osc, sea_harm = sea_motion(self.sea, self.speed)
+            osc += sea_osc
+            harm += sea_harm
+        if self.record is not None:
+            rec_osc, rec_harm = _lines_as_motion(self.record.lines, "record")
+            osc += rec_osc
+            harm += rec_harm
+        object.__setattr__(self, "harmonics", tuple(harm))
+        object.__setattr__(self, "oscillations", tuple(osc))
         arm = tuple(self.lever_arm)
         if len(arm) != 3:
             raise InputError(

@@ -3,7 +3,7 @@
 Both are tables whose column names carry their units in brackets, ``roll [deg]``; pint
 reads the units here and the numbers below ``io`` are SI.  A bad file is one
 :class:`~gyrocompass.io.errors.ScenarioError` line naming the file, the scenario key
-that named it, and the row (the data row counted from 1 after the header, with the
+that named it, the table's path and the row (the data row counted from 1 after the header, with the
 file's line for a CSV).
 
 **RAO table** (CSV): ``frequency [rad/s]`` (or ``[Hz]``, or ``period [s]``), optionally
@@ -58,7 +58,8 @@ class _Table:
 
 
 def _error(path: str, key: str, what: str) -> ScenarioError:
-    return ScenarioError(what, key=key, source=path)
+    # The scenario file is the message's source; the table is named in it.
+    return ScenarioError(f"{path}: {what}", key=key)
 
 
 def _row(table: _Table, i: int) -> str:

@@ -550,6 +550,10 @@ class RecordedMotion:
     components: int = COMPONENTS
 
 
+#: Relative amplitude below which a log's Fourier line is left out.
+RECORD_FLOOR = 1e-6
+
+
 def record_lines(
     t: NDArray[np.float64],
     channels: dict[str, NDArray[np.float64]],
@@ -557,7 +561,8 @@ def record_lines(
     acceleration: Sequence[str] = (),
 ) -> tuple[tuple[Line, ...], tuple[tuple[str, float], ...]]:
     """The strongest ``components`` Fourier lines of each channel of a uniformly sampled
-    log (its mean removed: a constant list or trim is not a motion), as sine lines of
+    log (its mean removed: a constant list or trim is not a motion; lines below
+    :data:`RECORD_FLOOR` of the largest left out), as sine lines of
     the channel's quantity (``acceleration`` names the translational channels that
     are accelerations already; others are displacements, turned into accelerations).
 
@@ -580,7 +585,9 @@ def record_lines(
         power = np.abs(c) ** 2
         total = float(np.sum(power))
         order = np.argsort(power)[::-1][:components]
-        order = order[power[order] > 0.0]
+        # Lines below a millionth of the largest line's amplitude are the sampling's
+        # rounding, not a motion.
+        order = order[power[order] > RECORD_FLOOR**2 * float(np.max(power))]
         kept.append((dof, float(np.sum(power[order]) / total) if total > 0.0 else 1.0))
         # The run's time 0 is the log's first sample.
         cs = c[order]

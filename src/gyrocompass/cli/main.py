@@ -94,6 +94,9 @@ COMMANDS: dict[str, dict[str, str]] = {
     "gyrocompass.cli.errors": {
         "errors": "speed error table (exact vs classical) and manoeuvre deflections",
     },
+    "gyrocompass.cli.seaway": {
+        "seaway": "heading error in a seaway: mean, spread, worst 10-min mean over seeds",
+    },
 }
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130

@@ -307,6 +307,61 @@ def _settling(scenario: Scenario) -> Mapping[str, Value]:
     }
 
 
+def _seaway_check(scenario: Scenario) -> None:
+    from gyrocompass.analysis.marine.seaway import STEP, WINDOW
+
+    if scenario.base.sea is None and scenario.base.record is None:
+        raise InputError("base.sea: the seaway output needs a sea state or a motion log")
+    if not scenario.simulation.duration >= 2.0 * WINDOW:
+        raise InputError(
+            "simulation.duration: the seaway output needs at least twice the "
+            f"{WINDOW / 60:g}-minute window; got {scenario.simulation.duration:g} s"
+        )
+    check_run(scenario, output_step=STEP, model="auto")
+
+
+@output(
+    "seaway",
+    "heading error in the scenario's seaway from the quiet sea's settle point, its "
+    "statistics over the second half of simulation.duration (the first is the run-in)",
+    Column("mean", "rad", "mean heading error alpha - alpha*: the rectified error"),
+    Column("std", "rad", "standard deviation of the heading error"),
+    Column("worst_10min_mean", "rad", "largest-magnitude 10-minute running mean, with its sign"),
+    Column(
+        "sine_equivalent",
+        "rad",
+        "rolling error of a sine-wave roll and pitch of the same variance (NaN: a motion "
+        "log, or no periodic motion found)",
+    ),
+    Column("settle_point", "rad", "alpha* of the quiet sea"),
+    Column("model", "", "the model of the run: exact or averaged (model auto)", "string"),
+    check=_seaway_check,
+)
+def _seaway(scenario: Scenario) -> Mapping[str, Value]:
+    from gyrocompass.analysis.marine.rolling import rolling_error
+    from gyrocompass.analysis.marine.seaway import equivalent_rolling_motion, quiet, seaway_run
+    from gyrocompass.model import ComputationError
+
+    _seaway_check(scenario)
+    duration = scenario.simulation.duration
+    run = seaway_run(scenario, run_in=0.5 * duration)
+    sine = math.nan
+    if scenario.base.sea is not None:
+        try:
+            motion = equivalent_rolling_motion(scenario)
+            sine = rolling_error(quiet(scenario), motion, scenario.base.course).error
+        except ComputationError:
+            pass
+    return {
+        "mean": run.mean,
+        "std": run.std,
+        "worst_10min_mean": run.worst_window_mean,
+        "sine_equivalent": sine,
+        "settle_point": run.settle_point,
+        "model": run.trajectory.model,
+    }
+
+
 @output(
     "floquet",
     "largest Floquet exponent of the scenario's own periodic base motion",

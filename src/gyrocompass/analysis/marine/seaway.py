@@ -68,9 +68,12 @@ class SeawayRun:
         Its mean over the :data:`WINDOW` s before each sample (NaN in the first window).
     settle_point
         :math:`\\alpha^*` of the quiet sea, rad.
+    run_in
+        The first seconds left out of the statistics (the swing from the quiet sea's
+        settle point to the seaway's), s.
     mean, std, worst_window_mean
         The heading error's mean, standard deviation and largest-magnitude running mean
-        (with its sign), rad.
+        (with its sign) after ``run_in``, rad.
     trajectory
         The run (its ``model``, ``model_reason`` and ``wall_time``).
     """
@@ -81,6 +84,7 @@ class SeawayRun:
     heading_error: NDArray[np.float64]
     running_mean: NDArray[np.float64]
     settle_point: float
+    run_in: float
     mean: float
     std: float
     worst_window_mean: float
@@ -89,6 +93,7 @@ class SeawayRun:
     def to_dict(self) -> dict[str, Any]:
         return {
             "duration_s": float(self.t[-1]) if len(self.t) else 0.0,
+            "run_in_s": self.run_in,
             "settle_point_deg": math.degrees(self.settle_point),
             "mean_error_deg": math.degrees(self.mean),
             "std_error_deg": math.degrees(self.std),
@@ -127,6 +132,7 @@ def seaway_run(
     model: str = "auto",
     step: float = STEP,
     settled: bool = True,
+    run_in: float = 0.0,
 ) -> SeawayRun:
     """Run ``scenario`` (its sea state or motion log in its base) and read the heading
     error (module notes).
@@ -143,19 +149,25 @@ def seaway_run(
         Sample step, s.
     settled
         Start at the quiet sea's settle point (else at the scenario's initial state).
+    run_in
+        s left out of the statistics: the compass swings from the quiet sea's settle
+        point to the seaway's over its damping time (:math:`1/\\sigma` of the slow mode,
+        :func:`~gyrocompass.analysis.marine.settling.settle_point`), and a mean taken
+        before that holds the swing.
 
     Raises
     ------
     InputError
-        A duration shorter than the window, or no settle point (a laboratory base).
+        A duration shorter than the run-in and one window, or no settle point (a
+        laboratory base).
     ComputationError
         A run that did not complete.
     """
     duration = scenario.simulation.duration if duration is None else duration
-    if not duration >= WINDOW:
+    if not (run_in >= 0.0 and duration >= run_in + WINDOW):
         raise InputError(
-            f"a seaway run must last at least the {WINDOW / 60:g}-minute window; "
-            f"got {duration:g} s"
+            f"a seaway run must last at least its run-in ({run_in:g} s) and the "
+            f"{WINDOW / 60:g}-minute window; got {duration:g} s"
         )
     sp = settle_point(quiet(scenario))
     if settled:
@@ -168,8 +180,10 @@ def seaway_run(
     t = np.asarray(run.t, dtype=float)
     err = np.asarray(run.alpha, dtype=float) - sp.alpha
     rm = running_mean(t, err, WINDOW)
-    finite = rm[np.isfinite(rm)]
-    worst = float(finite[np.argmax(np.abs(finite))]) if len(finite) else math.nan
+    after = t >= run_in - 1e-9
+    # Windows wholly after the run-in.
+    windows = rm[np.isfinite(rm) & (t >= run_in + WINDOW - 1e-9)]
+    worst = float(windows[np.argmax(np.abs(windows))]) if len(windows) else math.nan
     return SeawayRun(
         t=t,
         roll=_deck_angle(scenario, "roll", t),
@@ -177,8 +191,9 @@ def seaway_run(
         heading_error=err,
         running_mean=rm,
         settle_point=sp.alpha,
-        mean=float(np.mean(err)),
-        std=float(np.std(err)),
+        run_in=run_in,
+        mean=float(np.mean(err[after])),
+        std=float(np.std(err[after])),
         worst_window_mean=worst,
         trajectory=run,
     )
@@ -286,9 +301,11 @@ def seaway_errors(
     *,
     duration: float | None = None,
     model: str = "auto",
+    run_in: float = 0.0,
 ) -> tuple[SeawayCell, ...]:
     """The heading error on each of ``courses`` (rad) over the sea's ``seeds``, beside
-    the sine-wave rolling error of the same variance (module notes).
+    the sine-wave rolling error of the same variance (module notes); ``run_in`` as
+    :func:`seaway_run`.
 
     Raises
     ------
@@ -306,7 +323,9 @@ def seaway_errors(
         means, stds, worsts, models = [], [], [], []
         for seed in seeds:
             base = replace(scenario.base, course=course, sea=replace(sea, seed=seed))
-            run = seaway_run(replace(scenario, base=base), duration=duration, model=model)
+            run = seaway_run(
+                replace(scenario, base=base), duration=duration, model=model, run_in=run_in
+            )
             means.append(run.mean)
             stds.append(run.std)
             worsts.append(run.worst_window_mean)

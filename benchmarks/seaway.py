@@ -44,8 +44,10 @@ def main() -> None:
     )
     models = ["averaged"] if args.averaged_only else ["averaged", "exact"]
     runs = {}
-    print(f"{'model':<9} {'setup s':>8} {'run s':>9} {'total s':>9} {'mean deg':>10} "
-          f"{'std deg':>9} {'worst 10 min deg':>17}")
+    print(
+        f"{'model':<9} {'setup s':>8} {'run s':>9} {'total s':>9} {'mean deg':>10} "
+        f"{'std deg':>9} {'worst 10 min deg':>17}"
+    )
     for model in models:
         start = time.perf_counter()
         run = seaway_run(scenario, duration=duration, model=model)

@@ -4,6 +4,7 @@ naming the row; the sea's keys in a scenario file and their round trip."""
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
 
@@ -60,7 +61,7 @@ def _scenario(tmp_path: Path, file: Path) -> Path:
 def test_a_recorded_sine_is_the_oscillation(tmp_path: Path) -> None:
     scenario = load_scenario(_scenario(tmp_path, _sine_log(tmp_path)))
     (roll,) = scenario.base.oscillations
-    (heave,) = scenario.base.harmonics
+    assert len(scenario.base.harmonics) == 1
     # Whole periods of a sine sampled exactly: one FFT line, to the rounding of an FFT
     # of 6000 samples (measured 3e-12 rad in the phase).
     assert roll.source == "record"
@@ -100,24 +101,40 @@ def test_parquet_log(tmp_path: Path) -> None:
     assert pitch.amplitude == pytest.approx(0.02, rel=1e-12)
 
 
+def _repeat_time(r: np.ndarray) -> None:
+    r[5, 0] = r[4, 0]
+
+
+def _nan(r: np.ndarray) -> None:
+    r[5, 1] = np.nan
+
+
+def _gap(r: np.ndarray) -> None:
+    r[7:, 0] += 5.0
+
+
+def _none(r: np.ndarray) -> None:
+    return None
+
+
 @pytest.mark.parametrize(
     ("header", "edit", "message"),
     [
-        ("time [s],roll [deg]", lambda r: r.__setitem__((5, 0), r[4, 0]), "row 6 (line 7): time"),
-        ("time [s],roll [deg]", lambda r: r.__setitem__((5, 1), np.nan), "row 6 (line 7): roll: not a finite"),
-        ("time [s],roll [deg]", lambda r: r.__setitem__((slice(7, None), 0), r[7:, 0] + 5.0), "row 8 (line 9): a gap"),
-        ("time [s],roll [m]", lambda r: None, "column 'roll': unit [m] is not an angle"),
-        ("time [s],roll", lambda r: None, "column 'roll' has no unit"),
-        ("time [h],roll [deg],heel [deg]", lambda r: None, "unknown column 'heel'"),
+        ("time [s],roll [deg]", _repeat_time, "row 6 (line 7): time"),
+        ("time [s],roll [deg]", _nan, "row 6 (line 7): roll: not a finite"),
+        ("time [s],roll [deg]", _gap, "row 8 (line 9): a gap"),
+        ("time [s],roll [m]", _none, "column 'roll': unit [m] is not an angle"),
+        ("time [s],roll", _none, "column 'roll' has no unit"),
+        ("time [h],roll [deg],heel [deg]", _none, "unknown column 'heel'"),
     ],
 )
 def test_bad_logs_are_one_line_naming_the_row(
-    tmp_path: Path, header: str, edit: object, message: str
+    tmp_path: Path, header: str, edit: Callable[[np.ndarray], None], message: str
 ) -> None:
     rows = np.c_[np.arange(20) * 0.1, np.sin(np.arange(20.0))]
     if header.count(",") == 2:
         rows = np.c_[rows, rows[:, 1]]
-    edit(rows)  # type: ignore[operator]
+    edit(rows)
     log = _csv(tmp_path / "bad.csv", header, rows)
     with pytest.raises(ScenarioError) as err:
         load_scenario(_scenario(tmp_path, log))

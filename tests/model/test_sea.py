@@ -66,12 +66,12 @@ def test_significant_height_of_the_series(seed: int) -> None:
     t = np.arange(0.0, 6 * 3600.0, 0.5)
     heave = comp.series("heave", t)
     band = 1.0 - 2.0 * TAIL
-    # The components' variance is a Riemann sum (at random points in 200 bins) of the
-    # spectrum over its band: within 2.5 % of m0 (1 - 2 TAIL) (measured -1.5 % to
-    # +0.8 % over seeds 0-9).
+    # The components' variance is a Riemann sum (at random points in 200 bins of equal
+    # energy) of the spectrum over its band: within 2.5 % of m0 (1 - 2 TAIL) (measured
+    # -0.6 % to +0.9 % over seeds 0-9).
     assert comp.variance("heave") == pytest.approx(band * comp_m0(), rel=0.025)
     # Six hours hold ~2000 wave periods: the sample variance of the incommensurate sum
-    # is within 1 % of the components' (measured 0.2 % over seeds 0-2).
+    # is within 1 % of the components' (measured 0.3-0.4 % over seeds 0-2).
     assert 4.0 * np.std(heave) == pytest.approx(4.0 * math.sqrt(comp.variance("heave")), rel=0.01)
     assert 4.0 * np.std(heave) == pytest.approx(3.0, rel=0.02)  # half of the 2.5 %
 
@@ -98,7 +98,10 @@ def test_welch_spectrum_matches_target_times_rao_squared(
     speed: float, heading_deg: float, seed: int
 ) -> None:
     sea = SeaState(
-        Spectrum("jonswap", 3.0, tp=10.0), math.radians(heading_deg), ROLL, seed=seed,
+        Spectrum("jonswap", 3.0, tp=10.0),
+        math.radians(heading_deg),
+        ROLL,
+        seed=seed,
         components=200,
     )
     comp = sea_components(sea, speed)
@@ -109,13 +112,13 @@ def test_welch_spectrum_matches_target_times_rao_squared(
     df = float(f[1] - f[0])
     # The spectral distribution functions (cumulative variance against frequency)
     # agree within 6 % of the variance at every frequency: single bins scatter (the
-    # components sit at random points of 200 bins and Welch's estimate has ~16
-    # segments), the distribution does not (measured 0.018-0.038 over seeds 0-2).
+    # components sit at random points of 200 bins and Welch's estimate has ~10
+    # segments), the distribution does not (measured 0.6-1.9 % over seeds 0-2).
     cum_p = np.cumsum(p) / np.sum(target)
     cum_t = np.cumsum(target) / np.sum(target)
     assert np.max(np.abs(cum_p - cum_t)) < 0.06
     # The variance against the response spectrum's zeroth moment: within 3 %
-    # (measured 0.2-0.8 %).
+    # (measured 0.3-2.0 %).
     assert np.var(comp.series("roll", t)) == pytest.approx(np.sum(target) * df, rel=0.03)
 
 

@@ -78,7 +78,9 @@ def _scenarios(args: argparse.Namespace, scenario: Any) -> list[Any]:
     for hs in heights:
         with _common.options_named({"sea.hs": "--hs"}):
             spectrum = replace(sea.spectrum, hs=hs)
-        out.append(replace(scenario, base=replace(scenario.base, sea=replace(sea, spectrum=spectrum))))
+        out.append(
+            replace(scenario, base=replace(scenario.base, sea=replace(sea, spectrum=spectrum)))
+        )
     return out
 
 
@@ -138,6 +140,7 @@ def run(args: argparse.Namespace) -> int:
             "models": list(st.models),
         }
         if not args.json:
+
             def shown(s: Any) -> str:
                 return f"{s.time / 3600:.2f} h" if s.settled else "not settled"
 
@@ -194,9 +197,8 @@ def _first_run(
     plot: Any,
     out: dict[str, Any],
 ) -> None:
-    from gyrocompass.analysis.marine.seaway import equivalent_rolling_motion, seaway_run
     from gyrocompass.analysis.marine.rolling import rolling_error
-    from gyrocompass.analysis.marine.seaway import quiet
+    from gyrocompass.analysis.marine.seaway import equivalent_rolling_motion, quiet, seaway_run
 
     sc = replace(scenario, base=replace(scenario.base, course=course))
     run = seaway_run(sc, duration=duration, model=args.model, run_in=args.run_in_s)

@@ -96,8 +96,7 @@ def _read(path: str, key: str) -> _Table:
                     raise _error(
                         path,
                         key,
-                        f"row {i + 1} (line {i + 2}): {len(cells)} values for "
-                        f"{len(names)} columns",
+                        f"row {i + 1} (line {i + 2}): {len(cells)} values for {len(names)} columns",
                     )
                 for n, cell in zip(names, cells, strict=True):
                     try:
@@ -121,7 +120,9 @@ def _read(path: str, key: str) -> _Table:
         m = _COLUMN.match(name)
         if m is None:
             raise _error(
-                path, key, f"column {name!r} has no unit; write it as 'name [unit]', e.g. 'roll [deg]'"
+                path,
+                key,
+                f"column {name!r} has no unit; write it as 'name [unit]', e.g. 'roll [deg]'",
             )
         units[m.group(1)] = m.group(2).strip()
         data[m.group(1)] = raw[name]
@@ -129,7 +130,9 @@ def _read(path: str, key: str) -> _Table:
     for name, values in table.data.items():
         bad = np.flatnonzero(~np.isfinite(values))
         if len(bad):
-            raise _error(path, key, f"{_row(table, int(bad[0]))}: {name}: not a finite number (NaN)")
+            raise _error(
+                path, key, f"{_row(table, int(bad[0]))}: {name}: not a finite number (NaN)"
+            )
     return table
 
 
@@ -148,7 +151,9 @@ def _factor(path: str, key: str, column: str, unit: str, dimension: str, si: str
 def _angle_factor(path: str, key: str, column: str, unit: str, per: str = "") -> float:
     # pint takes radians as dimensionless: an angle needs an angle unit by name.
     if not re.search(r"deg|rad|arcmin|arcsec|turn", unit):
-        raise _error(path, key, f"column {column!r}: unit [{unit}] is not an angle{per} (e.g. [deg{per}])")
+        raise _error(
+            path, key, f"column {column!r}: unit [{unit}] is not an angle{per} (e.g. [deg{per}])"
+        )
     return _factor(path, key, column, unit, f"an angle{per}", f"rad{per}")
 
 
@@ -179,11 +184,17 @@ def read_rao_table(path: str, key: str = "base.sea.rao_table") -> RaoTable:
             w = 2.0 * math.pi * table.data[col] * _factor(path, key, col, unit, "a frequency", "Hz")
     elif "period" in table.data:
         col = "period"
-        w = 2.0 * math.pi / (table.data[col] * _factor(path, key, col, table.units[col], "a time", "s"))
+        w = (
+            2.0
+            * math.pi
+            / (table.data[col] * _factor(path, key, col, table.units[col], "a time", "s"))
+        )
     else:
         raise _error(path, key, "no 'frequency [rad/s]' (or 'period [s]') column")
     if "heading" in table.data:
-        heading = table.data["heading"] * _angle_factor(path, key, "heading", table.units["heading"])
+        heading = table.data["heading"] * _angle_factor(
+            path, key, "heading", table.units["heading"]
+        )
     else:
         heading = np.zeros_like(w)
     known = {"frequency", "period", "heading"}
@@ -223,7 +234,9 @@ def read_rao_table(path: str, key: str = "base.sea.rao_table") -> RaoTable:
             ws, cs = w[sel][order], c[sel][order]
             if len(ws) != len(freqs) or not np.allclose(ws, freqs, rtol=1e-9, atol=0.0):
                 raise _error(
-                    path, key, f"heading {math.degrees(h):g} deg has other frequencies than the first"
+                    path,
+                    key,
+                    f"heading {math.degrees(h):g} deg has other frequencies than the first",
                 )
             rows.append(tuple(complex(x) for x in cs))
         values[dof] = tuple(rows)
@@ -294,7 +307,7 @@ def read_motion_log(path: str, key: str = "base.record.file") -> MotionLog:
         channels[name] = x
     if not channels:
         raise _error(path, key, f"no motion column; expected any of {', '.join(DOFS)}")
-    n = int(math.floor((t[-1] - t[0]) / median + 1e-9)) + 1
+    n = math.floor((t[-1] - t[0]) / median + 1e-9) + 1
     grid = t[0] + median * np.arange(n)
     resampled = {k: np.asarray(CubicSpline(t, v)(grid)) for k, v in channels.items()}
     return MotionLog(grid, resampled, tuple(accelerations))
@@ -307,4 +320,3 @@ def recorded_motion(path: str, components: int, key: str = "base.record.file") -
     lines, kept = record_lines(log.t, log.channels, components, log.accelerations)
     step = float(log.t[1] - log.t[0])
     return RecordedMotion(lines, float(log.t[-1] - log.t[0]) + step, kept, path, components)
-

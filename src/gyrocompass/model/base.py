@@ -124,9 +124,7 @@ def _lines_as_motion(
 
 
 @lru_cache(maxsize=64)
-def sea_motion(
-    sea: SeaState, speed: float
-) -> tuple[tuple[Oscillation, ...], tuple[Harmonic, ...]]:
+def sea_motion(sea: SeaState, speed: float) -> tuple[tuple[Oscillation, ...], tuple[Harmonic, ...]]:
     """The deck oscillations and harmonics a sea state makes at ``speed`` (m/s)."""
     comp = sea_components(sea, speed)
     return _lines_as_motion(deck_lines(comp.encounter, comp.response), "sea")

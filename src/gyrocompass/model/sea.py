@@ -37,13 +37,16 @@ times 1 (heave), :math:`\\cos\\beta` (surge), :math:`\\sin\\beta` (sway), each t
 gain.  Long waves (:math:`r \\to 0`) give the quasi-static limit: the deck follows the
 wave's slope, the ship its elevation.
 
-**Synthesis** (:func:`sea_components`): random phases over a grid of ``components``
-equal bins of the band that holds all but 0.2 % of each degree of freedom's motion
-(0.1 % each side, :func:`response_band`), each component at a frequency drawn uniformly in its bin, of amplitude
-:math:`\\sqrt{2 S(\\omega_i)\\Delta\\omega}`.  An equally spaced grid would repeat after
-:math:`2\\pi/\\Delta\\omega` (with 50 bins over 0.4-2 rad/s: 196 s); the drawn
-frequencies are incommensurate, so the record does not repeat at all, and its
-statistics (spectrum, variance) hold to the grid's resolution :math:`\\Delta\\omega`.
+**Synthesis** (:func:`sea_components`): random phases over ``components`` bins of
+equal motion energy (:func:`bin_edges`), each component at a frequency drawn uniformly
+in its bin, of amplitude :math:`\\sqrt{2 S(\\omega_i)\\Delta\\omega_i}`.  An equally
+spaced grid of :math:`\\Delta\\omega` repeats after :math:`2\\pi/\\Delta\\omega`: not
+to repeat within a run of :math:`T` it needs :math:`\\Delta\\omega \\le 2\\pi/T`
+(:math:`2.9\\times10^{-4}` rad/s for 6 h, some 5000 components over a ship's band),
+more than the deck-motion path carries (docs/seaway.md measures it).  The drawn
+frequencies are incommensurate instead: the record never repeats exactly, and how
+nearly it does is the largest autocorrelation at lags over the run, which
+docs/seaway.md gives for the example.
 The components enter the equations as :class:`~gyrocompass.model.Oscillation` (roll,
 pitch, yaw) and :class:`~gyrocompass.model.Harmonic` accelerations
 (:math:`-\\omega_e^2` times the displacement of surge, sway, heave): the same path as
@@ -158,7 +161,9 @@ class Spectrum:
             raise InputError("a regular wave has no spectral density")
         if self.kind == "ittc":
             t1 = (4.0 * 691.0 / 5.0) ** 0.25 / wp
-            return np.asarray(173.0 * self.hs**2 / t1**4 * _pm_shape(ww, (691.0 / 1.25) ** 0.25 / t1))
+            return np.asarray(
+                173.0 * self.hs**2 / t1**4 * _pm_shape(ww, (691.0 / 1.25) ** 0.25 / t1)
+            )
         shape = _pm_shape(ww, wp)
         if self.kind == "jonswap":
             sigma = np.where(ww <= wp, 0.07, 0.09)
@@ -266,8 +271,10 @@ class RaoTable:
         f = np.asarray(self.frequency)
         table = np.asarray(self.values[dof], dtype=complex)
         per_heading = np.array(
-            [np.interp(we, f, row.real, 0.0, 0.0) + 1j * np.interp(we, f, row.imag, 0.0, 0.0)
-             for row in table]
+            [
+                np.interp(we, f, row.real, 0.0, 0.0) + 1j * np.interp(we, f, row.imag, 0.0, 0.0)
+                for row in table
+            ]
         )
         if len(self.headings) == 1:
             return np.asarray(per_heading[0])
@@ -300,7 +307,9 @@ class Response:
         seen = set()
         for dof, _ in self.raos:
             if dof not in DOFS:
-                raise InputError(f"sea.rao: a degree of freedom must be one of {', '.join(DOFS)}; got {dof!r}")
+                raise InputError(
+                    f"sea.rao: a degree of freedom must be one of {', '.join(DOFS)}; got {dof!r}"
+                )
             if dof in seen:
                 raise InputError(f"sea.rao.{dof} is given twice")
             seen.add(dof)
@@ -429,29 +438,30 @@ def _spread(rng: np.random.Generator, s: float, n: int) -> NDArray[np.float64]:
     return np.asarray(np.interp(rng.random(n), cdf / cdf[-1], grid))
 
 
-def response_band(sea: SeaState, speed: float) -> tuple[float, float]:
-    """The wave frequencies (rad/s) between which each degree of freedom's motion holds
-    all but :data:`TAIL` of its variance on each side (the union over the degrees of
-    freedom, at the mean heading): the components go where the ship moves, so that a
-    lightly damped roll resonance gets as many as the wave's peak would."""
+def bin_edges(sea: SeaState, speed: float) -> NDArray[np.float64]:
+    """The ``components + 1`` edges (wave frequencies, rad/s) of bins of equal energy of
+    the degrees of freedom's motion, each normalised by its variance and summed (at the
+    mean heading), between the frequencies that leave :data:`TAIL` of it out on each
+    side: the components go where the ship moves, every degree of freedom getting its
+    share, so that a lightly damped roll resonance is resolved as finely as the
+    wave's peak."""
     spec = sea.spectrum
     wp = spec.peak_frequency
     grid = np.linspace(0.05 * wp, 20.0 * wp, 80001)
     s = spec.density(grid)
     beta = np.full_like(grid, sea.heading)
     we = grid - grid**2 * speed * np.cos(beta) / GRAVITY
-    los, his = [], []
+    total = np.zeros_like(grid)
     for dof in sea.response.dofs:
         r = s * np.abs(sea.response.transfer(dof, grid, we, beta)) ** 2
-        cum = np.concatenate(([0.0], np.cumsum(0.5 * (r[1:] + r[:-1]) * np.diff(grid))))
-        if cum[-1] <= 0.0:
-            continue
-        lo, hi = np.interp([TAIL, 1.0 - TAIL], cum / cum[-1], grid)
-        los.append(float(lo))
-        his.append(float(hi))
-    if not los:
-        return spec.band()
-    return min(los), max(his)
+        if np.any(r > 0.0):
+            total += r / float(np.trapezoid(r, grid))
+    if not np.any(total > 0.0):
+        total = s
+    cum = np.concatenate(([0.0], np.cumsum(0.5 * (total[1:] + total[:-1]) * np.diff(grid))))
+    cum /= cum[-1]
+    levels = np.linspace(TAIL, 1.0 - TAIL, sea.components + 1)
+    return np.asarray(np.interp(levels, cum, grid))
 
 
 def sea_components(sea: SeaState, speed: float) -> SeaComponents:
@@ -465,8 +475,7 @@ def sea_components(sea: SeaState, speed: float) -> SeaComponents:
         a = np.array([spec.hs / 2.0])
         phase = np.array([0.0])
     else:
-        lo, hi = response_band(sea, speed)
-        edges = np.linspace(lo, hi, n + 1)
+        edges = bin_edges(sea, speed)
         dw = np.diff(edges)
         w = edges[:-1] + dw * rng.random(n)
         a = np.sqrt(2.0 * spec.density(w) * dw)
@@ -595,5 +604,5 @@ def record_lines(
         if dof in acceleration:
             # An acceleration already: undo deck_lines' -w^2.
             response = {dof: -cs / freqs[order] ** 2}
-        lines += deck_lines(freqs[order], response)
+        lines += deck_lines(np.asarray(freqs[order], dtype=np.float64), response)
     return tuple(lines), tuple(kept)

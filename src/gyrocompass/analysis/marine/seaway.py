@@ -172,7 +172,7 @@ def seaway_run(
     sp = settle_point(quiet(scenario))
     if settled:
         scenario = replace(scenario, initial=InitialState(alpha=sp.alpha, beta=sp.beta))
-    n = int(math.floor(duration / step + 1e-9)) + 1
+    n = math.floor(duration / step + 1e-9) + 1
     times = step * np.arange(n)
     run = simulate(scenario, duration=duration, times=times, model=model)
     if not run.completed:
@@ -368,7 +368,7 @@ def seaway_settling(
 
     duration = scenario.simulation.duration if duration is None else duration
     sp = settle_point(quiet(scenario))
-    n = int(math.floor(duration / READING_STEP + 1e-9)) + 1
+    n = math.floor(duration / READING_STEP + 1e-9) + 1
     times = READING_STEP * np.arange(n)
     out = []
     models = []

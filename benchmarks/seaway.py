@@ -7,7 +7,7 @@ Run from the repository root::
     python benchmarks/seaway.py --averaged-only
 
 The problem is ``examples/seaway.toml``: the certification example's instrument (Schuler
-tuned at 45 deg, damped in tilt, with a nutation damper) 10 m above the roll centre of a
+tuned at 45 deg, damped in tilt, with a nutation damper) 2 m above the roll centre of a
 ship at 12 kn on course 45 deg in a JONSWAP sea (Hs 3 m, Tp 9 s, bow seas from
 starboard, spreading s = 2, 50 components: 150 deck oscillations), started at the quiet
 sea's settle point.  Both runs sample the heading error every 0.5 s; the table gives

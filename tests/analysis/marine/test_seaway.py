@@ -87,3 +87,21 @@ def test_refusals() -> None:
     sea = SeaState(Spectrum("jonswap", 3.0, tp=9.0), 0.0, RESPONSE, components=2)
     with pytest.raises(InputError, match="at least its run-in"):
         seaway_run(_in_sea(sea), duration=WINDOW, run_in=60.0)
+
+
+def test_settling_in_a_seaway_beside_a_quiet_sea() -> None:
+    from gyrocompass.analysis.marine.seaway import seaway_settling
+    from gyrocompass.model import InitialState
+
+    sea = SeaState(Spectrum("jonswap", 2.0, tp=9.0), math.radians(135.0), RESPONSE, components=3)
+    scenario = _in_sea(sea)
+    scenario = replace(scenario, initial=InitialState(alpha=math.radians(5.0)))
+    st = seaway_settling(scenario, duration=6 * 3600.0)
+    # The small damped instrument settles in about 4.4 h from a few degrees on a quiet
+    # sea (small_instruments.damped; measured 4.1 h); in the seaway it settles too
+    # (measured 4.6 h), off the quiet settle point by far more than the band (the
+    # rectified error of this light rotor, H = 0.01 N m s, measured -38 deg).
+    assert st.quiet.settled and 2 * 3600.0 < st.quiet.time < 6 * 3600.0
+    assert st.seaway.settled
+    assert abs(sum(st.seaway.readings) / 3) > 10 * st.seaway.band
+    assert st.models == ("exact", "exact")

@@ -43,8 +43,8 @@ def test_seaway_output_columns() -> None:
 def test_seaway_output_refusals() -> None:
     check = OUTPUTS["seaway"].check
     assert check is not None
-    with pytest.raises(InputError, match="simulation.duration"):
+    with pytest.raises(InputError, match=r"simulation\.duration"):
         check(_scenario(900.0))
     quiet = _scenario(1200.0)
-    with pytest.raises(InputError, match="base.sea"):
+    with pytest.raises(InputError, match=r"base\.sea"):
         check(replace(quiet, base=replace(quiet.base, sea=None)))

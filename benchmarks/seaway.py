@@ -2,8 +2,8 @@
 
 Run from the repository root::
 
-    python benchmarks/seaway.py               # 6 h, both models (the exact one is long)
-    python benchmarks/seaway.py --hours 1     # 1 h
+    python benchmarks/seaway.py                    # 6 h, both models (the exact one is long)
+    python benchmarks/seaway.py --exact-hours 0.5  # the exact model over the first 30 min
     python benchmarks/seaway.py --averaged-only
 
 The problem is ``examples/seaway.toml``: the certification example's instrument (Schuler
@@ -13,7 +13,10 @@ starboard, spreading s = 2, 50 components: 150 deck oscillations), started at th
 sea's settle point.  Both runs sample the heading error every 0.5 s; the table gives
 each model's setup (compilation or cache), integration time, the heading error's mean,
 standard deviation and worst 10-minute mean, and the largest difference between the
-two runs' heading errors at the same samples (the exact one's nutation included).
+two runs' heading errors at the same samples (the exact one's nutation included).  With
+``--exact-hours`` shorter than ``--hours`` the exact model runs only that first part:
+its cost is extrapolated linearly to the whole run (the nutation sets its step, so
+every hour costs alike) and the table says so; the accuracy is compared where it ran.
 """
 
 from __future__ import annotations
@@ -33,6 +36,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--hours", type=float, default=6.0)
     parser.add_argument("--scenario", default="examples/seaway.toml")
+    parser.add_argument("--exact-hours", type=float, help="default: --hours")
     parser.add_argument("--averaged-only", action="store_true")
     args = parser.parse_args()
     scenario = load_scenario(args.scenario)
@@ -48,28 +52,36 @@ def main() -> None:
         f"{'model':<9} {'setup s':>8} {'run s':>9} {'total s':>9} {'mean deg':>10} "
         f"{'std deg':>9} {'worst 10 min deg':>17}"
     )
+    exact_hours = args.hours if args.exact_hours is None else min(args.exact_hours, args.hours)
+    spans = {"averaged": duration, "exact": exact_hours * 3600.0}
     for model in models:
         start = time.perf_counter()
-        run = seaway_run(scenario, duration=duration, model=model)
+        run = seaway_run(scenario, duration=spans[model], model=model)
         total = time.perf_counter() - start
         runs[model] = run
         tr = run.trajectory
+        scale = duration / spans[model]
+        note = f"  (ran {spans[model] / 3600:g} h; times x{scale:g})" if scale != 1.0 else ""
         print(
-            f"{model:<9} {tr.setup_time:8.2f} {tr.wall_time:9.2f} {total:9.2f} "
+            f"{model:<9} {tr.setup_time:8.2f} {tr.wall_time * scale:9.2f} "
+            f"{tr.setup_time + (total - tr.setup_time) * scale:9.2f} "
             f"{math.degrees(run.mean):10.5f} {math.degrees(run.std):9.5f} "
-            f"{math.degrees(run.worst_window_mean):17.5f}",
+            f"{math.degrees(run.worst_window_mean):17.5f}{note}",
             flush=True,
         )
     if len(runs) == 2:
         a, e = runs["averaged"], runs["exact"]
-        n = min(len(a.t), len(e.t))
-        d = np.abs(a.heading_error[:n] - e.heading_error[:n])
+        n = len(e.t)
+        d = np.abs(a.heading_error[:n] - e.heading_error)
+        ea, ee = a.heading_error[:n], e.heading_error
+        speedup = e.trajectory.wall_time / spans["exact"] / (a.trajectory.wall_time / duration)
         print(
-            f"max |heading error averaged - exact| = {math.degrees(float(np.max(d))):.3g} deg "
-            f"({float(np.max(d)):.3g} rad); difference of the means "
-            f"{math.degrees(a.mean - e.mean):.3g} deg, of the worst 10-minute means "
-            f"{math.degrees(a.worst_window_mean - e.worst_window_mean):.3g} deg; "
-            f"speed-up {e.trajectory.wall_time / a.trajectory.wall_time:.0f}x (integration)"
+            f"over the first {spans['exact'] / 3600:g} h: max |heading error averaged - exact| "
+            f"= {math.degrees(float(np.max(d))):.3g} deg ({float(np.max(d)):.3g} rad); means "
+            f"{math.degrees(float(np.mean(ea))):.5f} against {math.degrees(float(np.mean(ee))):.5f}"
+            f" deg, standard deviations {math.degrees(float(np.std(ea))):.5f} against "
+            f"{math.degrees(float(np.std(ee))):.5f} deg; speed-up {speedup:.0f}x (integration "
+            "per simulated hour)"
         )
 
 

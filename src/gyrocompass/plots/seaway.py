@@ -14,23 +14,37 @@ from gyrocompass._files import atomic_write_bytes
 from gyrocompass.analysis.marine.seaway import WINDOW, SeawayRun
 from gyrocompass.plots.certification import png_bytes
 
+#: The deck panel shows the run's last this many seconds (a whole run of waves is a band).
+DECK_EXCERPT = 300.0
+
 
 def seaway_figure(run: SeawayRun, title: str = "", sine_error: float | None = None) -> Figure:
-    """Three panels on one time axis (minutes): roll and pitch (deg); the heading error
-    (deg, + west) with its running mean over :data:`WINDOW` s, its mean and the worst
-    window marked; and the running mean alone on its own scale, beside the sine-wave
-    rolling error of the same variance (``sine_error``, rad) when given."""
-    fig = Figure(figsize=(8.0, 7.5))
+    """Three panels: roll and pitch (deg) over the run's last :data:`DECK_EXCERPT` s;
+    then on one time axis (minutes) the heading error (deg, + west) with its running
+    mean over :data:`WINDOW` s and its mean, and the running mean alone on its own
+    scale with the worst window marked, beside the sine-wave rolling error of the same
+    variance (``sine_error``, rad) when given; the run-in shaded."""
+    fig = Figure(figsize=(8.0, 8.0))
     FigureCanvasAgg(fig)
-    deck, error, mean = fig.subplots(3, 1, sharex=True)
+    deck, error, mean = fig.subplots(3, 1)
+    mean.sharex(error)
     minutes = run.t / 60.0
-    deck.plot(minutes, np.degrees(run.roll), lw=0.6, color="C0", label="roll (starboard down)")
-    deck.plot(minutes, np.degrees(run.pitch), lw=0.6, color="C1", label="pitch (bow up)")
+    last = run.t >= run.t[-1] - DECK_EXCERPT
+    deck.plot(
+        run.t[last], np.degrees(run.roll[last]), lw=0.9, color="C0", label="roll (starboard down)"
+    )
+    deck.plot(run.t[last], np.degrees(run.pitch[last]), lw=0.9, color="C1", label="pitch (bow up)")
     deck.set_ylabel("deck angle (deg)")
+    deck.set_xlabel("time (s)", fontsize=8)
     deck.legend(fontsize=8, loc="upper right", ncols=2)
-    rms = math.degrees(float(np.sqrt(np.mean(run.roll**2))))
+    roll_rms, pitch_rms = (
+        math.degrees(float(np.sqrt(np.mean(x**2)))) for x in (run.roll, run.pitch)
+    )
     deck.set_title(
-        (title + "\n" if title else "") + f"deck motion (roll rms {rms:.2f} deg)", fontsize=10
+        (title + "\n" if title else "")
+        + f"deck motion, the last {DECK_EXCERPT / 60.0:g} min (rms over the run: roll "
+        f"{roll_rms:.2f} deg, pitch {pitch_rms:.2f} deg)",
+        fontsize=10,
     )
     error.plot(minutes, np.degrees(run.heading_error), lw=0.5, color="0.55", label="heading error")
     error.plot(
@@ -42,7 +56,7 @@ def seaway_figure(run: SeawayRun, title: str = "", sine_error: float | None = No
     )
     error.axhline(math.degrees(run.mean), color="k", ls="--", lw=1.0, label="mean of the run")
     error.set_ylabel("heading error (deg, + west)")
-    error.legend(fontsize=8, loc="upper right", ncols=3)
+    error.legend(fontsize=8, loc="lower right", ncols=3)
     error.set_title(
         f"mean {math.degrees(run.mean):+.3f} deg, standard deviation "
         f"{math.degrees(run.std):.3f} deg, worst {WINDOW / 60:g}-min mean "
@@ -67,8 +81,9 @@ def seaway_figure(run: SeawayRun, title: str = "", sine_error: float | None = No
         )
     mean.set_ylabel(f"{WINDOW / 60:g}-min mean (deg)")
     mean.set_xlabel("time (min)")
-    mean.legend(fontsize=8, loc="upper right")
-    for ax in (deck, error, mean):
+    mean.legend(fontsize=8, loc="lower right")
+    deck.grid(alpha=0.3)
+    for ax in (error, mean):
         ax.grid(alpha=0.3)
         if run.run_in > 0.0:
             ax.axvspan(0.0, run.run_in / 60.0, color="0.9", zorder=0)

@@ -90,7 +90,7 @@ def seaway_figure(run: SeawayRun, title: str = "", sine_error: float | None = No
     if run.run_in > 0.0:
         mean.annotate(
             "run-in (not in the statistics)",
-            (run.run_in / 120.0, 0.04),
+            (run.run_in / 120.0, 0.9),
             xycoords=("data", "axes fraction"),
             ha="center",
             fontsize=8,

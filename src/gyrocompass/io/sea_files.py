@@ -85,7 +85,9 @@ def _read(path: str, key: str) -> _Table:
             names, csv = list(arrow.column_names), False
         else:
             text = p.read_text(encoding="utf-8")
-            lines = [ln for ln in text.splitlines()]
+            lines = text.splitlines()
+            while lines and not lines[-1].strip():  # blank lines at the end
+                lines.pop()
             if not lines:
                 raise _error(path, key, "the file is empty; expected a header line")
             names = [c.strip() for c in lines[0].split(",")]

@@ -180,3 +180,9 @@ def test_sea_key_errors_name_the_key() -> None:
         parse_scenario(text.replace('period = "12 s"', 'period = "12 m"'))
     with pytest.raises(ScenarioError, match=r"base\.sea\.height: unknown key"):
         parse_scenario(text.replace('hs = "3 m"', 'hs = "3 m"\nheight = "3 m"'))
+
+
+def test_blank_lines_at_the_end_are_no_rows(tmp_path: Path) -> None:
+    log = _sine_log(tmp_path)
+    log.write_text(log.read_text(encoding="utf-8") + "\n\n  \n", encoding="utf-8")
+    assert len(read_motion_log(str(log)).t) == 6000

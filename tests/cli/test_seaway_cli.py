@@ -102,3 +102,26 @@ def test_no_sea_and_a_bad_log(tmp_path: Path, capsys: pytest.CaptureFixture[str]
     err = capsys.readouterr().err.strip()
     assert "\n" not in err
     assert "base.record.file" in err and "row 2 (line 3): roll: not a finite number" in err
+
+
+def test_interrupted_keeps_the_rows_computed(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import gyrocompass.analysis.marine.seaway as seaway
+
+    real = seaway.seaway_errors
+    calls = []
+
+    def stop_on_the_second(*args: object, **kwargs: object) -> object:
+        calls.append(1)
+        if len(calls) == 2:
+            raise KeyboardInterrupt
+        return real(*args, **kwargs)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(seaway, "seaway_errors", stop_on_the_second)
+    argv = ["seaway", str(_scenario(tmp_path, SEA)), "--duration", "10 min", "--courses", "0 45"]
+    assert main([*argv, "--json"]) == 130
+    captured = capsys.readouterr()
+    out = json.loads(captured.out)
+    assert out["interrupted"] is True and [c["course_deg"] for c in out["cells"]] == [0.0]
+    assert captured.err.strip() == "gyrocompass seaway: interrupted"

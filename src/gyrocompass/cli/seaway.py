@@ -124,8 +124,32 @@ def run(args: argparse.Namespace) -> int:
         )
     plot = None if args.plot is None else _common.output_file(args.plot, "--plot")
     out: dict[str, Any] = {"scenario": scenario.name, "duration_s": duration}
+    try:
+        _compute(args, scenario, seas, courses, duration, plot, out)
+    except KeyboardInterrupt:
+        # What was computed is kept: the rows printed so far, or the JSON of them.
+        if args.json:
+            out["interrupted"] = True
+            _common.print_json(out)
+        raise
+    if args.json:
+        _common.print_json(out)
+    return 0
+
+
+def _compute(
+    args: argparse.Namespace,
+    scenario: Any,
+    seas: list[Any],
+    courses: list[float],
+    duration: float,
+    plot: Any,
+    out: dict[str, Any],
+) -> None:
+    base = scenario.base
     if base.sea is not None:
-        out["cells"] = _monte_carlo(args, seas, courses, duration, text=not args.json)
+        out["cells"] = []
+        _monte_carlo(args, seas, courses, duration, out["cells"], text=not args.json)
     if plot is not None or base.sea is None:
         _first_run(args, seas[0], courses[0], duration, plot, out)
     if args.settling:
@@ -148,17 +172,19 @@ def run(args: argparse.Namespace) -> int:
                 f"settling time (ISO 22090-1, 3.10, from the initial state): in the seaway "
                 f"{shown(st.seaway)}, on a quiet sea {shown(st.quiet)}"
             )
-    if args.json:
-        _common.print_json(out)
-    return 0
 
 
 def _monte_carlo(
-    args: argparse.Namespace, seas: list[Any], courses: list[float], duration: float, text: bool
-) -> list[dict[str, Any]]:
+    args: argparse.Namespace,
+    seas: list[Any],
+    courses: list[float],
+    duration: float,
+    cells: list[dict[str, Any]],
+    text: bool,
+) -> None:
+    """Append one row per sea state and course to ``cells`` as each is computed."""
     from gyrocompass.analysis.marine.seaway import seaway_errors
 
-    cells = []
     if text:
         print(
             f"heading error in a seaway (deg, + west; {duration / 3600:.3g} h runs from the "
@@ -186,7 +212,6 @@ def _monte_carlo(
                     f"  {', '.join(row['models'])}",
                     flush=True,
                 )
-    return cells
 
 
 def _first_run(

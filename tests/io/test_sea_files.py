@@ -186,3 +186,11 @@ def test_blank_lines_at_the_end_are_no_rows(tmp_path: Path) -> None:
     log = _sine_log(tmp_path)
     log.write_text(log.read_text(encoding="utf-8") + "\n\n  \n", encoding="utf-8")
     assert len(read_motion_log(str(log)).t) == 6000
+
+
+def test_a_whole_float_seed_is_a_seed() -> None:
+    text = (EXAMPLES / "seaway.toml").read_text(encoding="utf-8")
+    scenario = parse_scenario(text.replace("seed = 1", "seed = 4.0"))
+    assert scenario.base.sea is not None and scenario.base.sea.seed == 4
+    with pytest.raises(ScenarioError, match=r"base\.sea\.seed: expected an integer; got 4\.5"):
+        parse_scenario(text.replace("seed = 1", "seed = 4.5"))

@@ -313,6 +313,9 @@ def _file_path(t: _Table, name: str, directory: Path) -> str:
 
 def _integer(t: _Table, name: str, default: int) -> int:
     value = t.raw(name, default)
+    # A whole float counts (a sweep's spaced grid writes 3.0 for 3).
+    if isinstance(value, float) and value.is_integer():
+        value = int(value)
     if isinstance(value, bool) or not isinstance(value, int):
         raise ScenarioError(f"expected an integer; got {_shown(value)}", key=t.key(name))
     return value

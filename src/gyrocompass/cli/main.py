@@ -94,6 +94,9 @@ COMMANDS: dict[str, dict[str, str]] = {
     "gyrocompass.cli.errors": {
         "errors": "speed error table (exact vs classical) and manoeuvre deflections",
     },
+    "gyrocompass.cli.seaway": {
+        "seaway": "heading error in a seaway: mean, spread, worst 10-min mean over seeds",
+    },
     "gyrocompass.cli.stream": {
         "stream": "send the compass's heading as NMEA 0183 (HDT, THS, ROT) as it is simulated",
     },

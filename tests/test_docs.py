@@ -78,7 +78,16 @@ def test_certify_prints_what_the_docs_show(capsys: pytest.CaptureFixture[str]) -
     start = text.index("```\nsmall: IMO A.821(19)") + 4
     shown = text[start : text.index("```", start)]
     assert (
-        main(["certify", str(ROOT / "examples" / "certify-small.toml"), "--standard", "a821"]) == 1
+        main(
+            [
+                "certify",
+                str(ROOT / "examples" / "certify-small.toml"),
+                "--quick",
+                "--standard",
+                "a821",
+            ]
+        )
+        == 1
     )
     printed = capsys.readouterr().out
 
@@ -97,7 +106,10 @@ def test_the_paper_rotor_fails_the_rolling_clause_at_six_seconds(
 ) -> None:
     from gyrocompass.cli.main import main
 
-    assert main(["certify", str(ROOT / "examples" / "certify.toml"), "--standard", "a821"]) == 1
+    assert (
+        main(["certify", str(ROOT / "examples" / "certify.toml"), "--quick", "--standard", "a821"])
+        == 1
+    )
     assert "(IMO A.821(19) 4.2.1; averaged model); at 6 s the readings after settling left" in (
         capsys.readouterr().out
     )

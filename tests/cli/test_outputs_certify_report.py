@@ -25,12 +25,14 @@ def report(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
     """A report directory holding an earlier instrument's report (a rolling figure this
     one does not draw), and a certification that passes at once."""
     import gyrocompass.analysis.marine.certification as certification
+    import gyrocompass.analysis.marine.envelope as envelope
 
     done = SimpleNamespace(
         stopped=None, passed=True, wall_time=1.0, stability=(), clauses=(),
         to_dict=lambda: {"passed": True},
     )  # fmt: skip
     monkeypatch.setattr(certification, "certify", lambda *a, **k: done)
+    monkeypatch.setattr(envelope, "certify_envelope", lambda *a, **k: done)
     directory = tmp_path / "r"
     directory.mkdir()
     for name, text in EARLIER.items():

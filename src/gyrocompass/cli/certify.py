@@ -10,6 +10,7 @@ import shutil
 from pathlib import Path
 from typing import Any
 
+import gyrocompass
 from gyrocompass.cli import _common
 
 STANDARDS = ("a424", "a821", "iso22090")
@@ -22,10 +23,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description=(
             "Run each performance clause of the standard (settling, settle point error, "
             "repeatability, settling while rolling and pitching, speed change, 180 deg "
-            "course change, residual error) as a simulation with SCENARIO's instrument "
-            "(the averaged model where its rule holds, see --model), and report its "
-            "conditions, limit, measured value, margin and verdict.  Exit 0 when no "
-            "clause fails, 1 when one fails, 2 on bad input."
+            "course change, residual error) as simulations with SCENARIO's instrument "
+            "(the averaged model where its rule holds, see --model) over the standard's "
+            "envelope (latitudes 0 to its top latitude, switch-on azimuths all round, "
+            "turns to both sides from four courses, stops and speed-ups), and report "
+            "each clause's worst case: its conditions, limit, measured value, margin and "
+            "verdict.  --quick runs each clause at one point instead (not a "
+            "certification).  Exit 0 when no clause fails, 1 when one fails, 2 on bad input."
         ),
         epilog=(
             "exit status: 0 every clause passes; 1 a clause fails, a computation failed "
@@ -40,10 +44,20 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     parser.add_argument("--report", metavar="DIR", help="write report.md, report.html, PNGs")
     parser.add_argument(
-        "--run-up-error", default="5 deg", help="heading error at switch-on (default 5 deg)"
+        "--run-up-error",
+        default="5 deg",
+        help="switch-on azimuth of the spin axis (default 5 deg): of the run-ups with --quick "
+        "(the repeatability run starts from minus it), of the rolling clause's over the envelope",
     )
     parser.add_argument(
-        "--latitude", help="latitude of the manoeuvre clauses (default: the scenario's)"
+        "--latitude",
+        help="with --quick: latitude of the manoeuvre clauses (default: the scenario's)",
+    )
+    parser.add_argument(
+        "--quick",
+        action="store_true",
+        help="each clause at one point (the run-ups at the top latitude from +-RUN_UP_ERROR, "
+        "the manoeuvres at --latitude): a quick check, not a certification",
     )
     parser.add_argument(
         "--model",
@@ -60,13 +74,46 @@ def _line(c: object) -> str:
     assert isinstance(c, ClauseResult)
 
     def fmt(x: float) -> str:
-        return f"{x:.3g}" if math.isfinite(x) else ("-" if math.isnan(x) else "never")
+        return f"{x:.3g} {c.unit}" if math.isfinite(x) else "-"
 
+    # A run that never settles has no finite value: it is said so, without a unit.
+    measured = fmt(c.measured) if not math.isinf(c.measured) else "never settled"
+    margin = fmt(c.margin) if math.isfinite(c.measured) else "none"
     flag = "" if c.confirmed else " [text not confirmed]"
     return (
-        f"  {c.verdict.upper():<14} {c.title}: measured {fmt(c.measured)} {c.unit}, limit "
-        f"{fmt(c.limit)} {c.unit}, margin {fmt(c.margin)} {c.unit} ({c.source}{flag}; "
-        f"{c.model} model)" + (f"; {c.note}" if c.note else "")
+        f"  {c.verdict.upper():<14} {c.title}: measured {measured}, limit {fmt(c.limit)}, "
+        f"margin {margin} ({c.source}{flag}; {c.model} model)" + (f"; {c.note}" if c.note else "")
+    )
+
+
+def _envelope_line(envelope: object) -> str:
+    """What the envelope's cases span, in one line."""
+    from gyrocompass.analysis.marine.envelope import Envelope
+
+    assert isinstance(envelope, Envelope)
+
+    def deg(values: tuple[float, ...], signed: bool = False) -> str:
+        return ", ".join(f"{math.degrees(x):{'+' if signed else ''}.0f}" for x in values)
+
+    changes = " and ".join("stops" if s else "speed-ups" for s in envelope.stops)
+    return (
+        f"each clause's worst case over latitudes {deg(envelope.latitudes)} deg, switch-on "
+        f"azimuths {deg(envelope.switch_on_azimuths, True)} deg, 180 deg turns to "
+        f"{' and '.join(envelope.turn_directions)} from courses {deg(envelope.turn_courses)}, "
+        f"{changes} on courses {deg(envelope.speed_courses)}"
+    )
+
+
+def _worst(table: object) -> str:
+    """The line naming a clause's worst case over the envelope and how many cases fail."""
+    from gyrocompass.analysis.marine.envelope import ClauseEnvelope
+
+    assert isinstance(table, ClauseEnvelope)
+    w = table.worst_case
+    failed = sum(c.verdict == "fail" for c in table.cases)
+    return (
+        f"  {'':<14}   worst of {len(table.cases)} cases: latitude "
+        f"{math.degrees(w.latitude):g} deg, {w.case}; {failed} of {len(table.cases)} fail"
     )
 
 
@@ -80,6 +127,11 @@ def run(args: argparse.Namespace) -> int:
     latitude = _common.quantity(args.latitude, "angle", "--latitude")
     assert run_up is not None
     options = Options(run_up, latitude, args.model)  # validated before any work
+    if latitude is not None and not args.quick:
+        raise gyrocompass.InputError(
+            "--latitude applies to a --quick run only (the envelope runs every latitude from 0 "
+            f"to the standard's top latitude); got {args.latitude!r} without --quick"
+        )
     scenario = _common.load(args.scenario)
     lock = None
     if args.report:
@@ -139,6 +191,7 @@ def _write_report(cert: Any, directory: Path) -> int:
 
 def _certify(args: argparse.Namespace, scenario: Any, std: Any, options: Any) -> int:
     from gyrocompass.analysis.marine.certification import certify
+    from gyrocompass.analysis.marine.envelope import certify_envelope
 
     bars: list[_common.ProgressBar] = []
 
@@ -148,7 +201,10 @@ def _certify(args: argparse.Namespace, scenario: Any, std: Any, options: Any) ->
         bars.append(_common.ProgressBar(f"{std.key} {key}"))
         return bars[-1]
 
-    cert = certify(scenario, std.key, options=options, progress=progress)
+    if args.quick:
+        cert = certify(scenario, std.key, options=options, progress=progress)
+    else:
+        cert = certify_envelope(scenario, std.key, options=options, progress=progress)
     for bar in bars:
         bar.close()
     interrupted = bool(cert.stopped) and "interrupted" in cert.stopped
@@ -159,10 +215,19 @@ def _certify(args: argparse.Namespace, scenario: Any, std: Any, options: Any) ->
     else:
         verdict = "STOPPED" if cert.stopped else ("PASS" if cert.passed else "FAIL")
         print(f"{scenario.name}: {std.title}: {verdict} ({cert.wall_time:.0f} s)")
+        if cert.quick:
+            print(
+                f"  {'QUICK RUN':<14} NOT A CERTIFICATION: each clause at one point of its envelope"
+            )
+        else:
+            print(f"  {'ENVELOPE':<14} {_envelope_line(cert.envelope_conditions)}")
         for check in cert.stability:
             print(f"  {'STABILITY':<14} {check.line()}")
+        tables = {t.key: t for t in cert.envelope}
         for c in cert.clauses:
             print(_line(c))
+            if c.key in tables:
+                print(_worst(tables[c.key]))
     if cert.stopped:
         report = (
             f"; the report was not written into {args.report}"

@@ -415,7 +415,7 @@ def test_certify_prints_its_results_when_the_report_cannot_be_written(
     monkeypatch.setattr(certification, "certify", lambda *a, **k: done)
     monkeypatch.setattr(figures, "write_report", full_disk)
     path = _file(tmp_path, "0.03 mm")
-    code = main(["certify", str(path), "--report", str(tmp_path / "r"), "--json"])
+    code = main(["certify", str(path), "--quick", "--report", str(tmp_path / "r"), "--json"])
     out, err = capsys.readouterr()
     assert code == 1 and json.loads(out) == {"passed": True}
     assert "the report could not be written into" in err and "No space left on device" in err

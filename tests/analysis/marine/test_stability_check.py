@@ -77,7 +77,7 @@ def test_an_unstable_instrument_is_reported_and_certified_with_the_exact_model(
     text = (root / "certify-small.toml").read_text(encoding="utf-8")
     path = tmp_path / "tilt-only.toml"
     path.write_text(text.replace('inner_viscous = "5e-5 N*m*s/rad"', ""), encoding="utf-8")
-    main(["certify", str(path), "--json"])
+    main(["certify", str(path), "--quick", "--json"])
     out = json.loads(capsys.readouterr().out)
     assert out["stable"] is False
     assert [s["stable"] for s in out["stability"]] == [False, False]

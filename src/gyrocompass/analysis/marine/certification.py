@@ -34,6 +34,7 @@ from gyrocompass.analysis.marine.clauses import (
     _manoeuvre_latitude,
     _result,
 )
+from gyrocompass.analysis.marine.envelope_cases import ClauseEnvelope, Envelope, TurnDirection
 from gyrocompass.analysis.marine.rolling_scan import (
     RollingScan,
     rolling_base,
@@ -63,10 +64,27 @@ from gyrocompass.model import (
 )
 from gyrocompass.solvers import simulate
 
+# How a run judged at one point of the envelope is labelled.
+QUICK_NOTE = "quick run: each clause at one point of its envelope, not a certification"
+
 
 @dataclass(frozen=True, eq=False)
 class Certification:
-    """Every clause of a standard run on one instrument."""
+    """Every clause of a standard run on one instrument.
+
+    Attributes
+    ----------
+    clauses
+        Each clause's result: over the envelope, its worst case (its conditions name
+        it); in a quick run, the clause at one point.
+    envelope
+        Every case of each clause judged over the envelope
+        (:func:`~gyrocompass.analysis.marine.envelope.certify_envelope`), in the order of
+        ``clauses``; empty for a quick run (:func:`certify`), which is not a
+        certification.
+    envelope_conditions
+        The envelope judged over, or None for a quick run.
+    """
 
     scenario: Scenario
     standard: Standard
@@ -74,6 +92,13 @@ class Certification:
     wall_time: float
     stopped: str = ""
     stability: tuple[StabilityCheck, ...] = ()
+    envelope: tuple[ClauseEnvelope, ...] = ()
+    envelope_conditions: Envelope | None = None
+
+    @property
+    def quick(self) -> bool:
+        """True for a run at one point of each clause's envelope: not a certification."""
+        return self.envelope_conditions is None
 
     @property
     def unstable(self) -> tuple[StabilityCheck, ...]:
@@ -94,9 +119,20 @@ class Certification:
             "passed": self.passed,
             "wall_time_s": self.wall_time,
             "stopped": self.stopped or None,
+            "scope": "quick" if self.quick else "envelope",
+            "certification": not self.quick,
+            "scope_note": QUICK_NOTE
+            if self.quick
+            else "each clause's worst case over its envelope",
             "stable": not self.unstable,
             "stability": [c.to_dict() for c in self.stability],
             "clauses": [c.to_dict() for c in self.clauses],
+            "envelope": None
+            if self.envelope_conditions is None
+            else {
+                "conditions": self.envelope_conditions.to_dict(),
+                "clauses": [e.to_dict() for e in self.envelope],
+            },
         }
 
 
@@ -158,6 +194,106 @@ def residual_clause(scenario: Scenario, std: Standard, latitude: float) -> Claus
     )
 
 
+# A 180 deg turn is steered this short of the half circle, so that the shorter way round
+# (how a leg turns) is the side asked for.
+_HALF_TURN = math.pi - 1e-9
+
+
+def _course_name(course: float) -> str:
+    return f"{math.degrees(course) % 360.0:03.0f}"
+
+
+def speed_change_clause(
+    scenario: Scenario,
+    std: Standard,
+    latitude: float,
+    options: Options,
+    progress: Progress | None = None,
+    *,
+    stop: bool = True,
+    course: float = 0.0,
+) -> ClauseResult:
+    """The error after a rapid speed change: a stop from the standard's speed (or, with
+    ``stop=False``, a speed-up to it from rest) at its rate on ``course`` (rad) at
+    ``latitude``, the compass settled before; the largest heading error after speed
+    correction over the change and one undamped period after it."""
+    kn = std.speed / KNOT
+    start = time.perf_counter()
+    leg = Leg.speed_change(0.0 if stop else std.speed, std.acceleration)
+    begin_speed = std.speed if stop else 0.0
+    t, err, used = _manoeuvre(
+        scenario, std, latitude, leg, begin_speed, course, progress, options.model
+    )
+    what = f"stop from {kn:g} kn" if stop else f"speed-up from rest to {kn:g} kn"
+    cond = (
+        f"{what} on course {_course_name(course)} at {std.acceleration:g} m/s^2 at latitude "
+        f"{math.degrees(latitude):g} deg, settled before; error after speed correction over "
+        "the change and one undamped period; " + std.conditions_note
+    )
+    return _result(
+        "speed_change",
+        "error after a rapid speed change",
+        std,
+        std.speed_change,
+        latitude,
+        cond,
+        float(np.max(np.abs(err))),
+        t=t,
+        error=err,
+        band=std.speed_change.value,
+        wall_time=time.perf_counter() - start,
+        model=used,
+    )
+
+
+def course_change_clause(
+    scenario: Scenario,
+    std: Standard,
+    latitude: float,
+    options: Options,
+    progress: Progress | None = None,
+    *,
+    course: float = 0.0,
+    direction: TurnDirection = "starboard",
+) -> ClauseResult:
+    """The error after a 180 deg course change at the standard's speed and rate of turn,
+    from ``course`` (rad) to ``direction`` at ``latitude``, the compass settled before;
+    the largest heading error after speed correction over the turn and one undamped
+    period after it.  Its conditions state the turn's lateral acceleration
+    :math:`v\\,\\dot K`."""
+    if direction not in ("starboard", "port"):
+        raise InputError(f"direction must be 'starboard' or 'port'; got {direction!r}")
+    kn = std.speed / KNOT
+    start = time.perf_counter()
+    side = 1.0 if direction == "starboard" else -1.0
+    leg = Leg.turn(course + side * _HALF_TURN, std.turn_rate)
+    t, err, used = _manoeuvre(
+        scenario, std, latitude, leg, std.speed, course, progress, options.model
+    )
+    via = _course_name(course + side * math.pi / 2)
+    cond = (
+        f"180 deg turn to {direction} from {_course_name(course)} via {via} to "
+        f"{_course_name(course + math.pi)} at {math.degrees(std.turn_rate):g} deg/s and {kn:g} "
+        f"kn (lateral acceleration v dK/dt = {std.speed * std.turn_rate:.3g} m/s^2) at latitude "
+        f"{math.degrees(latitude):g} deg, settled before; error after speed correction over "
+        "the turn and one undamped period"
+    )
+    return _result(
+        "course_change",
+        "error after a 180 deg course change",
+        std,
+        std.course_change,
+        latitude,
+        cond,
+        float(np.max(np.abs(err))),
+        t=t,
+        error=err,
+        band=std.course_change.value,
+        wall_time=time.perf_counter() - start,
+        model=used,
+    )
+
+
 def _dynamic_clauses(
     scenario: Scenario,
     std: Standard,
@@ -165,63 +301,13 @@ def _dynamic_clauses(
     progress: Callable[[str], Progress],
     out: list[ClauseResult] | None = None,
 ) -> list[ClauseResult]:
-    """The manoeuvre and residual clauses, appended to ``out`` as each is done; returns
+    """The manoeuvre and residual clauses at the manoeuvre latitude (a stop on course
+    north, a turn from north to starboard), appended to ``out`` as each is done; returns
     ``out``."""
     out = [] if out is None else out
     phi = _manoeuvre_latitude(scenario, std, options)
-    lat, kn = f"{math.degrees(phi):g} deg", std.speed / KNOT
-    start = time.perf_counter()
-    leg = Leg.speed_change(0.0, std.acceleration)
-    t, err, used = _manoeuvre(
-        scenario, std, phi, leg, std.speed, 0.0, progress("speed_change"), options.model
-    )
-    cond = (
-        f"stop from {kn:g} kn on course north at {std.acceleration:g} m/s^2 at latitude {lat}, "
-        "settled before; error after speed correction over the stop and one undamped period; "
-        + std.conditions_note
-    )
-    out.append(
-        _result(
-            "speed_change",
-            "error after a rapid speed change",
-            std,
-            std.speed_change,
-            phi,
-            cond,
-            float(np.max(np.abs(err))),
-            t=t,
-            error=err,
-            band=std.speed_change.value,
-            wall_time=time.perf_counter() - start,
-            model=used,
-        )
-    )
-    start = time.perf_counter()
-    leg = Leg.turn(math.pi, std.turn_rate)
-    t, err, used = _manoeuvre(
-        scenario, std, phi, leg, std.speed, 1e-9, progress("course_change"), options.model
-    )
-    cond = (
-        f"180 deg turn from north to south at {math.degrees(std.turn_rate):g} deg/s and {kn:g} "
-        f"kn at latitude {lat}, settled before; error after speed correction; "
-        + std.conditions_note
-    )
-    out.append(
-        _result(
-            "course_change",
-            "error after a 180 deg course change",
-            std,
-            std.course_change,
-            phi,
-            cond,
-            float(np.max(np.abs(err))),
-            t=t,
-            error=err,
-            band=std.course_change.value,
-            wall_time=time.perf_counter() - start,
-            model=used,
-        )
-    )
+    out.append(speed_change_clause(scenario, std, phi, options, progress("speed_change")))
+    out.append(course_change_clause(scenario, std, phi, options, progress("course_change")))
     out.append(residual_clause(scenario, std, phi))
     return out
 
@@ -304,6 +390,7 @@ def certify(
 __all__ = [
     "HOUR",
     "KNOT",
+    "QUICK_NOTE",
     "STANDARDS",
     "Certification",
     "ClauseResult",
@@ -314,10 +401,12 @@ __all__ = [
     "StabilityCheck",
     "Standard",
     "certify",
+    "course_change_clause",
     "residual_clause",
     "rolling_base",
     "rolling_clause",
     "rolling_scan",
+    "speed_change_clause",
     "stability",
     "standard",
 ]

@@ -1,0 +1,487 @@
+"""A standard's clauses judged over its whole envelope: every latitude from the equator to
+the clause's top latitude, switch-on azimuths all round, both turn directions from
+several courses, stops and speed-ups.  Each clause's verdict is that of its worst case,
+and the worst case is named.
+
+Every case is one run of the single-point clause (:mod:`~gyrocompass.analysis.marine.
+certification`, :mod:`~gyrocompass.analysis.marine.static_clauses`,
+:mod:`~gyrocompass.analysis.marine.rolling_scan`) at the case's conditions, so the
+envelope's worst case is, by construction, the worst of those runs.  With the averaged
+model (where its rule holds) a run-up of hours takes a few hundredths of a second; the
+rolling clause's scan of roll periods dominates the envelope's time.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable, Collection, Sequence
+from dataclasses import dataclass, replace
+from typing import Any
+
+import numpy as np
+
+from gyrocompass.analysis.marine.certification import (
+    Certification,
+    course_change_clause,
+    residual_clause,
+    speed_change_clause,
+)
+from gyrocompass.analysis.marine.clauses import (
+    ClauseResult,
+    Options,
+    Progress,
+    SimulationStoppedError,
+    _at_rest,
+    _result,
+    _run_up,
+    _RunUp,
+)
+from gyrocompass.analysis.marine.envelope_cases import (
+    COURSES,
+    LATITUDE_STEP,
+    SWITCH_ON_AZIMUTHS,
+    ClauseEnvelope,
+    Envelope,
+    EnvelopeCase,
+)
+from gyrocompass.analysis.marine.rolling_scan import rolling_clause
+from gyrocompass.analysis.marine.stability_check import stability
+from gyrocompass.analysis.marine.standards import HOUR, Standard, standard
+from gyrocompass.analysis.steady.equilibrium import equilibrium
+from gyrocompass.model import InputError, Scenario
+
+
+def _severity(c: ClauseResult) -> tuple[bool, float]:
+    """Sort key of the worst case: a failure first, then the smallest margin (a run that
+    never settles has margin -inf)."""
+    return (c.verdict != "fail", c.margin if not math.isnan(c.margin) else -math.inf)
+
+
+# The clauses judged on the run-ups from switch-on at rest.
+_STATIC = ("settling", "settle_point", "settle_rms", "repeatability")
+
+
+@dataclass
+class _Judged:
+    """The cases of a clause as they come in, and the full result of the worst so far."""
+
+    key: str
+    cases: list[EnvelopeCase]
+    worst: ClauseResult | None = None
+    worst_index: int = 0
+
+    def add(self, latitude: float, case: str, result: ClauseResult) -> None:
+        self.cases.append(
+            EnvelopeCase(
+                latitude,
+                case,
+                result.measured,
+                result.limit,
+                result.margin,
+                result.unit,
+                result.verdict,
+            )
+        )
+        if self.worst is None or _severity(result) < _severity(self.worst):
+            self.worst, self.worst_index = result, len(self.cases) - 1
+
+    def clause(self, envelope_note: str) -> tuple[ClauseResult, ClauseEnvelope]:
+        """The worst case's result, its conditions naming it as the worst of the
+        envelope, and the envelope's table."""
+        assert self.worst is not None
+        w = self.cases[self.worst_index]
+        named = (
+            f"worst of {len(self.cases)} cases over {envelope_note}: latitude "
+            f"{math.degrees(w.latitude):g} deg, {w.case}; "
+        )
+        result = replace(self.worst, conditions=named + self.worst.conditions)
+        return result, ClauseEnvelope(self.key, tuple(self.cases), self.worst_index)
+
+
+def _signed(scenario: Scenario, latitude: float) -> float:
+    """``latitude`` on the scenario's side of the equator."""
+    return math.copysign(latitude, scenario.base.latitude or 1.0)
+
+
+def _azimuth(a: float) -> str:
+    return f"switch-on azimuth {math.degrees(a):+g} deg"
+
+
+def _settling_case(std: Standard, phi: float, a: float, run: _RunUp) -> ClauseResult:
+    cond = (
+        f"run-up from a switch-on azimuth of {math.degrees(a):+g} deg on a level base at rest "
+        f"at latitude {math.degrees(phi):g} deg; settled: three readings 30 min apart within "
+        "0.7 deg"
+    )
+    return _result(
+        "settling",
+        "settling time (static)",
+        std,
+        std.settling,
+        phi,
+        cond,
+        run.settled_at / HOUR,
+        t=run.t,
+        error=run.error,
+        marker=run.settled_at if math.isfinite(run.settled_at) else None,
+        model=run.model,
+    )
+
+
+def _reading_cases(
+    std: Standard, phi: float, a: float, run: _RunUp
+) -> tuple[ClauseResult, ClauseResult]:
+    """The settle point error and the readings' RMS of one run-up (failed, measured inf,
+    if it never settled)."""
+    cond = (
+        f"mean of 10 readings at 20-min intervals after settling from a switch-on azimuth of "
+        f"{math.degrees(a):+g} deg, latitude {math.degrees(phi):g} deg"
+    )
+    if len(run.readings) == 0:
+        unsettled: dict[str, Any] = {
+            "verdict": "fail",
+            "note": "not settled within the run, so no readings",
+            "model": run.model,
+        }
+        return (
+            _result(
+                "settle_point",
+                "settle point error",
+                std,
+                std.settle_point,
+                phi,
+                cond,
+                math.inf,
+                **unsettled,
+            ),
+            _result(
+                "settle_rms",
+                "RMS of the readings about their mean",
+                std,
+                std.settle_rms,
+                phi,
+                cond,
+                math.inf,
+                **unsettled,
+            ),
+        )
+    mean = float(np.mean(run.readings))
+    rms = float(np.sqrt(np.mean((run.readings - mean) ** 2)))
+    point = _result(
+        "settle_point",
+        "settle point error",
+        std,
+        std.settle_point,
+        phi,
+        cond,
+        abs(mean),
+        t=run.t,
+        error=run.error,
+        band=std.settle_point.at(phi),
+        marker=run.settled_at,
+        model=run.model,
+    )
+    spread = _result(
+        "settle_rms",
+        "RMS of the readings about their mean",
+        std,
+        std.settle_rms,
+        phi,
+        cond,
+        rms,
+        model=run.model,
+    )
+    return point, spread
+
+
+def _repeatability_case(
+    std: Standard, phi: float, runs: Sequence[tuple[float, _RunUp]]
+) -> tuple[str, ClauseResult]:
+    """The largest difference of the settle points of the run-ups at one latitude from
+    every switch-on azimuth (failed if one never settled)."""
+    cond = (
+        "difference of the settle point headings of the run-ups from the switch-on azimuths "
+        f"{', '.join(f'{math.degrees(a):+g}' for a, _ in runs)} deg at latitude "
+        f"{math.degrees(phi):g} deg (the largest pair)"
+    )
+    unsettled = [a for a, r in runs if len(r.readings) == 0]
+    if unsettled:
+        a = unsettled[0]
+        run = dict(runs)[a]
+        return _azimuth(a) + " did not settle", _result(
+            "repeatability",
+            "repeatability of the settle point",
+            std,
+            std.repeatability,
+            phi,
+            cond,
+            math.inf,
+            verdict="fail",
+            note=f"the run-up from {math.degrees(a):+g} deg did not settle",
+            t=run.t,
+            error=run.error,
+            model=run.model,
+        )
+    means = [(a, float(np.mean(r.readings))) for a, r in runs]
+    (a_lo, lo), (a_hi, hi) = min(means, key=lambda m: m[1]), max(means, key=lambda m: m[1])
+    run = dict(runs)[a_hi]
+    case = (
+        f"switch-on azimuths {math.degrees(a_lo):+g} and {math.degrees(a_hi):+g} deg"
+        if len(runs) > 1
+        else _azimuth(a_hi)
+    )
+    return case, _result(
+        "repeatability",
+        "repeatability of the settle point",
+        std,
+        std.repeatability,
+        phi,
+        cond,
+        hi - lo,
+        t=run.t,
+        error=run.error,
+        marker=run.settled_at,
+        model=run.model,
+    )
+
+
+def _static(
+    scenario: Scenario,
+    std: Standard,
+    envelope: Envelope,
+    options: Options,
+    progress: Progress | None,
+) -> list[_Judged]:
+    """The settling, settle point, RMS and repeatability clauses over the latitudes and
+    switch-on azimuths."""
+    judged = {
+        k: _Judged(k, []) for k in ("settling", "settle_point", "settle_rms", "repeatability")
+    }
+    total, done = len(envelope.latitudes) * len(envelope.switch_on_azimuths), 0
+    for lat in envelope.latitudes:
+        phi = _signed(scenario, lat)
+        rest = _at_rest(scenario, phi)
+        runs = []
+        for a in envelope.switch_on_azimuths:
+            run = _run_up(rest, std.settling.value, a, None, options.model)
+            runs.append((a, run))
+            judged["settling"].add(phi, _azimuth(a), _settling_case(std, phi, a, run))
+            point, spread = _reading_cases(std, phi, a, run)
+            judged["settle_point"].add(phi, _azimuth(a), point)
+            judged["settle_rms"].add(phi, _azimuth(a), spread)
+            done += 1
+            if progress is not None:
+                progress(done, total)
+        case, result = _repeatability_case(std, phi, runs)
+        judged["repeatability"].add(phi, case, result)
+    return list(judged.values())
+
+
+def _rolling(
+    scenario: Scenario,
+    std: Standard,
+    envelope: Envelope,
+    options: Options,
+    progress: Progress | None,
+) -> _Judged:
+    """The rolling clause (its scan of roll periods and its run-ups) at every latitude,
+    from the options' switch-on azimuth."""
+    judged = _Judged("rolling", [])
+    for i, lat in enumerate(envelope.latitudes):
+        # The clause runs at its standard's top latitude: here, at each of the envelope's.
+        at = replace(std, max_latitude=lat)
+        result = rolling_clause(scenario, at, options, None)
+        judged.add(_signed(scenario, lat), _azimuth(options.run_up_error), result)
+        if progress is not None:
+            progress(i + 1, len(envelope.latitudes))
+    return judged
+
+
+def _speed_changes(
+    scenario: Scenario,
+    std: Standard,
+    envelope: Envelope,
+    options: Options,
+    progress: Progress | None,
+) -> _Judged:
+    judged = _Judged("speed_change", [])
+    cases = [
+        (lat, k, s)
+        for lat in envelope.latitudes
+        for k in envelope.speed_courses
+        for s in envelope.stops
+    ]
+    for i, (lat, course, stop) in enumerate(cases):
+        phi = _signed(scenario, lat)
+        result = speed_change_clause(scenario, std, phi, options, stop=stop, course=course)
+        name = f"{'stop' if stop else 'speed-up'} on course {math.degrees(course) % 360:03.0f}"
+        judged.add(phi, name, result)
+        if progress is not None:
+            progress(i + 1, len(cases))
+    return judged
+
+
+def _course_changes(
+    scenario: Scenario,
+    std: Standard,
+    envelope: Envelope,
+    options: Options,
+    progress: Progress | None,
+) -> _Judged:
+    judged = _Judged("course_change", [])
+    cases = [
+        (lat, k, d)
+        for lat in envelope.latitudes
+        for k in envelope.turn_courses
+        for d in envelope.turn_directions
+    ]
+    for i, (lat, course, direction) in enumerate(cases):
+        phi = _signed(scenario, lat)
+        result = course_change_clause(
+            scenario, std, phi, options, course=course, direction=direction
+        )
+        judged.add(phi, f"turn to {direction} from {math.degrees(course) % 360:03.0f}", result)
+        if progress is not None:
+            progress(i + 1, len(cases))
+    return judged
+
+
+def _residuals(scenario: Scenario, std: Standard, envelope: Envelope) -> _Judged:
+    judged = _Judged("residual", [])
+    for lat in envelope.latitudes:
+        phi = _signed(scenario, lat)
+        judged.add(phi, "worst of courses 000-315", residual_clause(scenario, std, phi))
+    return judged
+
+
+def _note(envelope: Envelope) -> str:
+    lats = [math.degrees(x) for x in envelope.latitudes]
+    return f"the envelope (latitudes {', '.join(f'{x:g}' for x in lats)} deg)"
+
+
+def certify_envelope(
+    scenario: Scenario,
+    key: str = "a821",
+    *,
+    envelope: Envelope | None = None,
+    options: Options | None = None,
+    progress: Callable[[str], Progress] | None = None,
+    clauses: Collection[str] | None = None,
+) -> Certification:
+    """Judge every clause of the standard ``key`` over its envelope.
+
+    Parameters
+    ----------
+    scenario
+        The instrument and Earth (its base's latitude gives only the side of the
+        equator).
+    key
+        ``"a424"``, ``"a821"`` or ``"iso22090"``.
+    envelope
+        The conditions judged over; default :meth:`Envelope.whole` of the standard.
+    options
+        The model (``options.model``) and the rolling clause's switch-on azimuth
+        (``options.run_up_error``); ``options.latitude`` is not used (every latitude of
+        the envelope is run).
+    progress
+        ``progress(clause_key)`` returns a ``progress(done, total)`` callback counting
+        that clause's cases.
+    clauses
+        Only these clauses (keys of :meth:`Standard.limits`; the four static clauses,
+        which judge the same run-ups, are run together if any is asked); default every
+        clause.
+
+    Returns
+    -------
+    Certification
+        Each clause's worst case over the envelope (its conditions name it) and, in
+        ``envelope``, every case of every clause.  If a simulation is interrupted or
+        fails, the clauses completed before it are kept and ``stopped`` says where.
+
+    Raises
+    ------
+    InputError
+        As :func:`~gyrocompass.analysis.marine.certification.certify`, or a latitude of
+        the envelope above the standard's top latitude.
+    """
+    std = standard(key)
+    env = envelope or Envelope.whole(std)
+    opts = options or Options()
+    wanted = set(std.limits()) if clauses is None else set(clauses)
+    if unknown := sorted(wanted - set(std.limits())):
+        raise InputError(
+            f"clauses must be among {', '.join(std.limits())}; got {', '.join(unknown)}"
+        )
+    top = max(abs(x) for x in env.latitudes)
+    if top > std.max_latitude + 1e-12:
+        raise InputError(
+            f"the envelope's latitudes must be at most the standard's top latitude "
+            f"{math.degrees(std.max_latitude):g} deg; got {math.degrees(top):g} deg"
+        )
+    if scenario.instrument.pendulosity <= 0.0:
+        raise InputError(
+            "certify needs a pendulous instrument (pendulum.offset > 0): a free gyroscope has "
+            "no north-seeking moment; got offset 0"
+        )
+    equilibrium(_at_rest(scenario, _signed(scenario, top)))  # no settle point: before work
+    checks = stability(scenario, std, opts)
+    if opts.model == "averaged" and any(not c.stable for c in checks):
+        raise InputError(
+            "--model averaged cannot certify an instrument whose nutation or slow mode grows "
+            f"(it has no nutation to show): {next(c for c in checks if not c.stable).line()}; "
+            "use --model auto or exact, or add a nutation damper (damping.inner_viscous)"
+        )
+    bars: Callable[[str], Progress | None] = progress or (lambda _key: None)
+    note = _note(env)
+    start = time.perf_counter()
+    results: list[ClauseResult] = []
+    tables: list[ClauseEnvelope] = []
+
+    def keep(judged: _Judged) -> None:
+        result, table = judged.clause(note)
+        results.append(result)
+        tables.append(table)
+
+    try:
+        if wanted & set(_STATIC):
+            for judged in _static(scenario, std, env, opts, bars("settling")):
+                keep(judged)
+        if "rolling" in wanted:
+            keep(_rolling(scenario, std, env, opts, bars("rolling")))
+        if "speed_change" in wanted:
+            keep(_speed_changes(scenario, std, env, opts, bars("speed_change")))
+        if "course_change" in wanted:
+            keep(_course_changes(scenario, std, env, opts, bars("course_change")))
+        if "residual" in wanted:
+            keep(_residuals(scenario, std, env))
+    except (SimulationStoppedError, KeyboardInterrupt) as exc:
+        if isinstance(exc, SimulationStoppedError):
+            why = f"{exc} (status {exc.status})"
+        else:
+            why = "interrupted between two simulations"
+        done = ", ".join(c.key for c in results) or "none"
+        stopped = f"{why}; clauses completed before it: {done}"
+    else:
+        stopped = ""
+    return Certification(
+        scenario,
+        std,
+        tuple(results),
+        time.perf_counter() - start,
+        stopped,
+        checks,
+        envelope=tuple(tables),
+        envelope_conditions=env,
+    )
+
+
+__all__ = [
+    "COURSES",
+    "LATITUDE_STEP",
+    "SWITCH_ON_AZIMUTHS",
+    "ClauseEnvelope",
+    "Envelope",
+    "EnvelopeCase",
+    "certify_envelope",
+]

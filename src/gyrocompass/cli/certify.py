@@ -54,6 +54,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="with --quick: latitude of the manoeuvre clauses (default: the scenario's)",
     )
     parser.add_argument(
+        "--compensation",
+        default="none",
+        help="none (default: the instrument as given at every latitude) or latitude (its "
+        "ballistic compensation set for each latitude of the envelope: pendulosity "
+        "Schuler-tuned there, the damping torques scaled with it); not with --quick",
+    )
+    parser.add_argument(
         "--quick",
         action="store_true",
         help="each clause at one point (the run-ups at the top latitude from +-RUN_UP_ERROR, "
@@ -127,6 +134,14 @@ def run(args: argparse.Namespace) -> int:
     latitude = _common.quantity(args.latitude, "angle", "--latitude")
     assert run_up is not None
     options = Options(run_up, latitude, args.model)  # validated before any work
+    from gyrocompass.analysis.marine.compensation import check_compensation
+
+    check_compensation(args.compensation)
+    if args.quick and args.compensation != "none":
+        raise gyrocompass.InputError(
+            "--compensation applies to the envelope, not to a --quick run; got "
+            f"--compensation {args.compensation} with --quick"
+        )
     if latitude is not None and not args.quick:
         raise gyrocompass.InputError(
             "--latitude applies to a --quick run only (the envelope runs every latitude from 0 "
@@ -204,7 +219,13 @@ def _certify(args: argparse.Namespace, scenario: Any, std: Any, options: Any) ->
     if args.quick:
         cert = certify(scenario, std.key, options=options, progress=progress)
     else:
-        cert = certify_envelope(scenario, std.key, options=options, progress=progress)
+        cert = certify_envelope(
+            scenario,
+            std.key,
+            options=options,
+            progress=progress,
+            compensation=args.compensation,
+        )
     for bar in bars:
         bar.close()
     interrupted = bool(cert.stopped) and "interrupted" in cert.stopped
@@ -221,6 +242,11 @@ def _certify(args: argparse.Namespace, scenario: Any, std: Any, options: Any) ->
             )
         else:
             print(f"  {'ENVELOPE':<14} {_envelope_line(cert.envelope_conditions)}")
+            if cert.compensation == "latitude":
+                print(
+                    f"  {'COMPENSATION':<14} ballistic compensation set for each latitude: "
+                    "pendulosity Schuler-tuned there, damping torques scaled with it"
+                )
         for check in cert.stability:
             print(f"  {'STABILITY':<14} {check.line()}")
         tables = {t.key: t for t in cert.envelope}

@@ -195,8 +195,8 @@ def test_turn_conditions_state_the_lateral_acceleration(scenario: Scenario) -> N
 def test_the_whole_envelope_of_each_standard() -> None:
     a821 = Envelope.whole(A821)
     assert [round(math.degrees(x)) for x in a821.latitudes] == [0, 10, 20, 30, 40, 50, 60, 70]
-    assert len(a821.switch_on_azimuths) == 11
-    assert max(abs(math.degrees(a)) for a in a821.switch_on_azimuths) == pytest.approx(180.0)
+    assert len(a821.switch_on_azimuths) == 12
+    assert max(abs(math.degrees(a)) for a in a821.switch_on_azimuths) == pytest.approx(175.0)
     assert [round(math.degrees(x)) for x in Envelope.whole(standard("a424")).latitudes][-1] == 60
     with pytest.raises(InputError, match="top latitude 60 deg; got 70 deg"):
         certify_envelope(load_scenario(EXAMPLE), "a424", envelope=a821)

@@ -84,6 +84,9 @@ class Certification:
         certification.
     envelope_conditions
         The envelope judged over, or None for a quick run.
+    compensation
+        ``"none"`` or ``"latitude"``: the instrument's ballistic compensation set for each
+        latitude (:mod:`~gyrocompass.analysis.marine.compensation`).
     """
 
     scenario: Scenario
@@ -94,6 +97,7 @@ class Certification:
     stability: tuple[StabilityCheck, ...] = ()
     envelope: tuple[ClauseEnvelope, ...] = ()
     envelope_conditions: Envelope | None = None
+    compensation: str = "none"
 
     @property
     def quick(self) -> bool:
@@ -120,6 +124,7 @@ class Certification:
             "wall_time_s": self.wall_time,
             "stopped": self.stopped or None,
             "scope": "quick" if self.quick else "envelope",
+            "compensation": self.compensation,
             "certification": not self.quick,
             "scope_note": QUICK_NOTE
             if self.quick

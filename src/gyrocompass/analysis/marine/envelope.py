@@ -37,6 +37,11 @@ from gyrocompass.analysis.marine.clauses import (
     _run_up,
     _RunUp,
 )
+from gyrocompass.analysis.marine.compensation import (
+    Compensation,
+    check_compensation,
+    latitude_compensated,
+)
 from gyrocompass.analysis.marine.envelope_cases import (
     COURSES,
     LATITUDE_STEP,
@@ -99,9 +104,20 @@ class _Judged:
         return result, ClauseEnvelope(self.key, tuple(self.cases), self.worst_index)
 
 
-def _signed(scenario: Scenario, latitude: float) -> float:
-    """``latitude`` on the scenario's side of the equator."""
-    return math.copysign(latitude, scenario.base.latitude or 1.0)
+@dataclass(frozen=True)
+class _AtLatitude:
+    """The instrument a clause is run with at each latitude of the envelope: the
+    scenario's own, or with its control gain set for the latitude (``compensation``)."""
+
+    scenario: Scenario
+    compensation: Compensation
+
+    def __call__(self, latitude: float) -> tuple[float, Scenario]:
+        """``latitude`` on the scenario's side of the equator, and the scenario there."""
+        phi = math.copysign(latitude, self.scenario.base.latitude or 1.0)
+        if self.compensation == "latitude":
+            return phi, latitude_compensated(self.scenario, phi)
+        return phi, self.scenario
 
 
 def _azimuth(a: float) -> str:
@@ -247,7 +263,7 @@ def _repeatability_case(
 
 
 def _static(
-    scenario: Scenario,
+    at: _AtLatitude,
     std: Standard,
     envelope: Envelope,
     options: Options,
@@ -260,7 +276,7 @@ def _static(
     }
     total, done = len(envelope.latitudes) * len(envelope.switch_on_azimuths), 0
     for lat in envelope.latitudes:
-        phi = _signed(scenario, lat)
+        phi, scenario = at(lat)
         rest = _at_rest(scenario, phi)
         runs = []
         for a in envelope.switch_on_azimuths:
@@ -279,7 +295,7 @@ def _static(
 
 
 def _rolling(
-    scenario: Scenario,
+    at: _AtLatitude,
     std: Standard,
     envelope: Envelope,
     options: Options,
@@ -290,16 +306,16 @@ def _rolling(
     judged = _Judged("rolling", [])
     for i, lat in enumerate(envelope.latitudes):
         # The clause runs at its standard's top latitude: here, at each of the envelope's.
-        at = replace(std, max_latitude=lat)
-        result = rolling_clause(scenario, at, options, None)
-        judged.add(_signed(scenario, lat), _azimuth(options.run_up_error), result)
+        phi, scenario = at(lat)
+        result = rolling_clause(scenario, replace(std, max_latitude=lat), options, None)
+        judged.add(phi, _azimuth(options.run_up_error), result)
         if progress is not None:
             progress(i + 1, len(envelope.latitudes))
     return judged
 
 
 def _speed_changes(
-    scenario: Scenario,
+    at: _AtLatitude,
     std: Standard,
     envelope: Envelope,
     options: Options,
@@ -313,7 +329,7 @@ def _speed_changes(
         for s in envelope.stops
     ]
     for i, (lat, course, stop) in enumerate(cases):
-        phi = _signed(scenario, lat)
+        phi, scenario = at(lat)
         result = speed_change_clause(scenario, std, phi, options, stop=stop, course=course)
         name = f"{'stop' if stop else 'speed-up'} on course {math.degrees(course) % 360:03.0f}"
         judged.add(phi, name, result)
@@ -323,7 +339,7 @@ def _speed_changes(
 
 
 def _course_changes(
-    scenario: Scenario,
+    at: _AtLatitude,
     std: Standard,
     envelope: Envelope,
     options: Options,
@@ -337,7 +353,7 @@ def _course_changes(
         for d in envelope.turn_directions
     ]
     for i, (lat, course, direction) in enumerate(cases):
-        phi = _signed(scenario, lat)
+        phi, scenario = at(lat)
         result = course_change_clause(
             scenario, std, phi, options, course=course, direction=direction
         )
@@ -347,10 +363,10 @@ def _course_changes(
     return judged
 
 
-def _residuals(scenario: Scenario, std: Standard, envelope: Envelope) -> _Judged:
+def _residuals(at: _AtLatitude, std: Standard, envelope: Envelope) -> _Judged:
     judged = _Judged("residual", [])
     for lat in envelope.latitudes:
-        phi = _signed(scenario, lat)
+        phi, scenario = at(lat)
         judged.add(phi, "worst of courses 000-315", residual_clause(scenario, std, phi))
     return judged
 
@@ -368,6 +384,7 @@ def certify_envelope(
     options: Options | None = None,
     progress: Callable[[str], Progress] | None = None,
     clauses: Collection[str] | None = None,
+    compensation: Compensation = "none",
 ) -> Certification:
     """Judge every clause of the standard ``key`` over its envelope.
 
@@ -391,6 +408,10 @@ def certify_envelope(
         Only these clauses (keys of :meth:`Standard.limits`; the four static clauses,
         which judge the same run-ups, are run together if any is asked); default every
         clause.
+    compensation
+        ``"none"``: the scenario's instrument at every latitude; ``"latitude"``: its
+        control gain set for each latitude (:func:`~gyrocompass.analysis.marine.
+        compensation.latitude_compensated`, the corrector a navigator sets).
 
     Returns
     -------
@@ -424,8 +445,10 @@ def certify_envelope(
             "certify needs a pendulous instrument (pendulum.offset > 0): a free gyroscope has "
             "no north-seeking moment; got offset 0"
         )
-    equilibrium(_at_rest(scenario, _signed(scenario, top)))  # no settle point: before work
-    checks = stability(scenario, std, opts)
+    at = _AtLatitude(scenario, check_compensation(compensation))
+    phi_top, at_top = at(top)
+    equilibrium(_at_rest(at_top, phi_top))  # no settle point: fail before work
+    checks = stability(at_top, std, opts)
     if opts.model == "averaged" and any(not c.stable for c in checks):
         raise InputError(
             "--model averaged cannot certify an instrument whose nutation or slow mode grows "
@@ -445,16 +468,16 @@ def certify_envelope(
 
     try:
         if wanted & set(_STATIC):
-            for judged in _static(scenario, std, env, opts, bars("settling")):
+            for judged in _static(at, std, env, opts, bars("settling")):
                 keep(judged)
         if "rolling" in wanted:
-            keep(_rolling(scenario, std, env, opts, bars("rolling")))
+            keep(_rolling(at, std, env, opts, bars("rolling")))
         if "speed_change" in wanted:
-            keep(_speed_changes(scenario, std, env, opts, bars("speed_change")))
+            keep(_speed_changes(at, std, env, opts, bars("speed_change")))
         if "course_change" in wanted:
-            keep(_course_changes(scenario, std, env, opts, bars("course_change")))
+            keep(_course_changes(at, std, env, opts, bars("course_change")))
         if "residual" in wanted:
-            keep(_residuals(scenario, std, env))
+            keep(_residuals(at, std, env))
     except (SimulationStoppedError, KeyboardInterrupt) as exc:
         if isinstance(exc, SimulationStoppedError):
             why = f"{exc} (status {exc.status})"
@@ -473,6 +496,7 @@ def certify_envelope(
         checks,
         envelope=tuple(tables),
         envelope_conditions=env,
+        compensation=at.compensation,
     )
 
 

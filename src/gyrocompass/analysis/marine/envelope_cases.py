@@ -15,8 +15,12 @@ from gyrocompass.model import InputError
 TurnDirection = Literal["starboard", "port"]
 # The envelope's latitude step, deg: the top latitude is always included.
 LATITUDE_STEP = 10.0
-# Switch-on azimuths all round, deg: both sides at growing errors, and due south.
-SWITCH_ON_AZIMUTHS = (5.0, -5.0, 20.0, -20.0, 45.0, -45.0, 90.0, -90.0, 135.0, -135.0, 180.0)
+# Switch-on azimuths all round, deg: both sides at growing errors, up to 5 deg short of
+# south (due south, with no tilt, is the unstable equilibrium of the south-pointing
+# position: at the equator a compass switched on there stays there).
+SWITCH_ON_AZIMUTHS = tuple(
+    s * a for a in (5.0, 20.0, 45.0, 90.0, 135.0, 175.0) for s in (1.0, -1.0)
+)
 # The starting courses of the turns and speed changes, deg.
 COURSES = (0.0, 90.0, 180.0, 270.0)
 

@@ -292,7 +292,8 @@ def test_a_stopped_certification_keeps_the_clauses_it_finished(tmp_path: Path) -
         "clauses completed before it: settling, settle_point, settle_rms, repeatability; "
         f"the report was not written into {tmp_path / 'report'}"
     )
-    # The finished clauses are printed with their verdicts, the rest not.
+    # The finished clauses are printed with their verdicts (over the envelope the run-ups
+    # from 45 deg and more of switch-on azimuth do not settle: FAIL), the rest not.
     assert "tuned-damped: IMO A.821(19), gyrocompasses for high-speed craft: STOPPED" in stdout
     for title in (
         "settling time (static)",
@@ -300,7 +301,7 @@ def test_a_stopped_certification_keeps_the_clauses_it_finished(tmp_path: Path) -
         "RMS of the readings about their mean",
         "repeatability of the settle point",
     ):
-        assert f"PASS           {title}: measured" in stdout
+        assert f"FAIL           {title}: measured" in stdout
     assert "rolling and pitching" not in stdout
     DirectoryLock(tmp_path / "report").acquire().release()
 

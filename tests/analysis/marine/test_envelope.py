@@ -202,3 +202,29 @@ def test_the_whole_envelope_of_each_standard() -> None:
         certify_envelope(load_scenario(EXAMPLE), "a424", envelope=a821)
     with pytest.raises(InputError, match="latitudes must not be empty"):
         Envelope(latitudes=())
+
+
+def test_an_interrupted_envelope_keeps_the_clauses_done(scenario: Scenario) -> None:
+    # Ctrl-C between two clauses (as the rolling clause's progress bar is made): the
+    # static clauses, done, are kept with their table; the suite says where it stopped.
+    def progress(key: str) -> None:
+        if key == "rolling":
+            raise KeyboardInterrupt
+
+    envelope = Envelope(
+        latitudes=(math.radians(30.0),),
+        switch_on_azimuths=(math.radians(5.0),),
+        turn_courses=(0.0,),
+        speed_courses=(0.0,),
+    )
+    cert = certify_envelope(scenario, "a821", envelope=envelope, progress=progress)
+    done = ("settling", "settle_point", "settle_rms", "repeatability")
+    assert tuple(c.key for c in cert.clauses) == done
+    assert tuple(t.key for t in cert.envelope) == done
+    assert cert.stopped == (
+        "interrupted between two simulations; clauses completed before it: "
+        "settling, settle_point, settle_rms, repeatability"
+    )
+    assert not cert.passed
+    # 30 deg as given, not 29.999999999999996.
+    assert cert.to_dict()["envelope"]["clauses"][0]["cases"][0]["latitude_deg"] == 30.0

@@ -13,6 +13,14 @@ from gyrocompass.analysis.marine.standards import Standard
 from gyrocompass.model import InputError
 
 TurnDirection = Literal["starboard", "port"]
+
+
+def _deg(x: float) -> float:
+    """Degrees of an envelope's angle, rounded to 1e-9 deg (a grid's 30 deg made from
+    radians reads 29.999999999999996)."""
+    return round(math.degrees(x), 9)
+
+
 # The envelope's latitude step, deg: the top latitude is always included.
 LATITUDE_STEP = 10.0
 # Switch-on azimuths all round, deg: both sides at growing errors, up to 5 deg short of
@@ -68,11 +76,11 @@ class Envelope:
 
     def to_dict(self) -> dict[str, Any]:
         return {
-            "latitudes_deg": [math.degrees(x) for x in self.latitudes],
-            "switch_on_azimuths_deg": [math.degrees(a) for a in self.switch_on_azimuths],
-            "turn_courses_deg": [math.degrees(k) for k in self.turn_courses],
+            "latitudes_deg": [_deg(x) for x in self.latitudes],
+            "switch_on_azimuths_deg": [_deg(a) for a in self.switch_on_azimuths],
+            "turn_courses_deg": [_deg(k) for k in self.turn_courses],
             "turn_directions": list(self.turn_directions),
-            "speed_courses_deg": [math.degrees(k) for k in self.speed_courses],
+            "speed_courses_deg": [_deg(k) for k in self.speed_courses],
             "speed_changes": ["stop" if s else "speed-up" for s in self.stops],
         }
 
@@ -102,7 +110,7 @@ class EnvelopeCase:
 
     def to_dict(self) -> dict[str, Any]:
         return {
-            "latitude_deg": math.degrees(self.latitude),
+            "latitude_deg": _deg(self.latitude),
             "case": self.case,
             "measured": self.measured if math.isfinite(self.measured) else None,
             "limit": self.limit,

@@ -213,7 +213,10 @@ def _certify(args: argparse.Namespace, scenario: Any, std: Any, options: Any) ->
     def progress(key: str) -> _common.ProgressBar:
         for bar in bars:
             bar.close()
-        bars.append(_common.ProgressBar(f"{std.key} {key}"))
+        # Over the envelope the bars count each clause's cases, in a quick run the
+        # simulated seconds.
+        counting = "" if args.quick else "cases"
+        bars.append(_common.ProgressBar(f"{std.key} {key}", counting=counting))
         return bars[-1]
 
     if args.quick:

@@ -173,6 +173,9 @@ def test_the_envelopes_table_is_in_the_json(small: Certification) -> None:
     assert settling["worst"]["measured"] is None and settling["worst"]["verdict"] == "fail"
     # A run at one point of the envelope (what `certify` returns) says it is no
     # certification.
+    # The linear stability at every latitude of the envelope.
+    assert [round(math.degrees(c.latitude)) for c in small.stability] == [45, 70]
+    assert all(c.stable for c in small.stability)
     quick = Certification(small.scenario, A821, small.clauses, 0.0).to_dict()
     assert quick["scope"] == "quick" and quick["certification"] is False
     assert "not a certification" in quick["scope_note"] and quick["envelope"] is None

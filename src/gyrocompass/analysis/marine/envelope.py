@@ -51,7 +51,7 @@ from gyrocompass.analysis.marine.envelope_cases import (
     EnvelopeCase,
 )
 from gyrocompass.analysis.marine.rolling_scan import rolling_clause
-from gyrocompass.analysis.marine.stability_check import stability
+from gyrocompass.analysis.marine.stability_check import StabilityCheck, stability
 from gyrocompass.analysis.marine.standards import HOUR, Standard, standard
 from gyrocompass.analysis.steady.equilibrium import equilibrium
 from gyrocompass.model import InputError, Scenario
@@ -371,6 +371,20 @@ def _residuals(at: _AtLatitude, std: Standard, envelope: Envelope) -> _Judged:
     return judged
 
 
+def _stability(
+    at: _AtLatitude, std: Standard, envelope: Envelope, options: Options
+) -> tuple[StabilityCheck, ...]:
+    """The instrument's linear stability at rest at every latitude of the envelope."""
+    out = []
+    for lat in envelope.latitudes:
+        phi, scenario = at(lat)
+        # The check at the run-ups' latitude, here each of the envelope's.
+        out.append(
+            stability(scenario, replace(std, max_latitude=lat), replace(options, latitude=phi))[0]
+        )
+    return tuple(out)
+
+
 def _note(envelope: Envelope) -> str:
     lats = [math.degrees(x) for x in envelope.latitudes]
     return f"the envelope (latitudes {', '.join(f'{x:g}' for x in lats)} deg)"
@@ -448,7 +462,7 @@ def certify_envelope(
     at = _AtLatitude(scenario, check_compensation(compensation))
     phi_top, at_top = at(top)
     equilibrium(_at_rest(at_top, phi_top))  # no settle point: fail before work
-    checks = stability(at_top, std, opts)
+    checks = _stability(at, std, env, opts)
     if opts.model == "averaged" and any(not c.stable for c in checks):
         raise InputError(
             "--model averaged cannot certify an instrument whose nutation or slow mode grows "

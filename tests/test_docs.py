@@ -78,7 +78,16 @@ def test_certify_prints_what_the_docs_show(capsys: pytest.CaptureFixture[str]) -
     start = text.index("```\nsmall: IMO A.821(19)") + 4
     shown = text[start : text.index("```", start)]
     assert (
-        main(["certify", str(ROOT / "examples" / "certify-small.toml"), "--standard", "a821"]) == 0
+        main(
+            [
+                "certify",
+                str(ROOT / "examples" / "certify-small.toml"),
+                "--quick",
+                "--standard",
+                "a821",
+            ]
+        )
+        == 0
     )
     printed = capsys.readouterr().out
 
@@ -98,7 +107,10 @@ def test_the_paper_rotor_settles_while_rolling_as_the_docs_say(
 ) -> None:
     from gyrocompass.cli.main import main
 
-    assert main(["certify", str(ROOT / "examples" / "certify.toml"), "--standard", "a821"]) == 0
+    assert (
+        main(["certify", str(ROOT / "examples" / "certify.toml"), "--quick", "--standard", "a821"])
+        == 0
+    )
     assert (
         "PASS           settling while rolling and pitching: measured 4.88 h, limit 6 h, margin "
         "1.12 h (IMO A.821(19) 4.2.1; averaged model)"

@@ -21,9 +21,7 @@ from gyrocompass.plots.certification import _inline, clause_figure
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
-@pytest.fixture(scope="module")
-def certified(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
-    out = tmp_path_factory.mktemp("cert")
+def _certify(out: Path, *extra: str) -> dict[str, Any]:
     scenario = EXAMPLES / "certify-small.toml"
     buffer = io.StringIO()
     with contextlib.redirect_stdout(buffer):
@@ -36,6 +34,7 @@ def certified(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
                 "--json",
                 "--corrector",
                 "manufacturer",
+                *extra,
             ]
         )
     return {
@@ -45,6 +44,35 @@ def certified(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
         "html": (out / "report" / "report.html").read_text(encoding="utf-8"),
         "sha": hashlib.sha256(scenario.read_bytes()).hexdigest(),
     }
+
+
+@pytest.fixture(scope="module")
+def certified(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
+    """A quick run: each clause at one point, its readings in the report."""
+    return _certify(tmp_path_factory.mktemp("cert"), "--quick")
+
+
+@pytest.fixture(scope="module")
+def enveloped(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
+    """The certification over the envelope."""
+    return _certify(tmp_path_factory.mktemp("envelope"))
+
+
+def test_the_envelope_report_holds_every_case_and_the_quick_one_says_it_is_not_one(
+    certified: dict[str, Any], enveloped: dict[str, Any]
+) -> None:
+    md = enveloped["md"]
+    assert "judged at its worst case over the standard's envelope: latitudes 0, 10" in md
+    assert "## The envelope" in md and "QUICK RUN" not in md
+    tables = enveloped["json"]["envelope"]["clauses"]
+    cases = sum(len(t["cases"]) for t in tables)
+    rows = [line for line in md.splitlines() if line.startswith("| ") and " deg" in line]
+    assert cases > 100 and sum("(worst)" in row for row in rows) == len(tables)
+    assert md.count("\n### ") == len(tables) and "<h3>" in enveloped["html"]
+    assert (
+        "**QUICK RUN: each clause at one point of its envelope; this is not a " in (certified["md"])
+    )
+    assert "## The envelope" not in certified["md"]
 
 
 def test_the_json_holds_the_provenance_and_the_instrument(certified: dict[str, Any]) -> None:

@@ -257,6 +257,55 @@ def _clause_readings(c: ClauseResult) -> list[str]:
     return []
 
 
+def _degrees(values: tuple[float, ...]) -> str:
+    return ", ".join(f"{math.degrees(x):g}" for x in values)
+
+
+def _scope(cert: Certification) -> list[str]:
+    """What the verdict covers: the envelope, or one point of it (not a certification)."""
+    env = cert.envelope_conditions
+    if env is None:
+        return [
+            "**QUICK RUN: each clause at one point of its envelope; this is not a certification.**",
+            "",
+        ]
+    return [
+        "Each clause is judged at its worst case over the standard's envelope: latitudes "
+        f"{_degrees(env.latitudes)} deg, switch-on azimuths {_degrees(env.switch_on_azimuths)} "
+        f"deg, 180 deg turns to {' and '.join(env.turn_directions)} from courses "
+        f"{_degrees(env.turn_courses)} deg, "
+        + " and ".join("stops" if stop else "speed-ups" for stop in env.stops)
+        + f" on courses {_degrees(env.speed_courses)} deg (the table of every case below).",
+        "",
+    ]
+
+
+def _envelope(cert: Certification) -> list[str]:
+    """Every case of the envelope, clause by clause, the worst one marked."""
+    if not cert.envelope:
+        return []
+    titles = {c.key: c.title for c in cert.clauses}
+    lines = ["## The envelope", ""]
+    for table in cert.envelope:
+        failed = sum(case.verdict == "fail" for case in table.cases)
+        lines += [
+            f"### {titles.get(table.key, table.key)}: {len(table.cases)} cases, {failed} fail",
+            "",
+            "| latitude (deg) | case | measured | limit | margin | verdict |",
+            "|---|---|---|---|---|---|",
+        ]
+        for k, case in enumerate(table.cases):
+            worst = " (worst)" if k == table.worst else ""
+            margin = _value(case.margin, case.unit) if math.isfinite(case.margin) else "none"
+            lines.append(
+                f"| {math.degrees(case.latitude):g} | {case.case}{worst} | "
+                f"{_value(case.measured, case.unit)} | {_value(case.limit, case.unit)} | "
+                f"{margin} | {_verdict(case.verdict)} |"
+            )
+        lines.append("")
+    return lines
+
+
 def markdown(cert: Certification, figures: dict[str, str]) -> str:
     """The report as Markdown; ``figures`` maps clause keys to relative PNG paths."""
     std = cert.standard
@@ -278,6 +327,7 @@ def markdown(cert: Certification, figures: dict[str, str]) -> str:
             for c in failed
         ],
         *([""] if failed else []),
+        *_scope(cert),
         *([f"The suite stopped early: {cert.stopped}.", ""] if cert.stopped else []),
         *[
             f"Linear stability: {check.line()}."
@@ -299,7 +349,7 @@ def markdown(cert: Certification, figures: dict[str, str]) -> str:
             f"| {c.title} | {_source(c)} | {_value(c.limit, c.unit)} | "
             f"{_value(c.measured, c.unit)} | {_margin(c)} | {_verdict(c.verdict)} | {c.model} |"
         )
-    lines += ["", *_instrument(cert), *_conditions(cert)]
+    lines += ["", *_envelope(cert), *_instrument(cert), *_conditions(cert)]
     for c in cert.clauses:
         lines += [
             f"## {c.title}",
@@ -352,6 +402,8 @@ def _html(text: str, images: dict[str, bytes]) -> str:
             body.append(f"<h1>{html.escape(line[2:])}</h1>")
         elif line.startswith("## "):
             body.append(f"<h2>{html.escape(line[3:])}</h2>")
+        elif line.startswith("### "):
+            body.append(f"<h3>{html.escape(line[4:])}</h3>")
         elif line.startswith("- "):
             body.append(f"<p>{_inline(line[2:])}</p>")
         elif line.startswith("!["):

@@ -80,7 +80,7 @@ def _axis_check(sc: Scenario, axis: ExcitationAxis, exact: bool) -> _AxisCheck:
         if exact and r.label == "principal 2ω[nutation]":
             ex = floquet_exponent(sc, axis)(t.centre, VIBRATION)
         elif exact and r.label == "principal 2ω[slow]":
-            # One excitation period is hours: the reduced (scaled-inertia) analysis.
+            # One excitation period is hours: the slow analysis (the reduced model by default).
             ex = slow_floquet(sc, Excitation(axis, VIBRATION, t.centre)).largest_exponent
         if ex is not None:
             # NaN: the periodic motion was not found, and no exponent decides.

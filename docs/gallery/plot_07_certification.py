@@ -1,35 +1,48 @@
 """
-Certification against IMO A.821
-===============================
+Certification over the envelope of IMO A.821
+============================================
 
-:func:`gyrocompass.analysis.marine.certification.certify` runs every performance clause
-of a standard (IMO A.424, A.821 or ISO 22090-1) on an instrument: the run-ups from
-switch-on, the settle point and its spread, repeatability, settling while rolling and
-pitching, the error after a speed change and after a 180° course change, the residual
-error after the speed and course correction.  Each clause reports its conditions,
-limit, measured value, margin, verdict and the model its simulations used.
+:func:`gyrocompass.analysis.marine.envelope.certify_envelope` judges every performance
+clause of a standard (IMO A.424, A.821 or ISO 22090-1) over the standard's envelope:
+run-ups from twelve switch-on azimuths at every latitude from 0° to the top one in 10°
+steps, stops and speed-ups on four courses, 180° turns from four courses to both sides.
+Each clause's verdict is that of its worst case, which its conditions name.
+:func:`~gyrocompass.analysis.marine.certification.certify` (``gyrocompass certify
+--quick``) runs each clause at one point of the envelope instead: a quick run, not a
+certification.
 
 ``examples/certify-small.toml`` is a real gyrocompass's slow dynamics (Schuler-tuned at
-45°, damped in tilt, with a nutation damper) on a small rotor spun at 10 rad/s, so
-that the whole suite runs in seconds.  The figure draws each clause's heading-error
-record inside the band its limit allows (red dashes), with the settling time marked
-in green: the envelope of the standard against what the instrument does.  It passes
-every clause but settling while rolling, where the readings at a 15-s roll leave the
-settle-point band.  ``gyrocompass certify examples/certify.toml --standard a821
---report out/cert`` certifies the full-size instrument (the paper's rotor); :doc:`/certification`
-says where each clause and its limit come from.
+45°, damped in tilt, with a nutation damper) on a small rotor spun at 10 rad/s, so that
+the envelope runs in seconds.  The quick run passes every clause; the envelope does not:
+78 of its 96 run-ups never settle within 6 h (the first of them at the equator from a
+switch-on azimuth of +20°), and at 70° a stop from 70 kn and a 180° turn at 20°/s leave errors far beyond their limits (a
+fixed design cannot pass both ends of the envelope, :doc:`/certification`).  The table
+names each clause's worst case; the figure draws every turn and every speed change over
+latitude (grey dots), the worst of them at each latitude (orange), the case the quick
+run ran (blue: the turn from north to starboard, the stop on course north) against the
+limit (red dashes), and the quick run's single point (the black star) at 45°, where the
+manoeuvres pass.
+
+The envelope here is reduced in one place to keep the example short: the rolling clause
+(whose scans of roll periods are nearly all of the envelope's time) is judged at 0°, 40°
+and 70° instead of at all eight latitudes.  ``gyrocompass certify
+examples/certify-small.toml`` judges the whole envelope (about 20 s), and
+``gyrocompass certify examples/certify.toml --report out/cert`` the full-size
+instrument (the paper's rotor, about a minute).
 """
 
 # %%
-# Run the suite
-# -------------
+# The quick run: one point per clause
+# -----------------------------------
+import math
 from pathlib import Path
 
 import matplotlib.pyplot as plt
-import numpy as np
 import pandas as pd
 
 from gyrocompass.analysis.marine.certification import certify
+from gyrocompass.analysis.marine.envelope import Envelope, certify_envelope
+from gyrocompass.analysis.marine.standards import standard
 from gyrocompass.io import load_scenario
 
 
@@ -48,56 +61,101 @@ def examples_folder() -> Path:
 
 EXAMPLES = examples_folder()
 instrument = load_scenario(EXAMPLES / "certify-small.toml")
-result = certify(instrument, "a821")
-print(f"{result.standard.title}: {'PASS' if result.passed else 'FAIL'} ({result.wall_time:.1f} s)")
-for check in result.stability:
-    print(check.line())
+quick = certify(instrument, "a821")
+print(f"quick run: {'PASS' if quick.passed else 'FAIL'} ({quick.wall_time:.1f} s)")
+for clause in quick.clauses:
+    print(f"  {clause.key:14s} {clause.measured:8.3f} {clause.unit:3s} {clause.verdict}")
 
 # %%
-# Every clause
+# The envelope
 # ------------
-pd.DataFrame(
-    [
-        {
-            "clause": c.title,
-            "source": c.source,
-            "measured": c.measured,
-            "limit": c.limit,
-            "margin": c.margin,
-            "unit": c.unit,
-            "verdict": c.verdict,
-            "model": c.model,
-        }
-        for c in result.clauses
-    ]
-).style.format(precision=3).hide(axis="index")
+# Every clause over the whole envelope of A.821 (latitudes 0-70°), but the rolling
+# clause at three latitudes; each call returns a
+# :class:`~gyrocompass.analysis.marine.certification.Certification` whose ``envelope``
+# holds every case of every clause.
+a821 = standard("a821")
+whole = Envelope.whole(a821)
+others = [key for key in a821.limits() if key != "rolling"]
+over_envelope = certify_envelope(instrument, "a821", envelope=whole, clauses=others)
+rolling = certify_envelope(
+    instrument,
+    "a821",
+    envelope=Envelope(latitudes=tuple(math.radians(x) for x in (0.0, 40.0, 70.0))),
+    clauses=["rolling"],
+)
+clauses = {c.key: c for c in (*over_envelope.clauses, *rolling.clauses)}
+tables = {t.key: t for t in (*over_envelope.envelope, *rolling.envelope)}
+passed = all(c.verdict == "pass" for c in clauses.values())
+print(
+    f"envelope: {'PASS' if passed else 'FAIL'} "
+    f"({over_envelope.wall_time + rolling.wall_time:.1f} s, "
+    f"{sum(len(t.cases) for t in tables.values())} cases)"
+)
 
 # %%
-# The records inside their limits
-# -------------------------------
-recorded = [c for c in result.clauses if len(c.t)]
-fig, axes = plt.subplots(
-    (len(recorded) + 2) // 3,
-    3,
-    figsize=(11, 2.6 * ((len(recorded) + 2) // 3)),
-    layout="constrained",
-)
-for ax, clause in zip(axes.flat, recorded, strict=False):
-    colour = "tab:red" if clause.verdict == "fail" else "tab:blue"
-    if clause.key == "residual":  # one reading per course
-        ax.plot(clause.t, clause.error, "o-", color=colour)
-        ax.set_xlabel("course, deg")
-    else:
-        ax.plot(clause.t / 3600.0, clause.error, color=colour, lw=0.9)
-        ax.set_xlabel("time, h")
-        if clause.marker is not None and np.isfinite(clause.marker):
-            ax.axvline(clause.marker / 3600.0, color="tab:green", lw=1.0)
-    if clause.band is not None:
-        for sign in (1.0, -1.0):
-            ax.axhline(sign * clause.band, color="tab:red", ls="--", lw=0.9)
-    ax.set_ylabel("heading error, deg")
-    ax.set_title(f"{clause.key}: {clause.verdict}", fontsize=9)
+# Each clause at its worst case
+# -----------------------------
+rows = []
+for key in a821.limits():
+    table, clause = tables[key], clauses[key]
+    worst = table.worst_case
+    rows.append(
+        {
+            "clause": key,
+            "cases": len(table.cases),
+            "fail": sum(case.verdict == "fail" for case in table.cases),
+            # A run-up that never settles has no finite settling time.
+            "worst": worst.measured if math.isfinite(worst.measured) else "never",
+            "limit": worst.limit,
+            "unit": worst.unit,
+            "at": f"{math.degrees(worst.latitude):.0f}°, {worst.case}",
+            "verdict": clause.verdict,
+            "quick run": next(q.measured for q in quick.clauses if q.key == key),
+        }
+    )
+pd.DataFrame(rows).style.format(precision=3).hide(axis="index")
+
+# %%
+# The manoeuvres over latitude
+# ----------------------------
+# Every case of the two manoeuvre clauses (dots: each starting course and side), the
+# worst of them at each latitude, the case the quick run ran at every latitude, the
+# limit (red dashes) and the quick run's point.  A turn to port from 000 mirrors one to
+# starboard from 180, so the worst turn is the same case on either side.
+quick_case = {"course_change": "turn to starboard from 000", "speed_change": "stop on course 000"}
+fig, axes = plt.subplots(1, 2, figsize=(10, 4), layout="constrained", sharex=True)
+for ax, (key, case) in zip(axes, quick_case.items(), strict=True):
+    cases = tables[key].cases
+    lats = sorted({c.latitude for c in cases})
+    degrees = [math.degrees(x) for x in lats]
+    ax.plot(
+        [math.degrees(c.latitude) for c in cases],
+        [c.measured for c in cases],
+        ".",
+        color="tab:grey",
+        alpha=0.6,
+        label="every case",
+    )
+    ax.plot(
+        degrees,
+        [max(c.measured for c in cases if c.latitude == x) for x in lats],
+        "-",
+        color="tab:orange",
+        label="the worst case",
+    )
+    ax.plot(
+        degrees,
+        [next(c.measured for c in cases if c.latitude == x and c.case == case) for x in lats],
+        "-",
+        color="tab:blue",
+        label=case,
+    )
+    ax.axhline(cases[0].limit, color="tab:red", ls="--", lw=1.0, label="A.821 limit")
+    point = next(q for q in quick.clauses if q.key == key)
+    ax.plot(math.degrees(instrument.base.latitude), point.measured, "k*", ms=11, label="quick run")
+    ax.set_xlabel("latitude, deg")
+    ax.set_ylabel("heading error after it, deg")
+    ax.set_title(clauses[key].title, fontsize=10)
     ax.grid(alpha=0.3)
-for ax in axes.flat[len(recorded) :]:
-    ax.set_axis_off()
+    ax.legend(fontsize=8)
 plt.show()

@@ -15,8 +15,9 @@ certification.
 45°, damped in tilt, with a nutation damper) on a small rotor spun at 10 rad/s, so that
 the envelope runs in seconds.  The quick run passes every clause; the envelope does not:
 78 of its 96 run-ups never settle within 6 h (the first of them at the equator from a
-switch-on azimuth of +20°), and at 70° a stop from 70 kn and a 180° turn at 20°/s leave errors far beyond their limits (a
-fixed design cannot pass both ends of the envelope, :doc:`/certification`).  The table
+switch-on azimuth of +20°), and at 70° a stop from 70 kn and a 180° turn at 20°/s leave
+errors far beyond their limits (a fixed design cannot pass both ends of the envelope,
+:doc:`/certification`).  The table
 names each clause's worst case; the figure draws every turn and every speed change over
 latitude (grey dots), the worst of them at each latitude (orange), the case the quick
 run ran (blue: the turn from north to starboard, the stop on course north) against the

@@ -135,14 +135,14 @@ plt.show()
 # %%
 # The synthesised roll against its target
 # ---------------------------------------
-# The target: S(ω) D(θ) |RAO_roll(ω, θ)|² over the wave frequencies ω and directions θ
-# (D the cos²ˢ spreading about the mean heading), gathered at the encounter frequency
-# |ωe| the ship meets each at.  The synthesis draws its components between the wave
-# frequencies that hold all but a sliver of the motion at the mean heading
-# (:func:`~gyrocompass.model.sea.bin_edges`); the target is taken over the same band,
-# and over all frequencies for comparison.  Beside the hour's roll (this sea, seed 1),
-# Welch's estimate averaged over the rolls of 20 seeds of the same sea (the components
-# alone, no simulation), per rad/s.
+# The target: :math:`S(\omega)\,D(\theta)\,|H_{roll}(\omega, \theta)|^2` over the wave
+# frequencies ω and directions θ (D the cos²ˢ spreading about the mean heading, H the
+# roll RAO), gathered at the encounter frequency :math:`|\omega_e|` the ship meets each
+# at.  The synthesis draws its components between the wave frequencies that hold all but
+# a sliver of the motion at the mean heading (:func:`~gyrocompass.model.sea.bin_edges`);
+# the target is taken over the same band, and over all frequencies for comparison.
+# Beside the hour's roll (this sea, seed 1), Welch's estimate averaged over the rolls of
+# 20 seeds of the same sea (the components alone, no simulation), per rad/s.
 edges = bin_edges(sea, speed)
 theta = np.linspace(-math.pi, math.pi, 721)
 spread = np.cos(theta / 2.0) ** (2.0 * sea.spreading)

@@ -96,6 +96,8 @@ print(
 # %%
 # Each clause at its worst case
 # -----------------------------
+# The envelope's table (what ``gyrocompass certify`` prints), with the quick run's value
+# beside it.
 rows = []
 for key in a821.limits():
     table, clause = tables[key], clauses[key]
@@ -114,7 +116,7 @@ for key in a821.limits():
             "quick run": next(q.measured for q in quick.clauses if q.key == key),
         }
     )
-pd.DataFrame(rows).style.format(precision=3).hide(axis="index")
+print(pd.DataFrame(rows).to_string(index=False, float_format=lambda x: f"{x:.4g}"))
 
 # %%
 # The manoeuvres over latitude

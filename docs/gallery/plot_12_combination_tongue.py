@@ -148,7 +148,7 @@ print(
     f"{found.verdict}; the continuation turns at "
     f"{', '.join(f'{x:.3f}' for x in found.continuation.turning_points)} times the amplitude"
 )
-pd.DataFrame(
+table = pd.DataFrame(
     [
         {
             "α amplitude, rad": m.alpha_amplitude,
@@ -159,4 +159,5 @@ pd.DataFrame(
         }
         for m in found.motions
     ]
-).style.format(precision=3).hide(axis="index")
+)
+print(table.to_string(index=False, float_format=lambda x: f"{x:.4g}"))

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -187,3 +188,36 @@ def test_the_sea_follows_the_base_when_it_is_changed() -> None:
 def test_bad_spectra_are_refused(kwargs: dict, message: str) -> None:
     with pytest.raises(InputError, match=message.replace("(", r"\(").replace(")", r"\)")):
         Spectrum(**kwargs)
+
+
+def test_the_bins_cover_the_motion_of_a_spread_sea() -> None:
+    # examples/seaway.toml: waves spread about 135 deg off the bow, met at 12 kn.  Waves
+    # from other directions than the mean are met at other encounter frequencies, so the
+    # motion's spectrum over wave frequency, averaged over the spreading (here by a fine
+    # quadrature of 721 directions, independent of the bins' 64), reaches beyond the band
+    # of the mean heading; the bins must hold all but a few 1e-3 of each degree of
+    # freedom's variance (a band set at the mean heading alone held 72 % of the roll,
+    # 89 % of the pitch and 34 % of the yaw).
+    from gyrocompass.io import load_scenario
+    from gyrocompass.model.sea import GRAVITY, bin_edges
+
+    scenario = load_scenario(Path(__file__).resolve().parents[2] / "examples" / "seaway.toml")
+    sea, speed = scenario.base.sea, scenario.base.speed
+    assert sea is not None and sea.spreading > 0.0
+    wp = sea.spectrum.peak_frequency
+    w = np.linspace(0.05 * wp, 20.0 * wp, 40001)
+    theta = np.linspace(-math.pi, math.pi, 721)
+    weight = np.cos(theta / 2.0) ** (2.0 * sea.spreading)
+    weight /= weight.sum()
+    edges = bin_edges(sea, speed)
+    inside = (w >= edges[0]) & (w <= edges[-1])
+    for dof in sea.response.dofs:
+        density = np.zeros_like(w)
+        for th, p in zip(theta, weight, strict=True):
+            beta = np.full_like(w, sea.heading + th)
+            we = w - w**2 * speed * np.cos(beta) / GRAVITY
+            density += (
+                p * sea.spectrum.density(w) * np.abs(sea.response.transfer(dof, w, we, beta)) ** 2
+            )
+        total = np.trapezoid(density, w)
+        assert np.trapezoid(density[inside], w[inside]) >= 0.99 * total, dof

@@ -55,9 +55,10 @@ pitch, yaw) and :class:`~gyrocompass.model.Harmonic` accelerations
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Literal
 
 import numpy as np
@@ -428,32 +429,66 @@ class SeaComponents:
         return float(0.5 * np.sum(np.abs(self.response[dof]) ** 2))
 
 
+def _spread_cdf(s: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The cumulative distribution of :math:`\\cos^{2s}(\\theta/2)` on :math:`(-\\pi, \\pi)`:
+    its grid of offsets and its values there, from 0 to 1."""
+    grid = np.linspace(-math.pi, math.pi, 4001)
+    d = np.cos(grid / 2.0) ** (2.0 * s)
+    cdf = np.concatenate(([0.0], np.cumsum(0.5 * (d[1:] + d[:-1]) * np.diff(grid))))
+    return grid, cdf / cdf[-1]
+
+
 def _spread(rng: np.random.Generator, s: float, n: int) -> NDArray[np.float64]:
     """``n`` offsets drawn from :math:`\\cos^{2s}(\\theta/2)` on :math:`(-\\pi, \\pi)`."""
     if s == 0.0:
         return np.zeros(n)
-    grid = np.linspace(-math.pi, math.pi, 4001)
-    d = np.cos(grid / 2.0) ** (2.0 * s)
-    cdf = np.concatenate(([0.0], np.cumsum(0.5 * (d[1:] + d[:-1]) * np.diff(grid))))
-    return np.asarray(np.interp(rng.random(n), cdf / cdf[-1], grid))
+    grid, cdf = _spread_cdf(s)
+    return np.asarray(np.interp(rng.random(n), cdf, grid))
+
+
+#: Directions over which the bins' weighting averages a spread sea: the midpoints of
+#: this many intervals of equal probability of the spreading.
+BIN_DIRECTIONS = 64
+
+
+def _directions(s: float) -> NDArray[np.float64]:
+    """Offsets from the mean heading standing for the spreading, each with the same
+    weight (one, the mean heading itself, for a long-crested sea)."""
+    if s == 0.0:
+        return np.zeros(1)
+    grid, cdf = _spread_cdf(s)
+    levels = (np.arange(BIN_DIRECTIONS) + 0.5) / BIN_DIRECTIONS
+    return np.asarray(np.interp(levels, cdf, grid))
 
 
 def bin_edges(sea: SeaState, speed: float) -> NDArray[np.float64]:
     """The ``components + 1`` edges (wave frequencies, rad/s) of bins of equal energy of
-    the degrees of freedom's motion, each normalised by its variance and summed (at the
-    mean heading), between the frequencies that leave :data:`TAIL` of it out on each
-    side: the components go where the ship moves, every degree of freedom getting its
-    share, so that a lightly damped roll resonance is resolved as finely as the
-    wave's peak."""
+    the degrees of freedom's motion, each normalised by its variance and summed,
+    between the frequencies that leave :data:`TAIL` of it out on each side: the
+    components go where the ship moves, every degree of freedom getting its share, so
+    that a lightly damped roll resonance is resolved as finely as the wave's peak.
+
+    In a spread sea the motion is averaged over the spreading (:func:`_directions`):
+    waves from other directions are met at other encounter frequencies and move the
+    ship by other amounts, and a band chosen at the mean heading alone would leave
+    their share out (a third of the roll of ``examples/seaway.toml``)."""
+    return _bin_edges(replace(sea, seed=0), speed)  # the bins do not depend on the seed
+
+
+@functools.lru_cache(maxsize=64)
+def _bin_edges(sea: SeaState, speed: float) -> NDArray[np.float64]:
     spec = sea.spectrum
     wp = spec.peak_frequency
-    grid = np.linspace(0.05 * wp, 20.0 * wp, 80001)
+    grid = np.linspace(0.05 * wp, 20.0 * wp, 20001)
     s = spec.density(grid)
-    beta = np.full_like(grid, sea.heading)
-    we = grid - grid**2 * speed * np.cos(beta) / GRAVITY
+    motion = {dof: np.zeros_like(grid) for dof in sea.response.dofs}
+    for offset in _directions(sea.spreading):
+        beta = np.full_like(grid, sea.heading + offset)
+        we = grid - grid**2 * speed * np.cos(beta) / GRAVITY
+        for dof in motion:
+            motion[dof] += s * np.abs(sea.response.transfer(dof, grid, we, beta)) ** 2
     total = np.zeros_like(grid)
-    for dof in sea.response.dofs:
-        r = s * np.abs(sea.response.transfer(dof, grid, we, beta)) ** 2
+    for r in motion.values():
         if np.any(r > 0.0):
             total += r / float(np.trapezoid(r, grid))
     if not np.any(total > 0.0):
@@ -461,7 +496,9 @@ def bin_edges(sea: SeaState, speed: float) -> NDArray[np.float64]:
     cum = np.concatenate(([0.0], np.cumsum(0.5 * (total[1:] + total[:-1]) * np.diff(grid))))
     cum /= cum[-1]
     levels = np.linspace(TAIL, 1.0 - TAIL, sea.components + 1)
-    return np.asarray(np.interp(levels, cum, grid))
+    edges = np.asarray(np.interp(levels, cum, grid))
+    edges.setflags(write=False)  # shared by every caller of the cache
+    return edges
 
 
 def sea_components(sea: SeaState, speed: float) -> SeaComponents:

@@ -126,9 +126,10 @@ def test_a_progress_callback_can_interrupt(paper_scenario: Scenario) -> None:
 def test_a_signal_stops_within_one_output_step(
     paper_scenario: Scenario, monkeypatch: pytest.MonkeyPatch, solver: str
 ) -> None:
-    """With one output step of 1000 s, a stop signal still ends the run at once (after
-    the integrator step under way), and the state there is kept as the last sample: it
-    is the state a run to that time ends in."""
+    """With one output step of 1000 s, a stop signal still ends the run at once (at the
+    end of the block of steps under way, where the progress report that raised it was
+    made), and the state there is kept as the last sample: it is the state a run to
+    that time ends in."""
     monkeypatch.setattr(simulate_module, "PROGRESS_INTERVAL", 0.0)
     sent = []
 
@@ -144,9 +145,9 @@ def test_a_signal_stops_within_one_output_step(
     assert tr.status == "interrupted" and tr.stop_signal == signal.SIGUSR1
     assert tr.message.startswith("interrupted by SIGUSR1; stopped at t = ")
     assert len(tr.t) == 2 and tr.t[0] == 0.0
-    # Stopped right after the signal: within the few steps it takes the handler to run
-    # (a step is ~1/4 nutation period, 0.4 ms, for heyoka; much less for DOP853).
-    assert sent[0] <= tr.t[1] == tr.t_reached < sent[0] + 0.05
+    # The progress report comes between two blocks of heyoka's steps (SciPy: two
+    # steps), and the signal it raised stops the run there, before the next block.
+    assert tr.t[1] == tr.t_reached == sent[0]
     # The stop state is where a run to that time ends (tolerance 1e-12 per step over a
     # few hundred steps: 1e-8 of the state's scale is far above the difference).
     again = simulate(
@@ -164,8 +165,11 @@ def test_progress_is_reported_within_long_chunks(
 ) -> None:
     monkeypatch.setattr(simulate_module, "PROGRESS_INTERVAL", 0.0)
     calls: list[float] = []
-    simulate(paper_scenario, duration=1.0, output_step=1.0, progress=lambda t, _: calls.append(t))
-    assert len(calls) > 10 and calls == sorted(calls) and calls[-1] == 1.0
+    # 200 s are about 600 000 steps: some 30 blocks of steps, each followed by a report.
+    simulate(
+        paper_scenario, duration=200.0, output_step=200.0, progress=lambda t, _: calls.append(t)
+    )
+    assert len(calls) > 10 and calls == sorted(calls) and calls[-1] == 200.0
 
 
 def test_kept_samples_and_statistics_with_a_sink(paper_scenario: Scenario) -> None:

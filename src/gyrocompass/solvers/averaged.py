@@ -77,6 +77,7 @@ from gyrocompass.solvers.model_choice import (
     choose_model,
     start_nutation_growth,
 )
+from gyrocompass.solvers.taylor import Propagation, propagate_grid, propagate_until
 from gyrocompass.solvers.trajectory import Status, Trajectory
 
 __all__ = [
@@ -95,13 +96,6 @@ __all__ = [
 ]
 
 Progress = Callable[[float, float], None]
-
-
-def _each_step(ta: Any) -> bool:
-    """heyoka's step callback: some Python at every step, so that a signal handler (a
-    Ctrl-C's :class:`KeyboardInterrupt`) runs within a step, not when a propagation of
-    hours returns; it never stops the run itself."""
-    return True
 
 
 def simulate_averaged(
@@ -233,19 +227,19 @@ class _Legs:
             pts = grid[(grid >= seg.start) & ((grid <= seg.end) if last else (grid < seg.end))]
             if len(pts):
                 if pts[0] > ta.time:
-                    self._count(ta.propagate_until(float(pts[0]), callback=_each_step))
-                res = ta.propagate_grid(pts, callback=_each_step)
+                    self._count(propagate_until(ta, float(pts[0])))
+                res = propagate_grid(ta, pts)
                 self._count(res)
-                out = np.asarray(res[-1])
+                out = res.rows
                 self.chunks.append(np.column_stack([out, fields.rates(out, pars, pts)]))
-            self._count(ta.propagate_until(seg.end, callback=_each_step))
+            self._count(propagate_until(ta, seg.end))
             if self.progress is not None:
                 self.progress(float(ta.time), self.t_end)
 
-    def _count(self, res: Any) -> None:
+    def _count(self, res: Propagation) -> None:
         """Count a propagation's steps; fail unless it reached its time."""
-        self.steps += int(res[3])
-        _check(res[0], self.ta)
+        self.steps += res.steps
+        _check(res.outcome, self.ta)
 
 
 def _trajectory_columns(

@@ -28,7 +28,15 @@ from gyrocompass.model import InputError, Scenario, Segment
 from gyrocompass.solvers._grid import RegularTimes
 from gyrocompass.solvers._run import keep_stride, trajectory
 from gyrocompass.solvers.simulate import CHUNK, _Recorder, output_columns, simulate
-from gyrocompass.solvers.taylor import Key, cb_stop, checkin, checkout, import_heyoka, time_limit
+from gyrocompass.solvers.taylor import (
+    Key,
+    block_steps,
+    checkin,
+    checkout,
+    import_heyoka,
+    step_limit,
+    time_limit,
+)
 from gyrocompass.solvers.trajectory import Trajectory
 
 
@@ -95,8 +103,9 @@ def simulate_batch(
     example, the final states of 0.05 s runs (about 150 steps) agree to 3e-15 of their
     scale; the tests hold them to :math:`2 n_{steps}\\varepsilon` (twice the global error
     either integrator may make).  The step counts were equal in those runs.  A
-    ``KeyboardInterrupt`` (Ctrl-C) is seen after every step and propagates: nothing
-    is returned.
+    ``KeyboardInterrupt`` (Ctrl-C) is seen between blocks of steps
+    (:func:`~gyrocompass.solvers.taylor.block_steps`) and between chunks of the output
+    grid, and propagates: nothing is returned.
     """
     n_lanes = recommended_lanes() if lanes is None else lanes
     if isinstance(n_lanes, bool) or not isinstance(n_lanes, int) or n_lanes < 1:
@@ -133,12 +142,6 @@ def simulate_batch(
     ]
 
 
-def _keep_going(ta: Any) -> bool:
-    """The step callback: a Ctrl-C raises its ``KeyboardInterrupt`` here, after a step,
-    rather than when the whole propagation returns."""
-    return True
-
-
 class _Lanes:
     """A batch integrator, its lanes' step counts and which lanes went wrong."""
 
@@ -146,7 +149,8 @@ class _Lanes:
         self.ta = ta
         self.steps = np.zeros(lanes, dtype=np.int64)
         self.failed = np.zeros(lanes, dtype=bool)
-        self._ok = (time_limit(), cb_stop())
+        self._ok = (time_limit(), step_limit())
+        self._block = block_steps(ta)
 
     def _check(self, target: float, out: np.ndarray | None = None) -> bool:
         """Count the last propagation's steps; True if every lane reached ``target``
@@ -164,16 +168,22 @@ class _Lanes:
         return not self.failed.any() and bool(reached.all() and finite.all())
 
     def until(self, t: float) -> bool:
-        self.ta.propagate_until(t, callback=_keep_going)
-        return self._check(t)
+        """Propagate every lane to ``t``, a block of steps at a time (a Ctrl-C's
+        ``KeyboardInterrupt`` is raised between blocks; each lane's block ends where its
+        step ends, so the steps are those of one call)."""
+        while True:
+            self.ta.propagate_until(t, max_steps=self._block)
+            if self._check(t):
+                return True
+            outcomes = [res[0] for res in self.ta.propagate_res]
+            if self.failed.any() or step_limit() not in outcomes:
+                return False
 
     def grid(self, pts: np.ndarray) -> np.ndarray | None:
         """States on the times ``pts`` (all lanes), ``(len(pts), n_states, lanes)``;
         None if a lane went wrong."""
         lanes = len(self.steps)
-        _, out = self.ta.propagate_grid(
-            np.repeat(pts[:, None], lanes, axis=1), callback=_keep_going
-        )
+        _, out = self.ta.propagate_grid(np.repeat(pts[:, None], lanes, axis=1))
         states = np.asarray(out)
         return states if self._check(float(pts[-1]), states) else None
 

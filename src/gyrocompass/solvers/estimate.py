@@ -227,14 +227,19 @@ def _calibrate(
         stepper.set_pars(system.parameters(scenario, seg.speed_rate, seg.course_rate), seg.end)
         start, steps = perf_counter(), 0
 
-        def keep_going(t: float) -> bool:
+        def keep_going(t: float) -> bool:  # SciPy: after every step
             nonlocal steps
             steps += 1
             return steps < CALIBRATION_STEPS and perf_counter() - start < CALIBRATION_SECONDS
 
         try:
             with np.errstate(over="raise", invalid="raise", divide="raise"):
-                err = stepper.advance(min(seg.end, duration), keep_going)
+                if isinstance(stepper, TaylorStepper):  # one block of the first steps
+                    end = min(seg.end, duration)
+                    err = stepper.advance(end, lambda t: False, CALIBRATION_STEPS)
+                    steps = stepper.steps
+                else:
+                    err = stepper.advance(min(seg.end, duration), keep_going)
         except (ArithmeticError, ValueError):
             err = "non-finite values"
         wall, reached = perf_counter() - start, stepper.time

@@ -163,11 +163,12 @@ def simulate(
         ``stride``-th and the last; default: all); meant for use with ``sink``.
     stop
         An event that, once set (from another thread, or by ``sink``), stops the run
-        after the current integrator step.  A stop signal (``stop_signals``) sets it.
+        at the end of the block of integrator steps under way (heyoka: about 20 ms of
+        work; SciPy: one step).  A stop signal (``stop_signals``) sets it.
     stop_signals
         Signals (e.g. ``signal.SIGINT`` for Ctrl-C, ``signal.SIGTERM``) that, while the
-        integration runs in the main thread, stop it after the current step: every
-        sample up to there and the state at the stop are kept.  Signals not listed act
+        integration runs in the main thread, stop it at the end of the block under way:
+        every sample up to there and the state at the stop are kept.  Signals not listed act
         as usual; a ``KeyboardInterrupt`` that reaches the integration (Ctrl-C by
         default) also ends the run as ``"interrupted"``, but loses the samples of the
         chunk under way.
@@ -195,8 +196,11 @@ def simulate(
     The equations are :math:`M(q)\\ddot q = F(q,\\dot q,t)` as derived in
     :mod:`gyrocompass.equations.derivation` from eqs. (2), (3) and (5), with
     :math:`\\boldsymbol\\omega_0(t)` of eq. (1) following the voyage.  A stop request
-    is checked after every integrator step (heyoka's step callback, or SciPy's
-    ``OdeSolver.step``), so it takes effect within one step whatever the output step.
+    is checked between blocks of heyoka's steps
+    (:func:`~gyrocompass.solvers.taylor.block_steps`: a fixed number for each system,
+    about 20 ms of work, with no Python inside a block) or after every step of SciPy's
+    ``OdeSolver.step``, so it takes effect within a fraction of a second whatever the
+    output step.
     """
     settings = run_settings(
         scenario, duration=duration, output_step=output_step, solver=solver, tolerance=tolerance
@@ -358,11 +362,10 @@ class _Run:
         return cls(stepper, grid, plan, recorder, columns, _StopRequest(stop), progress)
 
     def keep_going(self, t: float) -> bool:
-        """Called after every integrator step: stop when asked; report progress now
-        and then (a ``KeyboardInterrupt`` raised by the callback is a stop request)."""
-        if self.request:
-            return False
-        if self.progress is not None:
+        """Called between blocks of integrator steps (SciPy: after every step): report
+        progress now and then, and stop when asked, also by that report (a signal it
+        raises, or a ``KeyboardInterrupt``, is a stop request)."""
+        if self.progress is not None and not self.request:
             now = time.perf_counter()
             if now - self._last_report >= PROGRESS_INTERVAL:
                 self._last_report = now
@@ -370,8 +373,7 @@ class _Run:
                     self.progress(t, self.grid.t_end)
                 except KeyboardInterrupt:
                     self.request.flag = True
-                    return False
-        return True
+        return not self.request
 
     def all_segments(self) -> None:
         """Floating-point overflow or an invalid operation in the right-hand side (a

@@ -12,14 +12,24 @@ import sys
 import threading
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from gyrocompass.equations import System
 
-#: Called after every integrator step; returning False stops the propagation there.
+#: Called between blocks of integrator steps (SciPy: after every step) with the time
+#: reached; returning False stops the propagation there.
 KeepGoing = Callable[[float], bool]
+
+#: The work of one block of steps, in units of (elementary operation x order²) of
+#: heyoka's Taylor decomposition: a block of the paper's steady system (61 operations,
+#: order 18 at tol 1e-14) is then about 20 000 steps, some 20 ms on one core of a
+#: 2-core Xeon (0.04-0.065 ns per unit measured for the steady and the voyage systems),
+#: so that a stop request is seen well within 0.2 s even on a busy machine, while the
+#: Python between blocks costs nothing measurable.
+BLOCK_WORK = 4e8
 
 
 def import_heyoka() -> tuple[Any, float]:
@@ -79,10 +89,17 @@ def time_limit() -> Any:
     return hy.taylor_outcome.time_limit
 
 
-def cb_stop() -> Any:
-    """heyoka's outcome for a propagation stopped by its step callback."""
+def step_limit() -> Any:
+    """heyoka's outcome for a propagation that took its ``max_steps``."""
     hy, _ = import_heyoka()
-    return hy.taylor_outcome.cb_stop
+    return hy.taylor_outcome.step_limit
+
+
+def block_steps(ta: Any) -> int:
+    """Steps per propagation call for the integrator ``ta`` (see :data:`BLOCK_WORK`):
+    fixed by the system's decomposition and order, not by the clock, so that the
+    blocks, and with them the results, are the same on every run."""
+    return max(1, int(BLOCK_WORK / (len(ta.decomposition) * ta.order**2)))
 
 
 def integrator(system: System, tolerance: float, n_pars: int, lanes: int = 1) -> tuple[Any, float]:
@@ -121,13 +138,82 @@ def checkin(key: Key, ta: Any) -> None:
         _POOL.setdefault(key, []).append(ta)
 
 
+@dataclass(frozen=True)
+class Propagation:
+    """What a propagation in blocks did.
+
+    Attributes
+    ----------
+    outcome
+        heyoka's outcome of the last block: ``time_limit`` when the end was reached,
+        ``step_limit`` when ``keep_going`` stopped it, otherwise a failure.
+    steps
+        Steps taken over all blocks.
+    rows
+        The states on the grid's times reached (:func:`propagate_grid`; empty for
+        :func:`propagate_until`).
+    """
+
+    outcome: Any
+    steps: int
+    rows: np.ndarray
+
+
+def propagate_until(
+    ta: Any, t: float, keep_going: KeepGoing | None = None, block: int | None = None
+) -> Propagation:
+    """``ta.propagate_until(t)`` a block of ``block`` steps (default :func:`block_steps`)
+    at a time, asking ``keep_going`` between blocks.  A block ends where its last step
+    ends, so the steps are exactly those of one call."""
+    block, steps = block or block_steps(ta), 0
+    while True:
+        res = ta.propagate_until(t, max_steps=block)
+        steps += int(res[3])
+        outcome = time_limit() if res[0] == step_limit() and ta.time == t else res[0]
+        if outcome != step_limit() or (keep_going is not None and not keep_going(ta.time)):
+            return Propagation(outcome, steps, np.empty((0, len(ta.state))))
+
+
+def propagate_grid(ta: Any, grid: np.ndarray, keep_going: KeepGoing | None = None) -> Propagation:
+    """``ta.propagate_grid(grid)`` (``grid[0]`` the current time) a block of
+    :func:`block_steps` steps at a time, asking ``keep_going`` between blocks.  A block
+    ends where its last step ends; the next one starts there (a grid propagation must
+    start on its first time: the time reached, rounded to a double, whose sample is
+    dropped), so the steps are those of one call up to that rounding."""
+    block, steps = block_steps(ta), 0
+    rows: list[np.ndarray] = []
+    done = 0
+    todo, resumed = grid, False  # resumed: todo[0] is the time reached, not a sample
+    while True:
+        res = ta.propagate_grid(todo, max_steps=block)
+        steps += int(res[3])
+        out = np.asarray(res[-1])
+        rows.append(out[1:] if resumed else out)
+        done += len(rows[-1])
+        if res[0] not in (time_limit(), step_limit()):
+            break
+        if done == len(grid):  # the last block may also end on its step limit
+            return Propagation(time_limit(), steps, np.concatenate(rows))
+        now = float(ta.time)
+        if keep_going is not None and not keep_going(now):
+            break
+        rest = grid[done:]
+        resumed = bool(rest[0] > now)
+        todo = np.concatenate([[now], rest]) if resumed else rest
+    return Propagation(res[0], steps, np.concatenate(rows))
+
+
 class TaylorStepper:
     """Propagate one segment after another, sampling on a grid.
+
+    heyoka propagates a block of :func:`block_steps` steps at a time, with no Python
+    inside a block (:func:`propagate_grid`, :func:`propagate_until`); ``keep_going`` is
+    asked between blocks.
 
     After a failed propagation heyoka may leave its time as NaN; :attr:`time` then
     reports the last time at which the solution was still known (the last finite
     sample, or where the failed call began).  A propagation stopped by ``keep_going``
-    ends at the end of the step just taken: :attr:`time` and :attr:`state` are there.
+    ends at the end of the last block taken: :attr:`time` and :attr:`state` are there.
     """
 
     name = "taylor"
@@ -175,12 +261,6 @@ class TaylorStepper:
         self._stopped_at = reached
         return f"heyoka stopped with outcome {outcome}"
 
-    @staticmethod
-    def _callback(keep_going: KeepGoing | None) -> dict[str, Any]:
-        if keep_going is None:
-            return {}
-        return {"callback": lambda ta: keep_going(ta.time)}
-
     def sample(
         self, grid: np.ndarray, keep_going: KeepGoing | None = None
     ) -> tuple[np.ndarray, str | None]:
@@ -191,23 +271,26 @@ class TaylorStepper:
             if err or float(self._ta.time) < grid[0]:
                 return np.empty((0, self._n)), err
         start = float(self._ta.time)
-        res = self._ta.propagate_grid(grid, **self._callback(keep_going))
-        outcome, steps, out = res[0], res[3], np.asarray(res[-1])
-        self.steps += int(steps)
-        if outcome not in (time_limit(), cb_stop()):
+        run = propagate_grid(self._ta, grid, keep_going)
+        self.steps += run.steps
+        out = run.rows
+        if run.outcome not in (time_limit(), step_limit()):
             finite = np.all(np.isfinite(out), axis=1) if len(out) else np.ones(0, dtype=bool)
             good = len(finite) if finite.all() else int(np.argmin(finite))
             reached = float(grid[good - 1]) if good else start
-            return out[:good], self._failed(outcome, reached)
+            return out[:good], self._failed(run.outcome, reached)
         return out, None
 
-    def advance(self, t: float, keep_going: KeepGoing | None = None) -> str | None:
-        """Propagate to ``t`` (or until ``keep_going`` stops it)."""
+    def advance(
+        self, t: float, keep_going: KeepGoing | None = None, block: int | None = None
+    ) -> str | None:
+        """Propagate to ``t`` (or until ``keep_going``, asked every ``block`` steps,
+        default :func:`block_steps`, stops it)."""
         start = float(self._ta.time)
-        res = self._ta.propagate_until(t, **self._callback(keep_going))
-        self.steps += int(res[3])
-        if res[0] not in (time_limit(), cb_stop()):
+        run = propagate_until(self._ta, t, keep_going, block)
+        self.steps += run.steps
+        if run.outcome not in (time_limit(), step_limit()):
             now = float(self._ta.time)
             finite = np.isfinite(now) and bool(np.all(np.isfinite(self._ta.state)))
-            return self._failed(res[0], now if finite else start)
+            return self._failed(run.outcome, now if finite else start)
         return None

@@ -1,31 +1,30 @@
-"""Throughput of sweeps (scenarios per second): one process per scenario, a serial sweep
-integrating one by one and in heyoka's batch mode, a sweep on a local Dask cluster,
-measured side by side in one run.
+"""Throughput of sweeps (scenarios per second): a serial sweep integrating one by one
+and in heyoka's batch mode, local worker processes and a running Dask cluster, measured
+side by side in one run.
 
 Run from the repository root::
 
-    python benchmarks/sweep_throughput.py            # a few minutes
-    python benchmarks/sweep_throughput.py --quick    # about a minute
+    python benchmarks/sweep_throughput.py            # several minutes
+    python benchmarks/sweep_throughput.py --quick    # smaller workloads
+    python benchmarks/sweep_throughput.py --cases "sim 100 s" --only-throughput
 
-Three workloads on the paper's example (examples/paper.toml):
+Four workloads on the paper's example (examples/paper.toml):
 
 * ``modes``: steady position and small oscillations (``equilibrium``, ``modes``) over a
   latitude × course grid: no integration, the cost is reading the scenario and a root.
-* ``sim 0.05 s`` and ``sim 1 s``: 0.05 s and 1 s of the full nonlinear equations
+* ``sim 0.05 s``, ``sim 1 s`` and ``sim 100 s``: runs of the full nonlinear equations
   (``simulate``) for a Monte Carlo sample of spin, pendulum offset and speed.
 
-Ways of running them:
+Ways of running them, each three times in turns (the median kept):
 
-1. one by one, a process each: ``gyrocompass modes`` / ``gyrocompass simulate`` on a
-   scenario file per point (what a shell loop does; a few points, the rate extrapolated);
-2. ``sweep(..., serial=True, batch=False)``: one process, one compiled scalar integrator
+1. ``sweep(..., serial=True, batch=False)``: one process, one compiled scalar integrator
    reused, the scenarios one by one;
-3. ``sweep(..., serial=True)``: the same, with the scenarios of a chunk integrated
+2. ``sweep(..., serial=True)``: the same, with the scenarios of a chunk integrated
    together in heyoka's batch integrator (as many as the processor's SIMD lanes);
-4. ``sweep(..., workers=N)``: a local Dask cluster of N worker processes started for the
-   sweep, start-up included (batch mode);
-5. ``sweep(..., scheduler=ADDRESS)``: a running cluster of N worker processes that has
-   computed the same workload once already (imports done, integrators compiled).
+3. ``sweep(..., workers=N)``: N worker processes forked for the sweep, start-up
+   included (batch mode);
+4. ``sweep(..., scheduler=ADDRESS)``: a running Dask cluster of N worker processes that
+   has computed the same workload once already (imports done, integrators compiled).
 
 Each row gives the machine's load average when it ended (the machine may be shared).
 
@@ -42,8 +41,6 @@ import logging
 import os
 import platform
 import statistics
-import subprocess
-import sys
 import tempfile
 import time
 from collections.abc import Callable
@@ -55,7 +52,7 @@ from dask.distributed import LocalCluster
 
 from gyrocompass.analysis import equilibrium, modes
 from gyrocompass.equations import System
-from gyrocompass.io import parse_scenario, scenario_to_toml, units
+from gyrocompass.io import parse_scenario, units
 from gyrocompass.solvers import recommended_lanes, simulate, simulate_batch
 from gyrocompass.sweep import Sweep, parse_sweep, sweep
 
@@ -96,23 +93,6 @@ chunk = {chunk}
     )
 
 
-def per_process(sw: Sweep, command: str, n: int, folder: Path) -> float:
-    """Seconds per scenario when each point is its own ``gyrocompass`` process."""
-    exe = Path(sys.executable).with_name("gyrocompass")
-    folder.mkdir(parents=True)
-    times = []
-    for i in range(n):
-        path = folder / f"point-{i}.toml"
-        path.write_text(scenario_to_toml(sw.scenario(i)), encoding="utf-8")
-        args = [str(exe), command, str(path), "--json"]
-        if command == "simulate":
-            args += ["--no-plots", "--out", str(folder / f"run-{i}")]
-        start = time.perf_counter()
-        subprocess.run(args, check=True, capture_output=True)
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
-
-
 def timed_sweep(sw: Sweep, folder: Path, **kwargs: object) -> tuple[float, float, int]:
     """Wall time of the sweep, the time to its first chunk (start-up: the cluster, the
     workers' imports and compilation), and the rows in that chunk."""
@@ -128,19 +108,23 @@ def timed_sweep(sw: Sweep, folder: Path, **kwargs: object) -> tuple[float, float
     return run.wall_time, *first[0]
 
 
-def throughput(quick: bool, workers: int, cluster_rows: bool) -> None:
-    cases = {
+def throughput(quick: bool, workers: int, cluster_rows: bool, cases: list[str]) -> None:
+    known = {
         "modes": (modes_sweep(6 if quick else 12), "modes"),
         "sim 0.05 s": (simulate_sweep(24 if quick else 96, chunk=8), "simulate"),
         "sim 1 s": (simulate_sweep(16 if quick else 48, "1 s", chunk=8), "simulate"),
+        "sim 100 s": (simulate_sweep(32 if quick else 96, "100 s", chunk=16), "simulate"),
     }
+    chosen = {name: known[name] for name in cases}
+    repeats = 3
     print(
         f"\n1. Throughput, scenarios/s ({os.cpu_count()} cores; heyoka batches of "
-        f"{recommended_lanes()} lanes; local cluster of {workers} worker processes, "
-        "start-up included)\n"
+        f"{recommended_lanes()} lanes; {workers} local worker processes, or a running Dask "
+        f"cluster of {workers}; every way of running {repeats} times, in turns, the median "
+        "kept)\n"
     )
     header = f"{'workload':<11}{'points':>7}  {'way of running':<36}{'wall, s':>9}{'scen/s':>9}"
-    header += f"{'vs one by one':>15}{'start-up, s':>13}{'then scen/s':>13}{'load':>7}"
+    header += f"{'vs serial':>11}{'first part, s':>15}{'spread':>12}{'load':>7}"
     print(header)
     print("-" * len(header))
     with (
@@ -157,45 +141,44 @@ def throughput(quick: bool, workers: int, cluster_rows: bool) -> None:
         ) as cluster,
     ):
         folder = Path(tmp)
-        for k, (name, (sw, command)) in enumerate(cases.items()):
+        for k, (name, (sw, command)) in enumerate(chosen.items()):
             n = sw.n_points
-            one = per_process(sw, command, 2 if quick else 4, folder / f"{k}-cli")
-            load = os.getloadavg()[0]
-            rows = [("one by one, a process each", one * n, one, 1, load)]
             runs: list[tuple[str, dict[str, object]]] = [
                 ("sweep, serial, one by one", {"serial": True, "batch": False}),
                 ("sweep, serial, batch", {"serial": True}),
+                (f"sweep, {workers} local workers, batch", {"workers": workers}),
             ]
             if cluster_rows:
-                runs.append((f"sweep, new local cluster, {workers} w.", {"workers": workers}))
                 address = cluster.scheduler_address
                 timed_sweep(sw, folder / f"{k}-warm-up", scheduler=address)
-                runs.append((f"sweep, running cluster, {workers} w.", {"scheduler": address}))
+                runs.append((f"sweep, running Dask cluster, {workers} w.", {"scheduler": address}))
             if command == "modes":
                 del runs[1]  # nothing integrated: batch mode does not apply
-            # The serial sweeps take turns, three times: a busy machine slows both alike;
-            # the median of each is kept.
-            serial: dict[str, list[tuple[float, float, int]]] = {}
-            for repeat in range(3):
+            # The ways take turns: a busy machine slows them alike; the median is kept.
+            timed: dict[str, list[tuple[float, float, int]]] = {}
+            loads: dict[str, float] = {}
+            for repeat in range(repeats):
                 for j, (label, options) in enumerate(runs):
-                    if "serial" in options or repeat == 0:
-                        out = folder / f"{k}-{j}-{repeat}"
-                        serial.setdefault(label, []).append(timed_sweep(sw, out, **options))
+                    out = folder / f"{k}-{j}-{repeat}"
+                    timed.setdefault(label, []).append(timed_sweep(sw, out, **options))
+                    loads[label] = os.getloadavg()[0]
+            serial_wall = statistics.median(t[0] for t in timed[runs[0][0]])
+            if command != "modes":
+                serial_wall = statistics.median(t[0] for t in timed["sweep, serial, batch"])
             for label, _ in runs:
-                wall, first, rows_first = sorted(serial[label])[len(serial[label]) // 2]
-                rows.append((label, wall, first, rows_first, os.getloadavg()[0]))
-            for label, wall, first, rows_first, load in rows:
-                rate = n / wall
-                then = (n - rows_first) / (wall - first) if wall > first else float("nan")
+                walls = [t[0] for t in timed[label]]
+                wall = statistics.median(walls)
+                first = statistics.median(t[1] for t in timed[label])
+                spread = f"{min(walls) / wall - 1:+.0%}/{max(walls) / wall - 1:+.0%}"
                 print(
-                    f"{name:<11}{n:>7}  {label:<36}{wall:>9.3g}{rate:>9.3g}"
-                    f"{rate * one:>14.3g}x{first:>13.3g}{then:>13.3g}{load:>7.1f}"
+                    f"{name:<11}{n:>7}  {label:<36}{wall:>9.3g}{n / wall:>9.3g}"
+                    f"{serial_wall / wall:>10.2f}x{first:>15.3g}{spread:>12}{loads[label]:>7.1f}"
                 )
     print(
-        "\n   'one by one' is the median time of a few processes times the number of points,"
-        "\n   a serial sweep the median of three runs taken in turns;"
-        "\n   start-up is the time to the first chunk written (imports, compilation), 'then'"
-        "\n   the rate after it; load is the 1-minute load average when the row ended."
+        "\n   'vs serial': the serial batch sweep's median wall time over this one's (for"
+        "\n   'modes', the serial sweep's); first part: the median time to the first part"
+        "\n   written (for the local workers: forking them, their compilation, the first"
+        "\n   chunk); load: the 1-minute load average after the row's last run."
     )
 
 
@@ -321,13 +304,22 @@ def main() -> None:
     parser.add_argument(
         "--no-cluster", action="store_true", help="leave out the Dask rows (a minute to start)"
     )
+    parser.add_argument(
+        "--cases",
+        nargs="+",
+        default=["modes", "sim 0.05 s", "sim 1 s", "sim 100 s"],
+        help="the workloads of section 1 (default: all four)",
+    )
+    parser.add_argument("--only-throughput", action="store_true", help="section 1 alone")
     args = parser.parse_args()
     print(
         f"gyrocompass sweep throughput; Python {platform.python_version()}, heyoka "
         f"{hy.__version__}, {platform.machine()}, load average "
         f"{', '.join(f'{x:.1f}' for x in os.getloadavg())}"
     )
-    throughput(args.quick, args.workers, not args.no_cluster)
+    throughput(args.quick, args.workers, not args.no_cluster, args.cases)
+    if args.only_throughput:
+        return
     for t_end in (0.05, 1.0):
         integration(args.quick, t_end)
     stages(args.quick)

@@ -385,8 +385,9 @@ def _listening(process: psutil.Process) -> set[tuple[int, str, int]]:
     return found
 
 
-@pytest.mark.slow  # a local cluster of one worker process starts
-def test_the_local_cluster_listens_on_this_machine_only(tmp_path: Path) -> None:
+def test_a_local_sweep_listens_on_no_port(tmp_path: Path) -> None:
+    """Without a scheduler the workers are processes of this machine, fed through pipes:
+    nothing listens on a port while they compute."""
     this = psutil.Process()
     before = _listening(this)
     during: set[tuple[int, str, int]] = set()
@@ -394,11 +395,9 @@ def test_the_local_cluster_listens_on_this_machine_only(tmp_path: Path) -> None:
     def look(done: int, total: int) -> None:
         during.update(_listening(this) - before)
 
-    run = sweep(parse_sweep(GRID), tmp_path / "out", workers=1, on_chunk=look)
+    run = sweep(parse_sweep(GRID), tmp_path / "out", workers=2, on_chunk=look)
     assert run.status == "completed"
-    # The scheduler and its dashboard in this process, the worker in its own.
-    assert len({pid for pid, _, _ in during}) == 2 and len(during) >= 3, during
-    assert {ip for _, ip, _ in during} == {"127.0.0.1"}, during
+    assert during == set()
 
 
 def test_to_xarray_of_an_incomplete_sweep_keeps_the_whole_grid(tmp_path: Path) -> None:

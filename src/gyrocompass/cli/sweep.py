@@ -36,13 +36,13 @@ def register(subparsers: Any) -> None:
         help="address of a running Dask scheduler, e.g. tcp://10.0.0.1:8786",
     )
     where.add_argument(
-        "--serial", action="store_true", help="compute in this process, without Dask"
+        "--serial", action="store_true", help="compute in this process, without worker processes"
     )
     parser.add_argument(
         "--workers",
         type=int,
         metavar="N",
-        help="worker processes of the local Dask cluster (default: one per core)",
+        help="worker processes on this machine, without Dask (default: one per core)",
     )
     parser.add_argument(
         "--worker-timeout",
@@ -111,7 +111,7 @@ def _worker_timeout(args: argparse.Namespace) -> float:
         )
     if args.workers is not None and (args.serial or args.scheduler):
         raise gyrocompass.InputError(
-            "--workers sets the size of the local cluster; it cannot go with "
+            "--workers sets the number of local worker processes; it cannot go with "
             + ("--serial" if args.serial else "--scheduler")
         )
     return worker_timeout

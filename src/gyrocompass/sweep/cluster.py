@@ -1,8 +1,9 @@
 """Computing a sweep's chunks on Dask: the cluster, its checks and the stream of results.
 
-A sweep runs on the scheduler it is given or on a local cluster of worker processes
-started for it.  Before any chunk is sent, the scheduler and every worker must run the
-same installation as this process (:mod:`gyrocompass.sweep.identity`); a cluster left
+A sweep runs on the scheduler it is given (without one, on worker processes of this
+machine: :mod:`gyrocompass.sweep.run`).  Before any chunk is sent, the scheduler and
+every worker must run the same installation as this process
+(:mod:`gyrocompass.sweep.identity`); a cluster left
 without workers for the worker timeout, or a lost scheduler, stops the sweep with a
 :class:`ClusterError`, the chunks written being kept (:func:`gyrocompass.sweep.sweep`).
 """
@@ -14,7 +15,6 @@ import logging
 import math
 import os
 import re
-import signal
 import time
 from collections.abc import Generator, Iterator
 from concurrent.futures import CancelledError
@@ -27,7 +27,7 @@ from gyrocompass.sweep.identity import Identity, WorkerMismatchError, identity
 from gyrocompass.sweep.outputs import Value
 from gyrocompass.sweep.spec import Sweep
 
-#: Most worker processes of a local cluster per core: more only share the cores while
+#: Most local worker processes per core: more only share the cores while
 #: each holds its own interpreter and compiled integrators (memory grows with them).
 WORKERS_PER_CORE = 8
 #: Seconds a sweep on Dask waits for a worker that can compute it, at the start and
@@ -116,68 +116,19 @@ def _quiet_dask() -> Iterator[None]:
 
 
 @contextlib.contextmanager
-def _client(scheduler: str | None, workers: int | None, chunks: int) -> Iterator[Any]:
-    """A Dask client of the cluster at ``scheduler``, or of a new local cluster."""
-    from dask.distributed import Client, LocalCluster
+def _client(scheduler: str) -> Iterator[Any]:
+    """A Dask client of the cluster at ``scheduler``."""
+    from dask.distributed import Client
 
-    if scheduler is not None:
-        try:
-            client = Client(scheduler, timeout="10s")
-        except (OSError, TimeoutError) as exc:
-            raise InputError(f"scheduler: cannot connect to {scheduler!r} ({exc})") from None
-        except Exception as exc:  # a transport not installed or not configured (TLS), a bad host
-            text = " ".join(f"{type(exc).__name__}: {exc}".split())
-            raise InputError(f"scheduler: cannot connect to {scheduler!r} ({text})") from None
-        with client:
-            yield client
-        return
-    # More workers than chunks would only idle.
-    n = min(workers or os.cpu_count() or 1, chunks)
-    # One thread per worker process: each process holds its own compiled integrators.
-    before = _local_clusters()
     try:
-        cluster = LocalCluster(
-            n_workers=n,
-            threads_per_worker=1,
-            processes=True,
-            host="127.0.0.1",  # the scheduler and workers: this machine only
-            # Any free port (two clusters never clash), reachable from this machine only.
-            dashboard_address="127.0.0.1:0",
-            silence_logs=logging.CRITICAL,
-        )
-    except BaseException:  # Ctrl-C while it starts
-        # Dask's exit hook would close the half-started cluster and fail on its workers
-        # (a traceback after the sweep's own line); its processes end with this one.
-        for half in _local_clusters() - before:
-            with contextlib.suppress(Exception):  # its processes go, semaphores included
-                half.close(timeout=5)
-            half.shutdown_on_close = False
-        raise
-    with cluster, Client(cluster) as client:
-        try:
-            yield client
-        except BaseException:
-            _end_local_workers(cluster)
-            raise
-
-
-def _local_clusters() -> set[Any]:
-    """The Dask clusters this process has started and not closed (Dask's own registry,
-    which its exit hook closes)."""
-    from distributed.deploy.spec import SpecCluster
-
-    return set(getattr(SpecCluster, "_instances", ()))
-
-
-def _end_local_workers(cluster: Any) -> None:
-    """A sweep that stops early (Ctrl-C, a part it cannot write) ends its local cluster's
-    worker processes at once: a graceful close waits seconds for the chunks under way,
-    whose results the stop gives up anyway.  The cluster then closes as usual."""
-    for nanny in list(cluster.workers.values()):
-        pid = getattr(nanny, "pid", None)
-        if pid:
-            with contextlib.suppress(OSError):  # ended meanwhile
-                os.kill(pid, signal.SIGKILL)
+        client = Client(scheduler, timeout="10s")
+    except (OSError, TimeoutError) as exc:
+        raise InputError(f"scheduler: cannot connect to {scheduler!r} ({exc})") from None
+    except Exception as exc:  # a transport not installed or not configured (TLS), a bad host
+        text = " ".join(f"{type(exc).__name__}: {exc}".split())
+        raise InputError(f"scheduler: cannot connect to {scheduler!r} ({text})") from None
+    with client:
+        yield client
 
 
 def _described(found: Identity | BaseException) -> str:
@@ -229,17 +180,13 @@ def _check_cluster(client: Any, expected: Identity, timeout: float) -> None:
 
 
 def dask_chunks(
-    sweep: Sweep,
-    chunks: list[int],
-    lanes: int,
-    scheduler: str | None,
-    workers: int | None,
-    worker_timeout: float,
+    sweep: Sweep, chunks: list[int], lanes: int, scheduler: str, worker_timeout: float
 ) -> Chunks:
+    """The chunks computed on the Dask cluster at ``scheduler``, as each finishes."""
     from dask.distributed import wait
 
     expected = identity()
-    with _quiet_dask(), _client(scheduler, workers, len(chunks)) as client:
+    with _quiet_dask(), _client(scheduler) as client:
         _check_cluster(client, expected, worker_timeout)
         window = max(8, 4 * sum(client.nthreads().values()))  # the results held stay bounded
         # Batch and one-by-one tasks of one sweep, or of two installations, never share a

@@ -23,10 +23,14 @@ from __future__ import annotations
 
 import contextlib
 import json
+import multiprocessing
+import os
 import re
 import time
 import warnings
-from collections.abc import Callable
+from collections.abc import Callable, Generator
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
@@ -43,12 +47,15 @@ from gyrocompass._files import (
     atomic_write_text,
     remove_dead_temporaries,
 )
+from gyrocompass._processes import end_workers, worker_setup
 from gyrocompass.model import InputError
+from gyrocompass.solvers.taylor import import_heyoka
 from gyrocompass.sweep.cluster import (
     SCHEMES as SCHEMES,
 )
 from gyrocompass.sweep.cluster import (
     WORKER_TIMEOUT,
+    ChunkResult,
     Chunks,
     ClusterError,
     check_scheduler,
@@ -331,6 +338,82 @@ def _serial(sweep: Sweep, chunks: list[int], lanes: int) -> Chunks:
         yield chunk, evaluate_chunk(sweep, chunk, lanes), None
 
 
+#: Times a chunk is given to a fresh pool after its worker died (as Dask's
+#: ``allowed-failures``) before it is reported lost.
+LOCAL_RETRIES = 3
+
+
+def _local_pool(workers: int) -> ProcessPoolExecutor:
+    """A pool of ``workers`` processes forked from this one, so that they start with its
+    imports (heyoka's among them) at once; where fork is not available, spawned."""
+    import_heyoka()  # before the fork: each worker would spend a second on it
+    method = "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
+    return ProcessPoolExecutor(
+        max_workers=workers,
+        mp_context=multiprocessing.get_context(method),
+        initializer=worker_setup,
+        initargs=(os.getpid(),),
+    )
+
+
+def _local(sweep: Sweep, chunks: list[int], lanes: int, workers: int | None) -> Chunks:
+    """The chunks computed by a pool of worker processes on this machine, as each
+    finishes.  A worker that dies breaks the pool: the chunks not back are given to a
+    new pool of one worker, one at a time, so that a chunk that kills its worker is
+    known; it is tried :data:`LOCAL_RETRIES` times, then reported lost.  The workers are
+    ended at once when the sweep stops early (Ctrl-C, a part that cannot be written)."""
+    size = max(1, min(workers or os.cpu_count() or 1, len(chunks)))
+    tries = dict.fromkeys(chunks, 0)
+    todo, alone = list(chunks), False
+    while todo:
+        pool = _local_pool(1 if alone else size)
+        ended = False
+        try:
+            todo = yield from _pooled(pool, sweep, todo, lanes, alone, tries)
+            ended = True
+        finally:
+            if ended:
+                pool.shutdown(wait=True)
+            else:
+                end_workers(pool)
+        alone = alone or bool(todo)
+
+
+def _pooled(
+    pool: ProcessPoolExecutor,
+    sweep: Sweep,
+    chunks: list[int],
+    lanes: int,
+    alone: bool,
+    tries: dict[int, int],
+) -> Generator[ChunkResult, None, list[int]]:
+    """The chunks computed by ``pool`` (``alone``: one at a time), as each finishes;
+    returns those to give to a new pool once a worker died."""
+    waiting = list(chunks)
+    while waiting:
+        batch, waiting = (waiting[:1], waiting[1:]) if alone else (waiting, [])
+        futures = {pool.submit(evaluate_chunk, sweep, c, lanes): c for c in batch}
+        again: list[int] = []
+        broken = False
+        for future in as_completed(futures):
+            chunk = futures[future]
+            try:
+                columns = future.result()
+            except BrokenProcessPool:
+                broken = True
+                if alone:
+                    tries[chunk] += 1
+                if tries[chunk] < LOCAL_RETRIES:
+                    again.append(chunk)
+                else:
+                    yield chunk, None, f"its worker process died {LOCAL_RETRIES} times"
+                continue
+            yield chunk, columns, None
+        if broken:
+            return sorted(again + waiting)
+    return []
+
+
 def sweep(
     spec: Sweep | str | Path,
     out: str | Path,
@@ -353,12 +436,13 @@ def sweep(
         Results directory.  If it holds part of the same sweep, only the missing chunks
         are computed (resume); if it holds another sweep, nothing is done.
     scheduler
-        Address of a running Dask scheduler (``tcp://host:8786``).  Without it a
-        :class:`dask.distributed.LocalCluster` of ``workers`` processes is started.
+        Address of a running Dask scheduler (``tcp://host:8786``).  Without it the
+        chunks are computed by a pool of ``workers`` processes on this machine, forked
+        from this one (no Dask: they start at once, with its imports).
     workers
-        Worker processes of the local cluster (default: one per core).
+        Worker processes on this machine (default: one per core).
     serial
-        Compute in this process, one chunk after the other (no Dask).
+        Compute in this process, one chunk after the other (no worker processes).
     batch
         Integrate the scenarios of a chunk that share a system shape, tolerance and time
         grid several at a time in heyoka's batch (SIMD) integrator (see
@@ -485,14 +569,14 @@ def _chunks(
     worker_timeout: float,
     serial: bool,
 ) -> Chunks:
-    """The chunks ``todo``, computed in this process or on the cluster."""
-    # Nothing left (a finished sweep run again): no cluster is started.
-    local = serial or not todo
-    return (
-        _serial(sw, todo, lanes)
-        if local
-        else dask_chunks(sw, todo, lanes, scheduler, workers, worker_timeout)
-    )
+    """The chunks ``todo``, computed in this process, by local worker processes, or on
+    the Dask cluster at ``scheduler``."""
+    # Nothing left (a finished sweep run again): no worker is started.
+    if serial or not todo:
+        return _serial(sw, todo, lanes)
+    if scheduler is None:
+        return _local(sw, todo, lanes, workers)
+    return dask_chunks(sw, todo, lanes, scheduler, worker_timeout)
 
 
 def _compute(

@@ -17,8 +17,15 @@ runs of all configurations interleaved so that a busy machine slows them alike;
 the median is reported with the spread (min–max) of the repeats.  Wall time is the
 integration alone (``Trajectory.wall_time``: compilation and set-up excluded).
 
+With ``--instructions``, the instructions executed inside heyoka's propagations of
+section 0 (valgrind's callgrind: a count that the machine's load does not change).
+
 Tables
 ------
+0. The paper's example at its default tolerance over 100 s: the solver before (a
+   Python step callback at every step) and after (blocks of steps), heyoka on the same
+   equations with no Python, heyoka on the minimal equations of the nutation, and
+   DOP853; time per period and per step, steps per period, error against a 1e-15 run.
 1. heyoka and DOP853 at several tolerances: error, time per simulated second and
    per nutation period, steps (DOP853: function evaluations).
 2. The speed ratio at matched accuracy (DOP853's time interpolated, log-log, at
@@ -35,8 +42,11 @@ import importlib.util
 import math
 import os
 import platform
+import re
 import statistics
+import subprocess
 import sys
+import tempfile
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, replace
@@ -53,6 +63,7 @@ from gyrocompass.equations import rhs as system_rhs
 from gyrocompass.model import Harmonic, InitialState, Leg, Scenario
 from gyrocompass.paper import example
 from gyrocompass.solvers import Trajectory, simulate
+from gyrocompass.solvers.taylor import block_steps, propagate_until
 
 
 def paper_scenario() -> Scenario:
@@ -307,10 +318,169 @@ def us(x: float) -> str:
     return f"{x * 1e6:.2f}"
 
 
+def minimal_integrator(sc: Scenario, tol: float) -> Any:
+    """The minimal equations of the nutation: a free gyroscope linearised about its axis,
+    Je α̈ = -H β̇, Je β̈ = H α̇ (4 states, no sines, no base motion): the floor of a
+    heyoka integration of this motion."""
+    inst = sc.instrument
+    rate = inst.angular_momentum / inst.equatorial_inertia
+    a, b, ad, bd = hy.make_vars("a", "b", "ad", "bd")
+    sys_ = [(a, ad), (b, bd), (ad, -rate * bd), (bd, rate * ad)]
+    return hy.taylor_adaptive(sys_, [0.0, 0.0, 0.01, 0.0], tol=tol)
+
+
+def per_step_callback(ta: Any) -> bool:
+    """The step callback the solver passed to heyoka so that a signal could stop a run."""
+    return True
+
+
+def default_tolerance(sc: Scenario, duration: float, repeats: int) -> None:
+    """Section 0: the paper's example at its default tolerance, before and after the
+    step callback left the per-step path, beside the floor and DOP853."""
+    tol = sc.simulation.tolerance
+    T = period(sc)
+    n_periods = duration / T
+    ref = final_state(simulate(sc, duration=duration, output_step=duration, tolerance=1e-15))
+    system = System.of(sc)
+    y0, pars = system.initial_state(sc), system.parameters(sc)
+    direct = steady_integrator(gen.accelerations, tol)
+    minimal = minimal_integrator(sc, tol)
+    finals: dict[str, np.ndarray] = {}
+    steps: dict[str, int] = {}
+
+    def before() -> float:  # what simulate() did: the grid [0, T], a callback per step
+        direct.time, direct.state[:], direct.pars[:] = 0.0, y0, pars
+        start = time.perf_counter()
+        res = direct.propagate_grid(np.array([0.0, duration]), callback=per_step_callback)
+        wall = time.perf_counter() - start
+        finals["before"], steps["before"] = np.asarray(res[-1])[-1], int(res[3])
+        return wall
+
+    def after() -> float:
+        tr = simulate(sc, duration=duration, output_step=duration)
+        finals["after"], steps["after"] = final_state(tr), tr.steps
+        return tr.wall_time
+
+    def floor() -> float:
+        direct.time, direct.state[:], direct.pars[:] = 0.0, y0, pars
+        start = time.perf_counter()
+        res = direct.propagate_until(duration)
+        wall = time.perf_counter() - start
+        finals["heyoka alone"], steps["heyoka alone"] = np.array(direct.state), int(res[3])
+        return wall
+
+    def toy() -> float:
+        minimal.time, minimal.state[:] = 0.0, [0.0, 0.0, 0.01, 0.0]
+        start = time.perf_counter()
+        res = minimal.propagate_until(duration)
+        steps["minimal"] = int(res[3])
+        return time.perf_counter() - start
+
+    jobs = {"before": before, "after": after, "heyoka alone": floor, "minimal": toy}
+    for job in jobs.values():
+        job()  # compile, warm up
+    timing = interleaved(jobs, repeats)
+    short = min(duration, 0.2)  # DOP853: 1000 times slower; a shorter run, per period
+    sc_short = simulate(sc, duration=short, output_step=short, solver="dop853", tolerance=tol)
+    dop = [sc_short.wall_time] + [
+        simulate(sc, duration=short, output_step=short, solver="dop853", tolerance=tol).wall_time
+        for _ in range(2)
+    ]
+    labels = {
+        "before": "before: simulate's path, a Python callback per step",
+        "after": "after: simulate(), blocks of steps",
+        "heyoka alone": "heyoka propagate_until, no Python at all",
+        "minimal": "minimal equations (free gyroscope), heyoka",
+    }
+    rows = []
+    for key, label in labels.items():
+        t = timing[key]
+        err = f"{relative_error(finals[key], ref):.1e}" if key in finals else "-"
+        rows.append(
+            [label, us(t.median / n_periods), us(t.best / n_periods),
+             f"{t.median / steps[key] * 1e6:.3f}", f"{steps[key] / n_periods:.2f}",
+             err, t.spread()]
+        )  # fmt: skip
+    dt = Timing(tuple(dop))
+    dn = short / T
+    short_ref = simulate(sc, duration=short, output_step=short, tolerance=1e-15)
+    rows.append(
+        [f"SciPy DOP853 ({short:g} s, per period)", us(dt.median / dn), us(dt.best / dn),
+         f"{dt.median / sc_short.steps * 12e6:.1f}", f"{sc_short.steps / 12 / dn:.1f}",
+         f"{relative_error(final_state(sc_short), final_state(short_ref)):.1e}",
+         dt.spread()]
+    )  # fmt: skip
+    print(
+        f"0. The paper's example at its default tolerance {tol:g}, {duration:g} s "
+        f"({n_periods:.0f} nutation periods), final state only; load "
+        f"{os.getloadavg()[0]:.2f} after it"
+    )
+    header = ["run", "us/period", "best", "us/step", "steps/period", "error", "spread"]
+    print(table(header, rows))
+    print(
+        "   error: final state against heyoka at 1e-15 over the same run (DOP853: over its "
+        "own)\n   (max |y - y_ref| / max |y_ref| over α, β, α̇, β̇); us/period, us/step: "
+        "median of the\n   repeats, taken in turns; DOP853's steps are evaluations / 12.\n"
+    )
+
+
+COUNTED = ("before", "after", "minimal")
+
+
+def count_one(variant: str, duration: float) -> None:
+    """One integration of ``variant`` (run under valgrind by :func:`instructions`)."""
+    sc = paper_scenario()
+    tol = sc.simulation.tolerance
+    if variant == "minimal":
+        ta = minimal_integrator(sc, tol)
+        print("steps", int(ta.propagate_until(duration)[3]))
+        return
+    system = System.of(sc)
+    ta = steady_integrator(gen.accelerations, tol)
+    ta.state[:], ta.pars[:] = system.initial_state(sc), system.parameters(sc)
+    if variant == "before":
+        res = ta.propagate_grid(np.array([0.0, duration]), callback=per_step_callback)
+        print("steps", int(res[3]))
+    else:
+        print("steps", propagate_until(ta, duration, block_steps(ta)).steps)
+
+
+def instructions(duration: float) -> None:
+    """Instructions executed inside heyoka's propagations (callgrind, so independent of
+    the machine's load), per step and per nutation period."""
+    n_periods = duration / period(paper_scenario())
+    rows = []
+    for variant in COUNTED:
+        with tempfile.TemporaryDirectory() as tmp:
+            done = subprocess.run(
+                ["valgrind", "--tool=callgrind", f"--callgrind-out-file={tmp}/out",
+                 "--collect-atstart=no", "--toggle-collect=*propagate_*",
+                 sys.executable, __file__, "--count", variant, str(duration)],
+                capture_output=True, text=True, check=True,
+            )  # fmt: skip
+        refs = int(re.search(r"I\s+refs:\s+([\d,]+)", done.stderr).group(1).replace(",", ""))  # type: ignore[union-attr]
+        n = int(done.stdout.split()[-1])
+        rows.append([variant, f"{refs:,}", str(n), f"{refs / n:.0f}", f"{refs / n_periods:.0f}"])
+    print(f"Instructions inside heyoka's propagations, {duration:g} s, default tolerance:")
+    print(table(["variant", "instructions", "steps", "per step", "per period"], rows))
+
+
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--quick", action="store_true", help="shorter runs, fewer repeats")
+    parser.add_argument(
+        "--instructions",
+        action="store_true",
+        help="count the instructions of section 0's integrations under valgrind, and stop",
+    )
+    parser.add_argument("--count", nargs=2, help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
+    if args.count:
+        count_one(args.count[0], float(args.count[1]))
+        return
+    if args.instructions:
+        instructions(0.2)
+        return
     quick = args.quick
 
     sc = paper_scenario()
@@ -323,6 +493,8 @@ def main(argv: list[str] | None = None) -> None:
         f"Nutation period 2πJe/H = {T * 1e3:.4f} ms; run of {duration:g} s = "
         f"{n_periods:.0f} periods.\n"
     )
+
+    default_tolerance(sc, 20.0 if quick else 100.0, 5 if quick else 9)
 
     # Reference: heyoka at 1e-16, cross-checked by DOP853 at its tightest tolerance.
     ref_tr = simulate(sc, duration=duration, output_step=duration, tolerance=1e-16)

@@ -57,6 +57,7 @@ def test_blocks_change_the_solution_by_rounding_only(
     tolerance's 1e-14 per step times the steps, and the steps are the same."""
     one = simulate(paper_scenario, duration=0.2, output_step=1e-3)
     monkeypatch.setattr(taylor_module, "BLOCK_WORK", 61 * 18**2 * 5)  # 5 steps a block
+    monkeypatch.setattr(taylor_module, "_BLOCKS", {})
     many = simulate(paper_scenario, duration=0.2, output_step=1e-3)
     assert one.completed and many.completed
     assert abs(many.steps - one.steps) <= 2
@@ -74,6 +75,7 @@ def test_the_batch_integrator_in_blocks(
     assert batch_key(run) is not None
     one = simulate_batch([run, run], lanes=2)
     monkeypatch.setattr(taylor_module, "BLOCK_WORK", 134 * 18**2 * 5)  # 5 steps a block
+    monkeypatch.setattr(taylor_module, "_BLOCKS", {})
     many = simulate_batch([run, run], lanes=2)
     for a, b in zip(one, many, strict=True):
         assert a.completed and b.completed

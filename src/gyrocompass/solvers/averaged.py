@@ -77,7 +77,7 @@ from gyrocompass.solvers.model_choice import (
     choose_model,
     start_nutation_growth,
 )
-from gyrocompass.solvers.taylor import Propagation, propagate_grid, propagate_until
+from gyrocompass.solvers.taylor import Propagation, block_steps, propagate_grid, propagate_until
 from gyrocompass.solvers.trajectory import Status, Trajectory
 
 __all__ = [
@@ -212,6 +212,7 @@ class _Legs:
 
     def _legs(self, y0: NDArray[np.float64], plan: list[tuple[Segment, list[float]]]) -> None:
         ta, fields, grid = self.ta, self.fields, self.grid
+        block = block_steps(ta)
         ta.time = 0.0
         ta.state[:] = centre_of(fields, y0, plan[0][1], 0.0)
         previous = plan[0][1]
@@ -227,12 +228,12 @@ class _Legs:
             pts = grid[(grid >= seg.start) & ((grid <= seg.end) if last else (grid < seg.end))]
             if len(pts):
                 if pts[0] > ta.time:
-                    self._count(propagate_until(ta, float(pts[0])))
-                res = propagate_grid(ta, pts)
+                    self._count(propagate_until(ta, float(pts[0]), block))
+                res = propagate_grid(ta, pts, block)
                 self._count(res)
                 out = res.rows
                 self.chunks.append(np.column_stack([out, fields.rates(out, pars, pts)]))
-            self._count(propagate_until(ta, seg.end))
+            self._count(propagate_until(ta, seg.end, block))
             if self.progress is not None:
                 self.progress(float(ta.time), self.t_end)
 

@@ -30,10 +30,10 @@ from gyrocompass.solvers._run import keep_stride, trajectory
 from gyrocompass.solvers.simulate import CHUNK, _Recorder, output_columns, simulate
 from gyrocompass.solvers.taylor import (
     Key,
-    block_steps,
     checkin,
     checkout,
     import_heyoka,
+    key_block_steps,
     step_limit,
     time_limit,
 )
@@ -145,12 +145,12 @@ def simulate_batch(
 class _Lanes:
     """A batch integrator, its lanes' step counts and which lanes went wrong."""
 
-    def __init__(self, ta: Any, lanes: int) -> None:
+    def __init__(self, ta: Any, lanes: int, block: int) -> None:
         self.ta = ta
         self.steps = np.zeros(lanes, dtype=np.int64)
         self.failed = np.zeros(lanes, dtype=bool)
         self._ok = (time_limit(), step_limit())
-        self._block = block_steps(ta)
+        self._block = block
 
     def _check(self, target: float, out: np.ndarray | None = None) -> bool:
         """Count the last propagation's steps; True if every lane reached ``target``
@@ -180,8 +180,16 @@ class _Lanes:
                 return False
 
     def grid(self, pts: np.ndarray) -> np.ndarray | None:
-        """States on the times ``pts`` (all lanes), ``(len(pts), n_states, lanes)``;
-        None if a lane went wrong."""
+        """States on the times ``pts`` (all lanes, the first the current time),
+        ``(len(pts), n_states, lanes)``; None if a lane went wrong.  A grid of more than
+        the two ends is one propagation (a Ctrl-C is seen when it returns)."""
+        if len(pts) <= 2:  # the start and the end: propagated in blocks, as until()
+            rows = [np.array(self.ta.state)]
+            if len(pts) == 2:
+                if not self.until(float(pts[1])):
+                    return None
+                rows.append(np.array(self.ta.state))
+            return np.array(rows)
         lanes = len(self.steps)
         _, out = self.ta.propagate_grid(np.repeat(pts[:, None], lanes, axis=1))
         states = np.asarray(out)
@@ -256,7 +264,7 @@ def _integrate(
     filled = group + [first] * (lanes - len(group))  # padding: copies of the first
     key: Key = (system, settings.tolerance, system.n_parameters(first), lanes)
     ta, setup_time, setup = checkout(key)
-    run = _Lanes(ta, lanes)
+    run = _Lanes(ta, lanes, key_block_steps(key))
 
     def culprits() -> set[int]:
         return {int(j) if j < len(group) else 0 for j in np.flatnonzero(run.failed)}

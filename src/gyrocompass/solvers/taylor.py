@@ -102,6 +102,18 @@ def block_steps(ta: Any) -> int:
     return max(1, int(BLOCK_WORK / (len(ta.decomposition) * ta.order**2)))
 
 
+# Steps per block of the integrators compiled for each key (reading the decomposition
+# takes a millisecond or more: once per key).
+_BLOCKS: dict[Key, int] = {}
+
+
+def key_block_steps(key: Key) -> int:
+    """:func:`block_steps` of the integrator compiled for ``key``."""
+    if key not in _BLOCKS:
+        _BLOCKS[key] = block_steps(_compiled(key))
+    return _BLOCKS[key]
+
+
 def integrator(system: System, tolerance: float, n_pars: int, lanes: int = 1) -> tuple[Any, float]:
     """A fresh copy of the compiled integrator and the time it took to get it."""
     start = time.perf_counter()
@@ -160,12 +172,12 @@ class Propagation:
 
 
 def propagate_until(
-    ta: Any, t: float, keep_going: KeepGoing | None = None, block: int | None = None
+    ta: Any, t: float, block: int, keep_going: KeepGoing | None = None
 ) -> Propagation:
-    """``ta.propagate_until(t)`` a block of ``block`` steps (default :func:`block_steps`)
-    at a time, asking ``keep_going`` between blocks.  A block ends where its last step
-    ends, so the steps are exactly those of one call."""
-    block, steps = block or block_steps(ta), 0
+    """``ta.propagate_until(t)`` a block of ``block`` steps (:func:`block_steps`) at a
+    time, asking ``keep_going`` between blocks.  A block ends where its last step ends,
+    so the steps are exactly those of one call."""
+    steps = 0
     while True:
         res = ta.propagate_until(t, max_steps=block)
         steps += int(res[3])
@@ -174,13 +186,15 @@ def propagate_until(
             return Propagation(outcome, steps, np.empty((0, len(ta.state))))
 
 
-def propagate_grid(ta: Any, grid: np.ndarray, keep_going: KeepGoing | None = None) -> Propagation:
-    """``ta.propagate_grid(grid)`` (``grid[0]`` the current time) a block of
-    :func:`block_steps` steps at a time, asking ``keep_going`` between blocks.  A block
+def propagate_grid(
+    ta: Any, grid: np.ndarray, block: int, keep_going: KeepGoing | None = None
+) -> Propagation:
+    """``ta.propagate_grid(grid)`` (``grid[0]`` the current time) a block of ``block``
+    steps (:func:`block_steps`) at a time, asking ``keep_going`` between blocks.  A block
     ends where its last step ends; the next one starts there (a grid propagation must
     start on its first time: the time reached, rounded to a double, whose sample is
     dropped), so the steps are those of one call up to that rounding."""
-    block, steps = block_steps(ta), 0
+    steps = 0
     rows: list[np.ndarray] = []
     done = 0
     todo, resumed = grid, False  # resumed: todo[0] is the time reached, not a sample
@@ -223,6 +237,7 @@ class TaylorStepper:
         self._key: Key = (system, tolerance, n_pars, 1)
         self._ta, self.setup_time, self.setup = checkout(self._key)
         self._n = len(system.states)
+        self._block = key_block_steps(self._key)
         self.steps = 0
         self._stopped_at: float | None = None
         self._closed = False
@@ -271,7 +286,9 @@ class TaylorStepper:
             if err or float(self._ta.time) < grid[0]:
                 return np.empty((0, self._n)), err
         start = float(self._ta.time)
-        run = propagate_grid(self._ta, grid, keep_going)
+        if len(grid) <= 2:  # the start and the end: no dense output needed
+            return self._ends(grid, keep_going)
+        run = propagate_grid(self._ta, grid, self._block, keep_going)
         self.steps += run.steps
         out = run.rows
         if run.outcome not in (time_limit(), step_limit()):
@@ -281,13 +298,28 @@ class TaylorStepper:
             return out[:good], self._failed(run.outcome, reached)
         return out, None
 
+    def _ends(
+        self, grid: np.ndarray, keep_going: KeepGoing | None
+    ) -> tuple[np.ndarray, str | None]:
+        """States on a grid of the current time and at most one more, by
+        ``propagate_until``: a grid propagation would prepare the dense output of every
+        step (some percent of a step's time) for no sample in between."""
+        rows = [self.state]
+        if len(grid) == 2:
+            err = self.advance(float(grid[1]), keep_going)
+            if err:
+                return np.array(rows), err
+            if float(self._ta.time) == grid[1]:
+                rows.append(self.state)
+        return np.array(rows), None
+
     def advance(
         self, t: float, keep_going: KeepGoing | None = None, block: int | None = None
     ) -> str | None:
         """Propagate to ``t`` (or until ``keep_going``, asked every ``block`` steps,
         default :func:`block_steps`, stops it)."""
         start = float(self._ta.time)
-        run = propagate_until(self._ta, t, keep_going, block)
+        run = propagate_until(self._ta, t, block or self._block, keep_going)
         self.steps += run.steps
         if run.outcome not in (time_limit(), step_limit()):
             now = float(self._ta.time)

@@ -42,7 +42,8 @@ def timed(args: list[str], env: dict[str, str]) -> tuple[float, float]:
     """Wall and CPU seconds (all the processes waited for) of one command."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
-    subprocess.run(args, check=True, env=env, stdout=subprocess.DEVNULL, stdin=subprocess.DEVNULL)
+    quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
+    subprocess.run(args, check=True, env=env, stdin=subprocess.DEVNULL, **quiet)
     wall = time.perf_counter() - start
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
@@ -94,8 +95,8 @@ def main() -> None:
                 commands[f"before: {label}"] = commands[label]
                 envs[f"before: {label}"] = before
         for label, make in commands.items():  # bytecode and heyoka's cache, once
-            subprocess.run(make(-1), check=True, env=envs[label], stdout=subprocess.DEVNULL,
-                           stdin=subprocess.DEVNULL)  # fmt: skip
+            subprocess.run(make(-1), check=True, env=envs[label], stdin=subprocess.DEVNULL,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)  # fmt: skip
         results: dict[str, list[tuple[float, float]]] = {k: [] for k in commands}
         for k in range(args.runs):  # in turns: a busy machine slows them alike
             for label, make in commands.items():
@@ -118,6 +119,8 @@ def main() -> None:
         if not line.startswith("import time:") or "|" not in line:
             continue
         _, cumulative, name = line.split("|")
+        if not cumulative.strip().isdigit():  # the header
+            continue
         if name.startswith(" ") and not name.startswith("  "):  # imported by the command
             top[name.strip()] = int(cumulative)
     print("\nHeaviest imports of the command (-X importtime, cumulative, ms; one run):")

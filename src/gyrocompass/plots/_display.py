@@ -15,7 +15,10 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from gyrocompass.analysis.approximation.roots import ROUNDING
+#: :data:`gyrocompass.analysis.approximation.roots.ROUNDING`, written out so that the
+#: figures' process (:mod:`gyrocompass.plots.draw`) loads no analysis package, and
+#: SciPy with it, for one number (a test holds the two equal).
+ROUNDING = 64 * float(np.finfo(float).eps)
 
 
 def _peak(values: ArrayLike) -> float:

@@ -473,6 +473,7 @@ def main(argv: list[str] | None = None) -> None:
         action="store_true",
         help="count the instructions of section 0's integrations under valgrind, and stop",
     )
+    parser.add_argument("--only-default", action="store_true", help="section 0 alone")
     parser.add_argument("--count", nargs=2, help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.count:
@@ -495,6 +496,8 @@ def main(argv: list[str] | None = None) -> None:
     )
 
     default_tolerance(sc, 20.0 if quick else 100.0, 5 if quick else 9)
+    if args.only_default:
+        return
 
     # Reference: heyoka at 1e-16, cross-checked by DOP853 at its tightest tolerance.
     ref_tr = simulate(sc, duration=duration, output_step=duration, tolerance=1e-16)

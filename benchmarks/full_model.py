@@ -344,6 +344,7 @@ def default_tolerance(sc: Scenario, duration: float, repeats: int) -> None:
     system = System.of(sc)
     y0, pars = system.initial_state(sc), system.parameters(sc)
     direct = steady_integrator(gen.accelerations, tol)
+    fast = steady_integrator(gen.accelerations, tol, fast_math=True)
     minimal = minimal_integrator(sc, tol)
     finals: dict[str, np.ndarray] = {}
     steps: dict[str, int] = {}
@@ -369,6 +370,14 @@ def default_tolerance(sc: Scenario, duration: float, repeats: int) -> None:
         finals["heyoka alone"], steps["heyoka alone"] = np.array(direct.state), int(res[3])
         return wall
 
+    def fast_math() -> float:
+        fast.time, fast.state[:], fast.pars[:] = 0.0, y0, pars
+        start = time.perf_counter()
+        res = fast.propagate_until(duration)
+        wall = time.perf_counter() - start
+        finals["fast_math"], steps["fast_math"] = np.array(fast.state), int(res[3])
+        return wall
+
     def toy() -> float:
         minimal.time, minimal.state[:] = 0.0, [0.0, 0.0, 0.01, 0.0]
         start = time.perf_counter()
@@ -376,7 +385,13 @@ def default_tolerance(sc: Scenario, duration: float, repeats: int) -> None:
         steps["minimal"] = int(res[3])
         return time.perf_counter() - start
 
-    jobs = {"before": before, "after": after, "heyoka alone": floor, "minimal": toy}
+    jobs = {
+        "before": before,
+        "after": after,
+        "heyoka alone": floor,
+        "fast_math": fast_math,
+        "minimal": toy,
+    }
     for job in jobs.values():
         job()  # compile, warm up
     timing = interleaved(jobs, repeats)
@@ -387,9 +402,10 @@ def default_tolerance(sc: Scenario, duration: float, repeats: int) -> None:
         for _ in range(2)
     ]
     labels = {
-        "before": "before: simulate's path, a Python callback per step",
-        "after": "after: simulate(), blocks of steps",
-        "heyoka alone": "heyoka propagate_until, no Python at all",
+        "before": "before: a Python callback per step, no fast_math",
+        "after": "after: simulate() (blocks of steps, fast_math)",
+        "heyoka alone": "heyoka propagate_until, no Python, no fast_math",
+        "fast_math": "the same with fast_math",
         "minimal": "minimal equations (free gyroscope), heyoka",
     }
     rows = []
@@ -424,7 +440,7 @@ def default_tolerance(sc: Scenario, duration: float, repeats: int) -> None:
     )
 
 
-COUNTED = ("before", "after", "minimal")
+COUNTED = ("before", "after", "fast_math", "minimal")
 
 
 def count_one(variant: str, duration: float) -> None:
@@ -436,7 +452,7 @@ def count_one(variant: str, duration: float) -> None:
         print("steps", int(ta.propagate_until(duration)[3]))
         return
     system = System.of(sc)
-    ta = steady_integrator(gen.accelerations, tol)
+    ta = steady_integrator(gen.accelerations, tol, fast_math=variant == "fast_math")
     ta.state[:], ta.pars[:] = system.initial_state(sc), system.parameters(sc)
     if variant == "before":
         res = ta.propagate_grid(np.array([0.0, duration]), callback=per_step_callback)
@@ -461,7 +477,11 @@ def instructions(duration: float) -> None:
         refs = int(re.search(r"I\s+refs:\s+([\d,]+)", done.stderr).group(1).replace(",", ""))  # type: ignore[union-attr]
         n = int(done.stdout.split()[-1])
         rows.append([variant, f"{refs:,}", str(n), f"{refs / n:.0f}", f"{refs / n_periods:.0f}"])
-    print(f"Instructions inside heyoka's propagations, {duration:g} s, default tolerance:")
+    print(
+        f"Instructions inside heyoka's propagations, {duration:g} s, default tolerance "
+        "(before: a callback per step; after: blocks of steps; fast_math: blocks, compiled "
+        "with fast_math, as the solver is now):"
+    )
     print(table(["variant", "instructions", "steps", "per step", "per period"], rows))
 
 

@@ -402,10 +402,10 @@ def default_tolerance(sc: Scenario, duration: float, repeats: int) -> None:
         for _ in range(2)
     ]
     labels = {
-        "before": "before: a Python callback per step, no fast_math",
-        "after": "after: simulate() (blocks of steps, fast_math)",
-        "heyoka alone": "heyoka propagate_until, no Python, no fast_math",
-        "fast_math": "the same with fast_math",
+        "before": "before: a Python callback per step",
+        "after": "after: simulate() (blocks of steps)",
+        "heyoka alone": "heyoka propagate_until, no Python at all",
+        "fast_math": "the same with fast_math (not used: see docs)",
         "minimal": "minimal equations (free gyroscope), heyoka",
     }
     rows = []
@@ -479,8 +479,8 @@ def instructions(duration: float) -> None:
         rows.append([variant, f"{refs:,}", str(n), f"{refs / n:.0f}", f"{refs / n_periods:.0f}"])
     print(
         f"Instructions inside heyoka's propagations, {duration:g} s, default tolerance "
-        "(before: a callback per step; after: blocks of steps; fast_math: blocks, compiled "
-        "with fast_math, as the solver is now):"
+        "(before: a callback per step; after: blocks of steps, as the solver is now; "
+        "fast_math: blocks, compiled with fast_math):"
     )
     print(table(["variant", "instructions", "steps", "per step", "per period"], rows))
 

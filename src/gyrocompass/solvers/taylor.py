@@ -49,14 +49,6 @@ def import_heyoka() -> tuple[Any, float]:
 Key = tuple[System, float, int, int]
 
 
-#: heyoka's compile options.  ``fast_math`` lets LLVM contract and reorder the
-#: floating-point operations of the Taylor recursions: 24 % fewer instructions per step
-#: of the paper's example (6 365 against 8 383, callgrind), the same steps, and a final
-#: state as close to a 1e-15 run as without it (benchmarks/full_model.py, section 0):
-#: the rounding it changes is far below the tolerance's truncation error.
-COMPILE_OPTIONS: dict[str, Any] = {"fast_math": True}
-
-
 def _build(system: System, tolerance: float, n_pars: int, lanes: int) -> Any:
     """Build the symbolic system in heyoka and JIT-compile it (``lanes`` > 1: the batch
     integrator, whose states, times and parameters have a value per lane)."""
@@ -66,15 +58,9 @@ def _build(system: System, tolerance: float, n_pars: int, lanes: int) -> Any:
     f = system.rhs(hy, hy.time, y, p)
     sys_ = list(zip(y, f, strict=True))
     if lanes == 1:
-        return hy.taylor_adaptive(
-            sys_, [0.0] * len(y), pars=[0.0] * n_pars, tol=tolerance, **COMPILE_OPTIONS
-        )
+        return hy.taylor_adaptive(sys_, [0.0] * len(y), pars=[0.0] * n_pars, tol=tolerance)
     return hy.taylor_adaptive_batch(
-        sys_,
-        np.zeros((len(y), lanes)),
-        pars=np.zeros((n_pars, lanes)),
-        tol=tolerance,
-        **COMPILE_OPTIONS,
+        sys_, np.zeros((len(y), lanes)), pars=np.zeros((n_pars, lanes)), tol=tolerance
     )
 
 

@@ -40,6 +40,7 @@ import contextlib
 import logging
 import os
 import platform
+import resource
 import statistics
 import tempfile
 import time
@@ -93,10 +94,22 @@ chunk = {chunk}
     )
 
 
-def timed_sweep(sw: Sweep, folder: Path, **kwargs: object) -> tuple[float, float, int]:
+def _cpu() -> float:
+    """CPU seconds of this process and of its children that have ended (the local
+    workers, once their pool is shut down; not a running Dask cluster's)."""
+    own, children = (
+        resource.getrusage(resource.RUSAGE_SELF),
+        resource.getrusage(resource.RUSAGE_CHILDREN),
+    )
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+
+
+def timed_sweep(sw: Sweep, folder: Path, **kwargs: object) -> tuple[float, float, int, float]:
     """Wall time of the sweep, the time to its first chunk (start-up: the cluster, the
-    workers' imports and compilation), and the rows in that chunk."""
+    workers' imports and compilation), the rows in that chunk, and the CPU time of this
+    process and its local workers."""
     first: list[tuple[float, int]] = []
+    cpu = _cpu()
     start = time.perf_counter()
 
     def note_first(done: int, total: int) -> None:
@@ -105,7 +118,7 @@ def timed_sweep(sw: Sweep, folder: Path, **kwargs: object) -> tuple[float, float
 
     run = sweep(sw, folder, progress=False, on_chunk=note_first, **kwargs)  # type: ignore[arg-type]
     assert run.status == "completed" and run.computed == sw.n_points, run.message
-    return run.wall_time, *first[0]
+    return run.wall_time, *first[0], _cpu() - cpu
 
 
 def throughput(quick: bool, workers: int, cluster_rows: bool, cases: list[str]) -> None:
@@ -124,7 +137,7 @@ def throughput(quick: bool, workers: int, cluster_rows: bool, cases: list[str]) 
         "kept)\n"
     )
     header = f"{'workload':<11}{'points':>7}  {'way of running':<36}{'wall, s':>9}{'scen/s':>9}"
-    header += f"{'vs serial':>11}{'first part, s':>15}{'spread':>12}{'load':>7}"
+    header += f"{'vs serial':>11}{'first part, s':>15}{'spread':>12}{'CPU, s':>9}{'load':>7}"
     print(header)
     print("-" * len(header))
     with (
@@ -155,7 +168,7 @@ def throughput(quick: bool, workers: int, cluster_rows: bool, cases: list[str]) 
             if command == "modes":
                 del runs[1]  # nothing integrated: batch mode does not apply
             # The ways take turns: a busy machine slows them alike; the median is kept.
-            timed: dict[str, list[tuple[float, float, int]]] = {}
+            timed: dict[str, list[tuple[float, float, int, float]]] = {}
             loads: dict[str, float] = {}
             for repeat in range(repeats):
                 for j, (label, options) in enumerate(runs):
@@ -170,15 +183,20 @@ def throughput(quick: bool, workers: int, cluster_rows: bool, cases: list[str]) 
                 wall = statistics.median(walls)
                 first = statistics.median(t[1] for t in timed[label])
                 spread = f"{min(walls) / wall - 1:+.0%}/{max(walls) / wall - 1:+.0%}"
+                cpu = statistics.median(t[3] for t in timed[label])
+                shown = "-" if "Dask" in label else f"{cpu:.3g}"
                 print(
                     f"{name:<11}{n:>7}  {label:<36}{wall:>9.3g}{n / wall:>9.3g}"
-                    f"{serial_wall / wall:>10.2f}x{first:>15.3g}{spread:>12}{loads[label]:>7.1f}"
+                    f"{serial_wall / wall:>10.2f}x{first:>15.3g}{spread:>12}{shown:>9}"
+                    f"{loads[label]:>7.1f}"
                 )
     print(
         "\n   'vs serial': the serial batch sweep's median wall time over this one's (for"
         "\n   'modes', the serial sweep's); first part: the median time to the first part"
         "\n   written (for the local workers: forking them, their compilation, the first"
-        "\n   chunk); load: the 1-minute load average after the row's last run."
+        "\n   chunk); CPU: the median CPU seconds of this process and its local workers (not"
+        "\n   measured for Dask), which the load does not stretch as it does the wall time;"
+        "\n   load: the 1-minute load average after the row's last run."
     )
 
 

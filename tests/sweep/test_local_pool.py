@@ -19,6 +19,21 @@ run_module = importlib.import_module("gyrocompass.sweep.run")
 evaluate_module = importlib.import_module("gyrocompass.sweep.evaluate")
 
 
+def _workers_left() -> list[psutil.Process]:
+    """Children of this process that are forked copies of it (the local workers); other
+    tests' helpers (a Dask cluster, multiprocessing's trackers) run other commands."""
+    me = psutil.Process()
+    mine = me.cmdline()
+    left = []
+    for child in me.children(recursive=True):
+        try:
+            if child.cmdline() == mine:
+                left.append(child)
+        except psutil.NoSuchProcess:  # ended meanwhile
+            continue
+    return left
+
+
 def test_local_workers_write_the_rows_of_a_serial_run(tmp_path: Path) -> None:
     """Point i's rows depend on the sweep alone: two local workers write, bit for bit,
     what the serial loop writes (batch integration included)."""
@@ -59,7 +74,7 @@ def test_a_chunk_that_kills_its_worker_is_retried_then_reported(
     monkeypatch.undo()
     again = sweep(spec, out, serial=True)
     assert again.status == "completed" and again.computed == 2
-    assert psutil.Process().children() == []
+    assert _workers_left() == []
 
 
 def test_a_stop_ends_the_local_workers_at_once(tmp_path: Path) -> None:
@@ -72,4 +87,4 @@ def test_a_stop_ends_the_local_workers_at_once(tmp_path: Path) -> None:
 
     run = sweep(spec, tmp_path / "out", workers=2, on_chunk=stop)
     assert run.status == "interrupted" and run.computed >= 2
-    assert psutil.Process().children() == []
+    assert _workers_left() == []

@@ -23,9 +23,9 @@ target, the wave spectrum times the roll RAO's squared gain, spread over the wav
 directions and mapped to the frequencies the ship meets; their areas are the roll's
 variance.  One sea is one draw: a few components near the roll resonance carry most of
 its roll, so one seed's spectrum is spiky and its variance well off the target's, while
-the mean over 20 seeds follows the target.  With spreading, some of the target's roll
-comes from waves outside the band the synthesis chose at the mean heading (the printed
-variances: over all frequencies against over the band).
+the mean over 20 seeds follows the target.  The synthesis sets its band on the motion
+averaged over the spreading, so the target's roll over that band and over all
+frequencies agree to a few parts in a thousand (the printed variances).
 
 An hour is short: the compass is still swinging from the quiet sea's settle point to the
 seaway's (its damping time is 1.5 h), so the statistics printed here hold that swing.
@@ -139,7 +139,7 @@ plt.show()
 # frequencies ω and directions θ (D the cos²ˢ spreading about the mean heading, H the
 # roll RAO), gathered at the encounter frequency :math:`|\omega_e|` the ship meets each
 # at.  The synthesis draws its components between the wave frequencies that hold all but
-# a sliver of the motion at the mean heading (:func:`~gyrocompass.model.sea.bin_edges`);
+# a sliver of the motion averaged over the spreading (:func:`~gyrocompass.model.sea.bin_edges`);
 # the target is taken over the same band, and over all frequencies for comparison.
 # Beside the hour's roll (this sea, seed 1), Welch's estimate averaged over the rolls of
 # 20 seeds of the same sea (the components alone, no simulation), per rad/s.
@@ -162,7 +162,7 @@ def roll_target(band: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 bins = np.linspace(0.0, 3.0, 151)
 at, variance = roll_target(np.linspace(edges[0], edges[-1], 1500))
 target = np.histogram(at, bins=bins, weights=variance)[0] / np.diff(bins)
-everywhere = roll_target(np.linspace(0.05, 4.0, 1500))[1].sum()
+everywhere = roll_target(np.linspace(0.05, 20.0 * spectrum.peak_frequency, 6000))[1].sum()
 
 fs = 1.0 / (run.t[1] - run.t[0])
 f, psd = welch(run.roll, fs=fs, nperseg=600)

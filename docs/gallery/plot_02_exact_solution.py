@@ -20,30 +20,15 @@ first 0.1 s, β against α: loops, one per nutation period, strung along the slo
 # One second of the paper's example, with the scenario's output step of 0.1 ms (17
 # samples per nutation period).
 import math
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
+from _examples import EXAMPLES  # the project's examples/ folder
 
 from gyrocompass import modes, simulate
 from gyrocompass.io import load_scenario
 from gyrocompass.plots import angle_scale, nutation_period, trajectory_figure
 
-
-def examples_folder() -> Path:
-    """The project's ``examples/`` folder, found upward from this script (or from the
-    working directory when the script runs without a file, as in a notebook)."""
-    try:
-        start = Path(__file__).resolve().parent
-    except NameError:
-        start = Path.cwd()
-    for folder in (start, *start.parents):
-        if (folder / "examples" / "paper.toml").is_file():
-            return folder / "examples"
-    raise FileNotFoundError(f"no examples/paper.toml above {start}")
-
-
-EXAMPLES = examples_folder()
 scenario = load_scenario(EXAMPLES / "paper.toml")
 trajectory = simulate(scenario, duration=1.0)
 linear = modes(scenario)

@@ -25,30 +25,15 @@ slow north-seeking period, which grows with latitude.
 # ``latitudes`` and ``courses`` for a finer chart, each point takes milliseconds.
 import dataclasses
 import math
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
+from _examples import EXAMPLES  # the project's examples/ folder
 
 from gyrocompass import equilibrium, modes
 from gyrocompass.io import load_scenario
 
-
-def examples_folder() -> Path:
-    """The project's ``examples/`` folder, found upward from this script (or from the
-    working directory when the script runs without a file, as in a notebook)."""
-    try:
-        start = Path(__file__).resolve().parent
-    except NameError:
-        start = Path.cwd()
-    for folder in (start, *start.parents):
-        if (folder / "examples" / "paper.toml").is_file():
-            return folder / "examples"
-    raise FileNotFoundError(f"no examples/paper.toml above {start}")
-
-
-EXAMPLES = examples_folder()
 paper = load_scenario(EXAMPLES / "paper.toml")
 latitudes = np.radians([0.0, 30.0, 60.0, 70.0])
 courses = np.radians(np.linspace(0.0, 360.0, 25))

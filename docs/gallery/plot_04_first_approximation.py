@@ -19,31 +19,16 @@ closer.
 # %%
 # The exact solution and three approximations
 # -------------------------------------------
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
+from _examples import EXAMPLES  # the project's examples/ folder
 
 from gyrocompass import simulate
 from gyrocompass.analysis.approximation import closed_form, first_approximation
 from gyrocompass.io import load_scenario
 from gyrocompass.plots import angle_scale
 
-
-def examples_folder() -> Path:
-    """The project's ``examples/`` folder, found upward from this script (or from the
-    working directory when the script runs without a file, as in a notebook)."""
-    try:
-        start = Path(__file__).resolve().parent
-    except NameError:
-        start = Path.cwd()
-    for folder in (start, *start.parents):
-        if (folder / "examples" / "paper.toml").is_file():
-            return folder / "examples"
-    raise FileNotFoundError(f"no examples/paper.toml above {start}")
-
-
-EXAMPLES = examples_folder()
 scenario = load_scenario(EXAMPLES / "paper.toml")
 exact = simulate(scenario, duration=0.05, output_step=2e-5)
 paper = first_approximation(scenario)

@@ -20,30 +20,15 @@ arcsecond) while α moves by more than a degree.
 # %%
 # Which model, and why
 # --------------------
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
+from _examples import EXAMPLES  # the project's examples/ folder
 
 from gyrocompass import choose_model, simulate
 from gyrocompass.analysis import compare_averaged
 from gyrocompass.io import load_scenario
 
-
-def examples_folder() -> Path:
-    """The project's ``examples/`` folder, found upward from this script (or from the
-    working directory when the script runs without a file, as in a notebook)."""
-    try:
-        start = Path(__file__).resolve().parent
-    except NameError:
-        start = Path.cwd()
-    for folder in (start, *start.parents):
-        if (folder / "examples" / "paper.toml").is_file():
-            return folder / "examples"
-    raise FileNotFoundError(f"no examples/paper.toml above {start}")
-
-
-EXAMPLES = examples_folder()
 voyage = load_scenario(EXAMPLES / "voyage.toml")
 choice = choose_model(voyage, "auto")
 print(choice.model, "--", choice.reason)

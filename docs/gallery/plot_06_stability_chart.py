@@ -24,31 +24,16 @@ computes the full chart on every core (:doc:`/stability`).
 # ---------
 # The paper's example on a heaving base, frequencies across the principal resonance
 # 2ωn = 7296.6033 rad/s, amplitudes up to 10 m/s².
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
+from _examples import EXAMPLES  # the project's examples/ folder
 
 from gyrocompass.analysis.stability import stability_chart
 from gyrocompass.analysis.stability.vibration import predicted_boundaries, vibration_analysis
 from gyrocompass.io import load_scenario
 from gyrocompass.plots import BoundaryCurve, stability_figure
 
-
-def examples_folder() -> Path:
-    """The project's ``examples/`` folder, found upward from this script (or from the
-    working directory when the script runs without a file, as in a notebook)."""
-    try:
-        start = Path(__file__).resolve().parent
-    except NameError:
-        start = Path.cwd()
-    for folder in (start, *start.parents):
-        if (folder / "examples" / "paper.toml").is_file():
-            return folder / "examples"
-    raise FileNotFoundError(f"no examples/paper.toml above {start}")
-
-
-EXAMPLES = examples_folder()
 scenario = load_scenario(EXAMPLES / "paper.toml")
 frequencies = np.linspace(7296.6024, 7296.6042, 16)
 amplitudes = np.linspace(0.0, 10.0, 11)

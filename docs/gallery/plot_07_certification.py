@@ -36,31 +36,16 @@ instrument (the paper's rotor, about a minute).
 # The quick run: one point per clause
 # -----------------------------------
 import math
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import pandas as pd
+from _examples import EXAMPLES  # the project's examples/ folder
 
 from gyrocompass.analysis.marine.certification import certify
 from gyrocompass.analysis.marine.envelope import Envelope, certify_envelope
 from gyrocompass.analysis.marine.standards import standard
 from gyrocompass.io import load_scenario
 
-
-def examples_folder() -> Path:
-    """The project's ``examples/`` folder, found upward from this script (or from the
-    working directory when the script runs without a file, as in a notebook)."""
-    try:
-        start = Path(__file__).resolve().parent
-    except NameError:
-        start = Path.cwd()
-    for folder in (start, *start.parents):
-        if (folder / "examples" / "paper.toml").is_file():
-            return folder / "examples"
-    raise FileNotFoundError(f"no examples/paper.toml above {start}")
-
-
-EXAMPLES = examples_folder()
 instrument = load_scenario(EXAMPLES / "certify-small.toml")
 quick = certify(instrument, "a821")
 print(f"quick run: {'PASS' if quick.passed else 'FAIL'} ({quick.wall_time:.1f} s)")

@@ -31,25 +31,11 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
+from _examples import EXAMPLES  # the project's examples/ folder
 
 from gyrocompass.io import load_scenario, scenario_to_toml
 from gyrocompass.sweep import read_sweep, sweep
 
-
-def examples_folder() -> Path:
-    """The project's ``examples/`` folder, found upward from this script (or from the
-    working directory when the script runs without a file, as in a notebook)."""
-    try:
-        start = Path(__file__).resolve().parent
-    except NameError:
-        start = Path.cwd()
-    for folder in (start, *start.parents):
-        if (folder / "examples" / "paper.toml").is_file():
-            return folder / "examples"
-    raise FileNotFoundError(f"no examples/paper.toml above {start}")
-
-
-EXAMPLES = examples_folder()
 folder = Path(tempfile.mkdtemp(prefix="gyrocompass-sweep-"))
 paper = load_scenario(EXAMPLES / "paper.toml")
 short = dataclasses.replace(paper, simulation=dataclasses.replace(paper.simulation, duration=0.05))

@@ -23,31 +23,16 @@ the speed change; the bottom panel is the rate of turn the ROT sentence sends.
 # The readings
 # ------------
 import math
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
+from _examples import EXAMPLES  # the project's examples/ folder
 
 from gyrocompass import simulate
 from gyrocompass.analysis.marine.bridge import compass_readings
 from gyrocompass.io import load_scenario
 from gyrocompass.io.nmea import THS_MODES, gyro_sentences
 
-
-def examples_folder() -> Path:
-    """The project's ``examples/`` folder, found upward from this script (or from the
-    working directory when the script runs without a file, as in a notebook)."""
-    try:
-        start = Path(__file__).resolve().parent
-    except NameError:
-        start = Path.cwd()
-    for folder in (start, *start.parents):
-        if (folder / "examples" / "paper.toml").is_file():
-            return folder / "examples"
-    raise FileNotFoundError(f"no examples/paper.toml above {start}")
-
-
-EXAMPLES = examples_folder()
 voyage = load_scenario(EXAMPLES / "voyage.toml")
 run = simulate(voyage, model="auto", output_step=1.0)
 print(run.model_reason)

@@ -39,31 +39,16 @@ out/seaway.png`` runs the full 6 hours and leaves the first 3 out of the statist
 # --------------------
 import math
 from dataclasses import replace
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
+from _examples import EXAMPLES  # the project's examples/ folder
 from scipy.signal import welch
 
 from gyrocompass.analysis.marine.seaway import WINDOW, seaway_run
 from gyrocompass.io import load_scenario
 from gyrocompass.model.sea import GRAVITY, bin_edges, sea_components
 
-
-def examples_folder() -> Path:
-    """The project's ``examples/`` folder, found upward from this script (or from the
-    working directory when the script runs without a file, as in a notebook)."""
-    try:
-        start = Path(__file__).resolve().parent
-    except NameError:
-        start = Path.cwd()
-    for folder in (start, *start.parents):
-        if (folder / "examples" / "paper.toml").is_file():
-            return folder / "examples"
-    raise FileNotFoundError(f"no examples/paper.toml above {start}")
-
-
-EXAMPLES = examples_folder()
 DEG2 = math.degrees(1.0) ** 2  # rad² to deg²
 scenario = load_scenario(EXAMPLES / "seaway.toml")
 sea, speed = scenario.base.sea, scenario.base.speed

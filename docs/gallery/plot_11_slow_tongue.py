@@ -30,10 +30,10 @@ examples/paper.toml --frequency "3.3e-4..4.1e-4 rad/s" --amplitude "0..1 m/s^2" 
 # The chart
 # ---------
 import math
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
+from _examples import EXAMPLES  # the project's examples/ folder
 
 from gyrocompass import modes
 from gyrocompass.analysis.stability import Excitation, slow_floquet, stability_chart
@@ -41,21 +41,6 @@ from gyrocompass.analysis.stability.vibration import predicted_boundaries, vibra
 from gyrocompass.io import load_scenario
 from gyrocompass.plots import BoundaryCurve, stability_figure
 
-
-def examples_folder() -> Path:
-    """The project's ``examples/`` folder, found upward from this script (or from the
-    working directory when the script runs without a file, as in a notebook)."""
-    try:
-        start = Path(__file__).resolve().parent
-    except NameError:
-        start = Path.cwd()
-    for folder in (start, *start.parents):
-        if (folder / "examples" / "paper.toml").is_file():
-            return folder / "examples"
-    raise FileNotFoundError(f"no examples/paper.toml above {start}")
-
-
-EXAMPLES = examples_folder()
 scenario = load_scenario(EXAMPLES / "paper.toml")
 ws = modes(scenario).slow_angular_frequency
 print(f"ωs = {ws:.6e} rad/s, 2ωs = {2 * ws:.6e} rad/s (period {math.pi / ws / 3600:.2f} h)")

@@ -33,11 +33,11 @@ tongue (unstable, slowly), a saddle, and a large stable response beyond the fold
 # %%
 # The tongue, three ways
 # ----------------------
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
+from _examples import EXAMPLES  # the project's examples/ folder
 
 from gyrocompass.analysis.stability import (
     Excitation,
@@ -48,21 +48,6 @@ from gyrocompass.analysis.stability import (
 from gyrocompass.analysis.stability.vibration import vibration_analysis
 from gyrocompass.io import load_scenario
 
-
-def examples_folder() -> Path:
-    """The project's ``examples/`` folder, found upward from this script (or from the
-    working directory when the script runs without a file, as in a notebook)."""
-    try:
-        start = Path(__file__).resolve().parent
-    except NameError:
-        start = Path.cwd()
-    for folder in (start, *start.parents):
-        if (folder / "examples" / "paper.toml").is_file():
-            return folder / "examples"
-    raise FileNotFoundError(f"no examples/paper.toml above {start}")
-
-
-EXAMPLES = examples_folder()
 scenario = load_scenario(EXAMPLES / "paper.toml")
 AMPLITUDE = 1e-3  # m/s² of sway
 ct = combination_tongue(scenario, "sway", AMPLITUDE)

@@ -319,6 +319,25 @@ def _rolling(
     return judged
 
 
+def _over_cases(
+    key: str,
+    at: _AtLatitude,
+    cases: Sequence[tuple[Any, ...]],
+    clause: Callable[..., tuple[str, ClauseResult]],
+    progress: Progress | None,
+) -> _Judged:
+    """A clause run at each of ``cases`` (a latitude and the clause's own arguments),
+    each named by what ``clause`` returns beside its result."""
+    judged = _Judged(key, [])
+    for i, (lat, *args) in enumerate(cases):
+        phi, scenario = at(lat)
+        name, result = clause(scenario, phi, *args)
+        judged.add(phi, name, result)
+        if progress is not None:
+            progress(i + 1, len(cases))
+    return judged
+
+
 def _speed_changes(
     at: _AtLatitude,
     std: Standard,
@@ -326,21 +345,17 @@ def _speed_changes(
     options: Options,
     progress: Progress | None,
 ) -> _Judged:
-    judged = _Judged("speed_change", [])
+    def clause(scenario: Scenario, phi: float, course: float, stop: bool) -> tuple[str, Any]:
+        result = speed_change_clause(scenario, std, phi, options, stop=stop, course=course)
+        return f"{'stop' if stop else 'speed-up'} on course {_bearing(course)}", result
+
     cases = [
         (lat, k, s)
         for lat in envelope.latitudes
         for k in envelope.speed_courses
         for s in envelope.stops
     ]
-    for i, (lat, course, stop) in enumerate(cases):
-        phi, scenario = at(lat)
-        result = speed_change_clause(scenario, std, phi, options, stop=stop, course=course)
-        name = f"{'stop' if stop else 'speed-up'} on course {math.degrees(course) % 360:03.0f}"
-        judged.add(phi, name, result)
-        if progress is not None:
-            progress(i + 1, len(cases))
-    return judged
+    return _over_cases("speed_change", at, cases, clause, progress)
 
 
 def _course_changes(
@@ -350,22 +365,24 @@ def _course_changes(
     options: Options,
     progress: Progress | None,
 ) -> _Judged:
-    judged = _Judged("course_change", [])
+    def clause(scenario: Scenario, phi: float, course: float, direction: Any) -> tuple[str, Any]:
+        result = course_change_clause(
+            scenario, std, phi, options, course=course, direction=direction
+        )
+        return f"turn to {direction} from {_bearing(course)}", result
+
     cases = [
         (lat, k, d)
         for lat in envelope.latitudes
         for k in envelope.turn_courses
         for d in envelope.turn_directions
     ]
-    for i, (lat, course, direction) in enumerate(cases):
-        phi, scenario = at(lat)
-        result = course_change_clause(
-            scenario, std, phi, options, course=course, direction=direction
-        )
-        judged.add(phi, f"turn to {direction} from {math.degrees(course) % 360:03.0f}", result)
-        if progress is not None:
-            progress(i + 1, len(cases))
-    return judged
+    return _over_cases("course_change", at, cases, clause, progress)
+
+
+def _bearing(course: float) -> str:
+    """A course as three digits of degrees, ``000`` to ``359``."""
+    return f"{math.degrees(course) % 360:03.0f}"
 
 
 def _residuals(at: _AtLatitude, std: Standard, envelope: Envelope, options: Options) -> _Judged:

@@ -15,10 +15,10 @@ from pathlib import Path
 import numpy as np
 import pynmea2
 import pytest
-from tests.io.test_nmea import THS
 
 import gyrocompass
 from gyrocompass.io import load_scenario
+from nmea_sentences import THS
 
 ROOT = Path(__file__).resolve().parents[2]
 VOYAGE = str(ROOT / "examples" / "voyage.toml")

@@ -10,16 +10,11 @@ from pathlib import Path
 import numpy as np
 import pynmea2
 import pytest
-from tests.full_disk import fill_disk
 
+from full_disk import fill_disk
 from gyrocompass.io import nmea
 from gyrocompass.model import InputError
-
-
-class THS(pynmea2.TalkerSentence):  # type: ignore[misc]
-    """THS, which pynmea2 does not know: true heading and mode (IEC 61162-1)."""
-
-    fields = (("True heading", "heading", float), ("Mode indicator", "mode"))
+from nmea_sentences import THS  # noqa: F401 - pynmea2 parses THS once it is defined
 
 
 def test_the_checksum_of_a_published_sentence() -> None:

@@ -53,7 +53,8 @@ from gyrocompass.analysis.marine.envelope_cases import (
 )
 from gyrocompass.analysis.marine.rolling_scan import rolling_clause
 from gyrocompass.analysis.marine.stability_check import StabilityCheck, stability
-from gyrocompass.analysis.marine.standards import HOUR, Standard, standard
+from gyrocompass.analysis.marine.standards import Standard, standard
+from gyrocompass.analysis.marine.static_clauses import reading_results, settling_result
 from gyrocompass.analysis.steady.equilibrium import equilibrium
 from gyrocompass.model import InputError, Scenario
 
@@ -131,20 +132,7 @@ def _settling_case(std: Standard, phi: float, a: float, run: _RunUp) -> ClauseRe
         f"at latitude {math.degrees(phi):g} deg; settled: three readings 30 min apart within "
         "0.7 deg"
     )
-    return _result(
-        "settling",
-        "settling time (static)",
-        std,
-        std.settling,
-        phi,
-        cond,
-        run.settled_at / HOUR,
-        t=run.t,
-        error=run.error,
-        marker=run.settled_at if math.isfinite(run.settled_at) else None,
-        model=run.model,
-        details=run.readings_dict(),  # the triple and the readings behind the verdict
-    )
+    return settling_result(std, phi, run, cond)
 
 
 def _reading_cases(
@@ -156,63 +144,7 @@ def _reading_cases(
         f"mean of 10 readings at 20-min intervals after settling from a switch-on azimuth of "
         f"{math.degrees(a):+g} deg, latitude {math.degrees(phi):g} deg"
     )
-    if len(run.readings) == 0:
-        unsettled: dict[str, Any] = {
-            "verdict": "fail",
-            "note": "not settled within the run, so no readings",
-            "model": run.model,
-        }
-        return (
-            _result(
-                "settle_point",
-                "settle point error",
-                std,
-                std.settle_point,
-                phi,
-                cond,
-                math.inf,
-                **unsettled,
-            ),
-            _result(
-                "settle_rms",
-                "RMS of the readings about their mean",
-                std,
-                std.settle_rms,
-                phi,
-                cond,
-                math.inf,
-                **unsettled,
-            ),
-        )
-    mean = float(np.mean(run.readings))
-    rms = float(np.sqrt(np.mean((run.readings - mean) ** 2)))
-    point = _result(
-        "settle_point",
-        "settle point error",
-        std,
-        std.settle_point,
-        phi,
-        cond,
-        abs(mean),
-        t=run.t,
-        error=run.error,
-        band=std.settle_point.at(phi),
-        marker=run.settled_at,
-        model=run.model,
-        details=run.readings_dict(),
-    )
-    spread = _result(
-        "settle_rms",
-        "RMS of the readings about their mean",
-        std,
-        std.settle_rms,
-        phi,
-        cond,
-        rms,
-        model=run.model,
-        details=run.readings_dict(),
-    )
-    return point, spread
+    return reading_results(std, phi, run, cond)
 
 
 def _repeatability_case(

@@ -45,10 +45,24 @@ def static_clauses(
     phi = _run_up_latitude(scenario, std)
     rest = _at_rest(scenario, phi)
     run = _settling_clause(rest, std, options, phi, progress("settling"), out)
+    out.extend(reading_results(std, phi, run, _readings_condition(phi)))
     if len(run.readings) == 0:
-        _unsettled_reading_clauses(std, phi, run, out)
+        out.append(
+            _result(
+                "repeatability",
+                "repeatability of the settle point",
+                std,
+                std.repeatability,
+                phi,
+                _readings_condition(phi),
+                math.inf,
+                verdict="fail",
+                note="not settled within the run, so no readings",
+                model=run.model,
+            )
+        )
         return out
-    mean = _reading_clauses(std, phi, run, out)
+    mean = float(np.mean(run.readings))
     _repeatability_clause(rest, std, options, phi, progress("repeatability"), mean, out)
     return out
 
@@ -81,23 +95,7 @@ def _settling_clause(
         "(read each minute) within the band too (the project's reading: a 30-min sampling "
         "of the 84-min swing alone can fall within 0.7 deg while it swings by degrees)"
     )
-    out.append(
-        _result(
-            "settling",
-            "settling time (static)",
-            std,
-            std.settling,
-            phi,
-            cond,
-            run.settled_at / HOUR,
-            t=run.t,
-            error=run.error,
-            marker=run.settled_at if math.isfinite(run.settled_at) else None,
-            wall_time=wall,
-            model=run.model,
-            details=run.readings_dict(),
-        )
-    )
+    out.append(settling_result(std, phi, run, cond, wall_time=wall))
     return run
 
 
@@ -107,69 +105,90 @@ def _switch_on(run: _RunUp) -> str:
     return f"heading error {float(run.error[0]):+.3g} deg at switch-on after the correctors"
 
 
-def _unsettled_reading_clauses(
-    std: Standard, phi: float, run: _RunUp, out: list[ClauseResult]
-) -> None:
-    """The clauses on the readings, failed because the run-up never settled."""
-    note = "not settled within the run, so no readings"
-    for key, title, limit in (
-        ("settle_point", "settle point error", std.settle_point),
-        ("settle_rms", "RMS of the readings about their mean", std.settle_rms),
-        ("repeatability", "repeatability of the settle point", std.repeatability),
-    ):
-        out.append(
+def settling_result(
+    std: Standard, phi: float, run: _RunUp, conditions: str, *, wall_time: float = 0.0
+) -> ClauseResult:
+    """The settling-time clause of one run-up at latitude ``phi``, the settling triple
+    and the readings behind it in its details."""
+    return _result(
+        "settling",
+        "settling time (static)",
+        std,
+        std.settling,
+        phi,
+        conditions,
+        run.settled_at / HOUR,
+        t=run.t,
+        error=run.error,
+        marker=run.settled_at if math.isfinite(run.settled_at) else None,
+        wall_time=wall_time,
+        model=run.model,
+        details=run.readings_dict(),
+    )
+
+
+def reading_results(
+    std: Standard, phi: float, run: _RunUp, conditions: str
+) -> tuple[ClauseResult, ClauseResult]:
+    """The settle point error and the readings' RMS about their mean of one run-up
+    (both failed, measured infinite, if it never settled)."""
+    if len(run.readings) == 0:
+        unsettled = {
+            "verdict": "fail",
+            "note": "not settled within the run, so no readings",
+            "model": run.model,
+        }
+        return (
             _result(
-                key,
-                title,
+                "settle_point",
+                "settle point error",
                 std,
-                limit,
+                std.settle_point,
                 phi,
-                _readings_condition(phi),
+                conditions,
                 math.inf,
-                verdict="fail",
-                note=note,
-                model=run.model,
-            )
+                **unsettled,
+            ),
+            _result(
+                "settle_rms",
+                "RMS of the readings about their mean",
+                std,
+                std.settle_rms,
+                phi,
+                conditions,
+                math.inf,
+                **unsettled,
+            ),
         )
-
-
-def _reading_clauses(std: Standard, phi: float, run: _RunUp, out: list[ClauseResult]) -> float:
-    """The settle point error and the readings' RMS about their mean, appended to
-    ``out``; returns the mean reading (rad)."""
     mean = float(np.mean(run.readings))
     rms = float(np.sqrt(np.mean((run.readings - mean) ** 2)))
-    read_cond = _readings_condition(phi)
-    out.append(
-        _result(
-            "settle_point",
-            "settle point error",
-            std,
-            std.settle_point,
-            phi,
-            read_cond,
-            abs(mean),
-            t=run.t,
-            error=run.error,
-            band=std.settle_point.at(phi),
-            marker=run.settled_at,
-            model=run.model,
-            details=run.readings_dict(),
-        )
+    point = _result(
+        "settle_point",
+        "settle point error",
+        std,
+        std.settle_point,
+        phi,
+        conditions,
+        abs(mean),
+        t=run.t,
+        error=run.error,
+        band=std.settle_point.at(phi),
+        marker=run.settled_at,
+        model=run.model,
+        details=run.readings_dict(),
     )
-    out.append(
-        _result(
-            "settle_rms",
-            "RMS of the readings about their mean",
-            std,
-            std.settle_rms,
-            phi,
-            read_cond,
-            rms,
-            model=run.model,
-            details=run.readings_dict(),
-        )
+    spread = _result(
+        "settle_rms",
+        "RMS of the readings about their mean",
+        std,
+        std.settle_rms,
+        phi,
+        conditions,
+        rms,
+        model=run.model,
+        details=run.readings_dict(),
     )
-    return mean
+    return point, spread
 
 
 def _repeatability_clause(

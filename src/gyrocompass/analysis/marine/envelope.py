@@ -54,7 +54,11 @@ from gyrocompass.analysis.marine.envelope_cases import (
 from gyrocompass.analysis.marine.rolling_scan import rolling_clause
 from gyrocompass.analysis.marine.stability_check import StabilityCheck, stability
 from gyrocompass.analysis.marine.standards import Standard, standard
-from gyrocompass.analysis.marine.static_clauses import reading_results, settling_result
+from gyrocompass.analysis.marine.static_clauses import (
+    SETTLED,
+    reading_results,
+    settling_result,
+)
 from gyrocompass.analysis.steady.equilibrium import equilibrium
 from gyrocompass.model import InputError, Scenario
 
@@ -129,8 +133,7 @@ def _azimuth(a: float) -> str:
 def _settling_case(std: Standard, phi: float, a: float, run: _RunUp) -> ClauseResult:
     cond = (
         f"run-up from a switch-on azimuth of {math.degrees(a):+g} deg on a level base at rest "
-        f"at latitude {math.degrees(phi):g} deg; settled: three readings 30 min apart within "
-        "0.7 deg"
+        f"at latitude {math.degrees(phi):g} deg; " + SETTLED
     )
     return settling_result(std, phi, run, cond)
 

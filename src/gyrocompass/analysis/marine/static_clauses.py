@@ -67,6 +67,14 @@ def static_clauses(
     return out
 
 
+#: "Settled" as the static clauses judge it (their conditions say so).
+SETTLED = (
+    "settled: three readings 30 min apart within 0.7 deg, and the record between them "
+    "(read each minute) within the band too (the project's reading: a 30-min sampling "
+    "of the 84-min swing alone can fall within 0.7 deg while it swings by degrees)"
+)
+
+
 def _readings_condition(phi: float) -> str:
     """How the settle point's readings are taken at latitude ``phi``."""
     lat = math.degrees(phi)
@@ -91,9 +99,7 @@ def _settling_clause(
     cond = (
         f"run-up from an azimuth error of {math.degrees(options.run_up_error):g} deg "
         f"({_switch_on(run)}) on a level base at rest at latitude {math.degrees(phi):g} deg; "
-        "settled: three readings 30 min apart within 0.7 deg, and the record between them "
-        "(read each minute) within the band too (the project's reading: a 30-min sampling "
-        "of the 84-min swing alone can fall within 0.7 deg while it swings by degrees)"
+        + SETTLED
     )
     out.append(settling_result(std, phi, run, cond, wall_time=wall))
     return run

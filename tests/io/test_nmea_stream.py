@@ -84,3 +84,13 @@ def test_a_paced_stream_is_never_ahead_of_its_schedule(speedup: float) -> None:
     # (lateness depends on the machine's load; earliness would be a bug).
     for k, t in enumerate(times):
         assert t - times[0] >= k / (5.0 * speedup) - 1e-3
+
+
+def test_a_completed_stream_leaves_the_callers_stop_alone() -> None:
+    # The command line passes its process-wide stop: a stream that ends by itself must
+    # not mark a stop under way (a later signal would then be taken as part of it).
+    stop = threading.Event()
+    end = stream_nmea(
+        load_scenario(VOYAGE), Recorder(), rate=1.0, duration=3.0, speedup=0.0, stop=stop
+    )
+    assert end.status == "completed" and not stop.is_set()

@@ -135,10 +135,13 @@ def stream_nmea(
         ``KeyboardInterrupt`` (Ctrl-C) stops the stream the same way as ``stop``.
     """
     stop = threading.Event() if stop is None else stop
+    # The simulation's own stop: set when the sending ends, however it ends, without
+    # touching the caller's (a command line's process-wide stop, say).
+    halt = threading.Event()
     run = replace(
         scenario, simulation=replace(scenario.simulation, duration=duration, output_step=1.0 / rate)
     )
-    producer = _Producer(run, stop)
+    producer = _Producer(run, halt)
     sent = _Sent()
     # What ended the sending, if not the simulation's end: a stop, or the target.
     ended: tuple[str, str] | None = None
@@ -150,7 +153,7 @@ def stream_nmea(
     except OSError as exc:
         ended = ("failed", f"{target.address} could not take a reading ({exc.strerror or exc})")
     finally:
-        stop.set()  # the simulation stops if it has not finished
+        halt.set()  # the simulation stops if it has not finished
         producer.join()
     if producer.error is not None:
         raise producer.error
@@ -185,7 +188,7 @@ def _send_all(
         try:
             item = producer.chunks.get(timeout=POLL)
         except queue.Empty:
-            if stop.is_set() and not producer.is_alive():
+            if stop.is_set():
                 return
             continue
         if item is None:

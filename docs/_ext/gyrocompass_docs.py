@@ -10,6 +10,7 @@
 
 from __future__ import annotations
 
+import functools
 import importlib
 import inspect
 import os
@@ -123,6 +124,7 @@ def _within(module: str, package: str) -> bool:
     return module == package or module.startswith(package + ".")
 
 
+@functools.cache
 def _objects() -> dict[str, PublicObject]:
     """Every public object of :data:`PACKAGES`, by its documented (target) name."""
     found: dict[str, PublicObject] = {}
@@ -162,11 +164,8 @@ class ApiPackage(SphinxDirective):
             return self.parse_text_to_nodes("\n".join(lines))
         objects = _objects()
         owned = [o for o in objects.values() if o.owner == package]
-        elsewhere = [
-            PublicObject(package, n)
-            for n in public_names(package)
-            if PublicObject(package, n).owner != package
-        ]
+        listed = [PublicObject(package, n) for n in public_names(package)]
+        elsewhere = [o for o in listed if o.owner != package]
         lines: list[str] = [f".. automodule:: {package}", "   :no-members:", ""]
         if elsewhere:
             lines += [

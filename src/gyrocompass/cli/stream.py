@@ -99,15 +99,11 @@ def _check(args: argparse.Namespace) -> float:
 
 def run(args: argparse.Namespace) -> int:
     """Check, open the target, stream; the exit code of how the stream ended."""
-    from dataclasses import replace
-
     from gyrocompass.io.nmea import open_target
     from gyrocompass.io.nmea_stream import stream_nmea
 
     duration = _check(args)
-    scenario = _common.load(args.scenario)
-    with _common.options_named({"simulation.duration": "--duration"}):
-        replace(scenario.simulation, duration=duration, output_step=1.0 / args.rate)
+    scenario = _common.load(args.scenario)  # _check has held the run's settings to their rules
     scenario.base.check_track(duration, scenario.earth.radius)  # not past a pole
     target = open_target(args.nmea)
     try:
